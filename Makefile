@@ -1,0 +1,35 @@
+# The two commands a newcomer needs (README.md): `make eval` and `make test`.
+# Both create or reuse .venv in the repo and install llmdp with its dependencies from PyPI.
+PYTHON ?= python3.11
+VENV := .venv
+BIN := $(VENV)/bin
+ALFWORLD_DATA ?= $(abspath ../shared/alfworld)
+export ALFWORLD_DATA
+SPLIT ?= valid_unseen
+RUN ?= runs/$(SPLIT)-offline-random-n3-s1
+PYTEST_ARGS ?=
+
+.PHONY: setup eval replay test lint clean
+
+$(BIN)/.installed: pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[test]'
+	touch $@
+
+setup: $(BIN)/.installed
+
+eval: setup
+	$(BIN)/llmdp eval --split $(SPLIT) --out $(RUN)
+
+replay: setup
+	$(BIN)/llmdp replay --split $(SPLIT)
+
+test: setup
+	$(BIN)/python -m pytest -q $(PYTEST_ARGS)
+
+lint: setup
+	$(BIN)/ruff check src tests benchmarks
+
+clean:
+	rm -rf $(VENV) build *.egg-info

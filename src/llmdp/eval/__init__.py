@@ -1,0 +1,1 @@
+"""Running evaluations: result records, the resumable runner, tables and reports."""

@@ -1,0 +1,78 @@
+"""Immutable values for planning problems: built by pure functions, printed by `printer`.
+
+Names are PDDL names (lower case, ``alarmclock_1``); variables start with ``?``.
+Types form a two-level hierarchy under PDDL's ``object``: every ALFWorld receptacle class
+(``cabinet``, ``sinkbasin``) is a subtype of ``receptacle``; every movable or light object class
+(``mug``, ``desklamp``) is a subtype of ``item``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Union
+
+
+@dataclass(frozen=True, order=True)
+class Atom:
+    """A predicate applied to constants or ``?variables``: ``(inReceptacle mug_1 cabinet_2)``."""
+
+    predicate: str
+    args: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Not:
+    """Negation of a formula."""
+
+    arg: Formula
+
+
+@dataclass(frozen=True)
+class And:
+    """Conjunction of formulas."""
+
+    parts: tuple[Formula, ...]
+
+
+@dataclass(frozen=True)
+class Equals:
+    """Equality of two terms (constants or variables): ``(= ?t1 ?t2)``."""
+
+    left: str
+    right: str
+
+
+@dataclass(frozen=True)
+class Exists:
+    """Existential quantification over typed variables: ``(exists (?t - plate) ...)``."""
+
+    variables: tuple[tuple[str, str], ...]  # (?name, type)
+    body: Formula
+
+
+Formula = Union[Atom, Not, And, Equals, Exists]
+
+
+@dataclass(frozen=True)
+class Action:
+    """One ground step of a plan: a domain action name and its constant arguments."""
+
+    name: str
+    args: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return f"({' '.join((self.name, *self.args))})"
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A planning problem over the ALFWorld domain.
+
+    ``objects`` maps each constant to its type (``("mug_1", "mug")``), sorted by name so that two
+    equal problems print identically; ``init`` holds the true ground atoms (closed world).
+    """
+
+    name: str
+    objects: tuple[tuple[str, str], ...]
+    init: frozenset[Atom]
+    goal: Formula

@@ -1,0 +1,37 @@
+"""ALFWorld's classes of receptacles and items (built from train games by scripts/build_vocabulary.py)."""
+
+from __future__ import annotations
+
+import json
+from functools import cache
+from importlib import resources
+
+
+@cache
+def _load() -> dict:
+    return json.loads(resources.files("llmdp.data").joinpath("vocabulary.json").read_text())
+
+
+def receptacle_types() -> frozenset[str]:
+    """Classes of fixed receptacles (``cabinet``, ``sinkbasin``): the places the agent goes to."""
+    return frozenset(_load()["receptacles"])
+
+
+def item_types() -> frozenset[str]:
+    """Classes of objects that sit in or on receptacles (``mug``, ``desklamp``)."""
+    return frozenset(_load()["items"])
+
+
+def openable_types() -> frozenset[str]:
+    """Receptacle classes that open and close (``fridge``, ``drawer``)."""
+    return frozenset(_load()["openable"])
+
+
+def light_types() -> frozenset[str]:
+    """Item classes that are light sources for examine tasks (``desklamp``, ``floorlamp``)."""
+    return frozenset(_load()["lights"])
+
+
+def class_of(name: str) -> str:
+    """The class of an ALFWorld or PDDL name: ``"alarmclock 1"`` or ``"alarmclock_1"`` -> ``alarmclock``."""
+    return name.replace("_", " ").split(" ")[0]
