@@ -1,0 +1,25 @@
+"""Project-wide fixtures; kept minimal.
+
+``openai_server``: a started ``tests.support.openai_server.ScriptedOpenAIServer`` on
+127.0.0.1 (random free port), stopped after the test. Script it with
+``openai_server.push(...)`` (replies in order: ``str`` or ``Reply``) and/or
+``openai_server.handler = lambda messages: ...``; point a client at ``openai_server.url``;
+inspect ``openai_server.chat_requests``. Loopback never goes through a proxy (NO_PROXY).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+
+from tests.support.openai_server import ScriptedOpenAIServer
+
+
+@pytest.fixture
+def openai_server(monkeypatch: pytest.MonkeyPatch) -> Iterator[ScriptedOpenAIServer]:
+    """A scripted OpenAI-compatible server for one test."""
+    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
+    monkeypatch.setenv("no_proxy", "127.0.0.1,localhost")
+    with ScriptedOpenAIServer(lifetime_s=60.0) as server:
+        yield server

@@ -1,0 +1,157 @@
+"""The SQLite response cache: hits without traffic, keys, permissions, secrets, parallel writers."""
+
+from __future__ import annotations
+
+import os
+import pickle
+import stat
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from llmdp.errors import ConfigError
+from llmdp.llm.cache import (
+    CachedChatClient,
+    ResponseCache,
+    cache_key,
+    default_cache_path,
+    with_cache,
+)
+from llmdp.llm.client import ChatClient, Completion, RetryPolicy
+
+KEY = "sk-test-SECRET123"
+ASK = [{"role": "user", "content": "Where is the mug?"}]
+
+
+def cached_client(server, path: Path, **options) -> CachedChatClient:
+    client = ChatClient(
+        "scripted", server.url, KEY, retry=RetryPolicy(1, 0.01), sleep=lambda _: None, **options
+    )
+    return CachedChatClient(client, ResponseCache(path))
+
+
+def mode(path: Path) -> int:
+    return stat.S_IMODE(path.stat().st_mode)
+
+
+def test_second_identical_call_is_a_hit_with_no_request(openai_server, tmp_path):
+    openai_server.push("In the cabinet.")
+    llm = cached_client(openai_server, tmp_path / "c.sqlite")
+    first = llm.complete(ASK, max_tokens=20)
+    second = llm.complete(ASK, max_tokens=20)
+    assert len(openai_server.chat_requests) == 1
+    assert first.text == second.text == "In the cabinet."
+    assert not first.cached and first.tokens > 0
+    assert second.cached and second.tokens == 0
+    assert (llm.hits, llm.misses) == (1, 1)
+    # a fresh process-level view of the same file (another worker, or the next run) hits too
+    again = cached_client(openai_server, tmp_path / "c.sqlite").complete(ASK, max_tokens=20)
+    assert again.cached and len(openai_server.chat_requests) == 1
+
+
+def test_key_depends_on_model_messages_and_params(openai_server, tmp_path):
+    base = cache_key("m", ASK, {"temperature": 0, "max_tokens": 20})
+    assert base == cache_key("m", [dict(ASK[0])], {"max_tokens": 20, "temperature": 0})
+    assert base != cache_key("other", ASK, {"temperature": 0, "max_tokens": 20})
+    assert base != cache_key("m", ASK, {"temperature": 0, "max_tokens": 21})
+    assert base != cache_key("m", [{"role": "user", "content": "Where is the cup?"}], {})
+    openai_server.push("a", "b")
+    llm = cached_client(openai_server, tmp_path / "c.sqlite")
+    assert llm.complete(ASK, max_tokens=20).text == "a"
+    assert llm.complete(ASK, max_tokens=30).text == "b"
+
+
+def test_nonzero_temperature_bypasses_the_cache(openai_server, tmp_path):
+    openai_server.push("one", "two")
+    llm = cached_client(openai_server, tmp_path / "c.sqlite", temperature=0.7)
+    assert [llm.complete(ASK).text, llm.complete(ASK).text] == ["one", "two"]
+    assert len(llm.cache) == 0
+
+
+def test_no_cache_means_the_plain_client(openai_server):
+    client = ChatClient("scripted", openai_server.url, KEY)
+    assert with_cache(client, None) is client
+
+
+def test_files_are_private_and_hold_no_secret(openai_server, tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    path = default_cache_path()
+    assert path == tmp_path / "xdg" / "llmdp" / "responses.sqlite"
+    openai_server.handler = lambda messages: f"answer to {messages[-1]['content']}"
+    llm = cached_client(openai_server, path)
+    for i in range(5):
+        llm.complete([{"role": "user", "content": f"question {i}"}])
+    assert mode(path.parent) == 0o700
+    assert mode(path.parent.parent) == 0o700  # created by us too
+    files = [p for p in path.parent.iterdir()]
+    assert {p.name for p in files} >= {"responses.sqlite", "responses.sqlite-wal"}
+    for p in files:
+        assert mode(p) == 0o600, p
+        data = p.read_bytes()
+        assert KEY.encode() not in data
+        assert b"authorization" not in data.lower() and b"bearer" not in data.lower()
+    llm.cache.close()
+    assert KEY.encode() not in path.read_bytes()
+
+
+def test_existing_folder_is_left_alone(tmp_path):
+    os.chmod(tmp_path, 0o755)
+    cache = ResponseCache(tmp_path / "mine.sqlite")
+    cache.put("k", "m", Completion("t", 1, 2))
+    assert mode(tmp_path) == 0o755 and mode(tmp_path / "mine.sqlite") == 0o600
+
+
+def test_default_path_without_xdg(monkeypatch, tmp_path):
+    monkeypatch.delenv("XDG_CACHE_HOME", raising=False)
+    monkeypatch.setenv("HOME", str(tmp_path))
+    assert default_cache_path() == tmp_path / ".cache" / "llmdp" / "responses.sqlite"
+
+
+def test_stored_usage_and_estimate_survive(tmp_path):
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    cache.put("k", "m", Completion("text", 11, 3, estimated=True))
+    hit = cache.get("k")
+    assert (hit.text, hit.prompt_tokens, hit.completion_tokens, hit.estimated) == (
+        "text",
+        11,
+        3,
+        True,
+    )
+    assert cache.get("missing") is None
+    clone = pickle.loads(pickle.dumps(cache))
+    assert clone.get("k") == hit
+
+
+def test_a_damaged_file_is_a_config_error(tmp_path):
+    path = tmp_path / "c.sqlite"
+    path.write_bytes(b"this is not a database" * 100)
+    with pytest.raises(ConfigError, match="--no-cache"):
+        ResponseCache(path).get("k")
+
+
+WRITER = textwrap.dedent(
+    """
+    import sys
+    from llmdp.llm.cache import ResponseCache
+    from llmdp.llm.client import Completion
+    cache = ResponseCache(sys.argv[1], busy_timeout_s=30)
+    worker = sys.argv[2]
+    for i in range(60):
+        cache.put(f"{worker}-{i}", "m", Completion(f"answer {worker} {i}", i, 1))
+        assert cache.get(f"{worker}-{i}") is not None
+    """
+)
+
+
+def test_parallel_worker_processes_share_one_file(tmp_path):
+    path = tmp_path / "shared.sqlite"
+    workers = [
+        subprocess.Popen([sys.executable, "-c", WRITER, str(path), str(w)]) for w in range(3)
+    ]
+    assert [w.wait(timeout=60) for w in workers] == [0, 0, 0]
+    cache = ResponseCache(path)
+    assert len(cache) == 180
+    assert cache.get("2-59").text == "answer 2 59"

@@ -1,0 +1,348 @@
+"""A scripted OpenAI-compatible HTTP server on 127.0.0.1, so tests run the real `openai` client.
+
+Usage (or through the ``openai_server`` fixture in tests/conftest.py)::
+
+    with ScriptedOpenAIServer() as server:
+        server.push("(:goal ...)", Reply.error(429, retry_after=0), Reply.dropped())
+        server.handler = lambda messages: "..."   # answers once the queue is empty
+        client = ChatClient("scripted", server.url, "sk-test")
+        ...
+        server.chat_requests[-1].messages          # what the client sent
+
+Queued replies are served first, in order; then ``handler(messages)`` (a ``str`` or a
+``Reply``) if set; otherwise the server answers HTTP 400 "no scripted reply left", which the
+client does not retry, so a test that under-scripts fails fast. Usage is computed by the
+server itself with cl100k_base from ``bpe_openai``: prompt = tokens of all message contents,
+completion = tokens of the answer.
+
+It is bounded: it listens on 127.0.0.1 only, makes no outgoing traffic, stops itself after
+``lifetime_s`` and refuses requests beyond ``max_requests``.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+import threading
+import time
+import warnings
+from collections import deque
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from functools import cache
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from typing import Any
+
+Handler = Callable[[list[dict[str, Any]]], "str | Reply"]
+
+
+@cache
+def _encoding() -> Any:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # bpe_openai's resource loading
+        import bpe_openai
+
+        return bpe_openai.get_encoding("cl100k_base")
+
+
+def count_tokens(text: str) -> int:
+    """cl100k_base tokens of ``text``, as the scripted server counts them."""
+    return len(_encoding().encode_ordinary(text)) if text else 0
+
+
+def prompt_tokens(messages: Iterable[dict[str, Any]]) -> int:
+    """Tokens of all message contents (text parts of list contents included)."""
+    total = 0
+    for message in messages:
+        content = message.get("content")
+        if isinstance(content, list):
+            content = "".join(p.get("text", "") for p in content if isinstance(p, dict))
+        total += count_tokens(content if isinstance(content, str) else "")
+    return total
+
+
+@dataclass
+class Reply:
+    """One scripted answer: a completion, an HTTP error, a garbage body, a drop, or a slow one."""
+
+    text: str = ""
+    status: int = 200
+    headers: dict[str, str] = field(default_factory=dict)
+    delay_s: float = 0.0
+    body: bytes | None = None  # sent as is instead of a chat completion
+    content_type: str = "application/json"
+    drop: bool = False  # read the request, then close the socket without answering
+    usage: bool = True  # include a `usage` object
+
+    @classmethod
+    def error(
+        cls, status: int, message: str = "scripted error", retry_after: float | None = None
+    ) -> Reply:
+        """An OpenAI-style error body with ``status`` (and a Retry-After header if given)."""
+        headers = {} if retry_after is None else {"Retry-After": f"{retry_after:g}"}
+        body = json.dumps({"error": {"message": message, "type": "scripted", "code": None}})
+        return cls(status=status, headers=headers, body=body.encode())
+
+    @classmethod
+    def garbage(
+        cls, body: bytes = b"<html>502 bad gateway", content_type: str = "application/json"
+    ) -> Reply:
+        """A 200 whose body is not a chat completion (by default not even JSON)."""
+        return cls(body=body, content_type=content_type)
+
+    @classmethod
+    def dropped(cls) -> Reply:
+        """Close the connection without a response."""
+        return cls(drop=True)
+
+    @classmethod
+    def slow(cls, text: str, delay_s: float) -> Reply:
+        """A correct answer that only starts after ``delay_s`` seconds."""
+        return cls(text=text, delay_s=delay_s)
+
+
+@dataclass(frozen=True)
+class Request:
+    """One request as received: method, path, headers and the parsed JSON body."""
+
+    method: str
+    path: str
+    headers: dict[str, str]
+    body: Any
+    raw: bytes
+
+    @property
+    def messages(self) -> list[dict[str, Any]]:
+        """The chat messages of a completion request (empty otherwise)."""
+        return list(self.body.get("messages", [])) if isinstance(self.body, dict) else []
+
+    @property
+    def params(self) -> dict[str, Any]:
+        """Everything in the body except model and messages (temperature, max_tokens...)."""
+        if not isinstance(self.body, dict):
+            return {}
+        return {k: v for k, v in self.body.items() if k not in ("model", "messages")}
+
+
+class ScriptedOpenAIServer:
+    """Serves /v1/chat/completions and /v1/models from a queue of replies or a handler."""
+
+    def __init__(
+        self,
+        replies: Iterable[str | Reply] = (),
+        handler: Handler | None = None,
+        *,
+        models: Iterable[str] = ("scripted",),
+        lifetime_s: float = 120.0,
+        max_requests: int = 10_000,
+    ) -> None:
+        self.handler = handler
+        self.models = tuple(models)
+        self.lifetime_s = lifetime_s
+        self.max_requests = max_requests
+        self.reported_prompt_tokens = 0
+        self.reported_completion_tokens = 0
+        self._queue: deque[str | Reply] = deque(replies)
+        self._requests: list[Request] = []
+        self._lock = threading.Lock()
+        self._stopping = threading.Event()
+        self._httpd: ThreadingHTTPServer | None = None
+        self._thread: threading.Thread | None = None
+        self._timer: threading.Timer | None = None
+
+    # -- lifecycle ---------------------------------------------------------------------------
+    def start(self) -> ScriptedOpenAIServer:
+        """Bind a free port on 127.0.0.1 and serve in a daemon thread."""
+        _encoding()  # load the tokenizer now, not inside a request that a short timeout watches
+        httpd = ThreadingHTTPServer(("127.0.0.1", 0), _make_handler(self))
+        httpd.daemon_threads = True
+        self._httpd = httpd
+        self._thread = threading.Thread(
+            target=httpd.serve_forever,
+            kwargs={"poll_interval": 0.05},
+            name="scripted-openai",
+            daemon=True,
+        )
+        self._thread.start()
+        self._timer = threading.Timer(self.lifetime_s, self.stop)
+        self._timer.daemon = True
+        self._timer.start()
+        return self
+
+    def stop(self) -> None:
+        """Stop serving (idempotent); slow replies still sleeping give up at once."""
+        self._stopping.set()
+        httpd, self._httpd = self._httpd, None
+        if httpd is not None:
+            httpd.shutdown()
+            httpd.server_close()
+        if self._timer is not None and self._timer is not threading.current_thread():
+            self._timer.cancel()
+
+    def __enter__(self) -> ScriptedOpenAIServer:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop()
+
+    @property
+    def stopped(self) -> bool:
+        """Whether the server was stopped (by a test or by its own lifetime)."""
+        return self._stopping.is_set()
+
+    @property
+    def host(self) -> str:
+        """The bound address (always loopback)."""
+        assert self._httpd is not None, "server not started"
+        return str(self._httpd.server_address[0])
+
+    @property
+    def port(self) -> int:
+        """The bound port."""
+        assert self._httpd is not None, "server not started"
+        return int(self._httpd.server_address[1])
+
+    @property
+    def url(self) -> str:
+        """Base URL for the client: ``http://127.0.0.1:PORT/v1``."""
+        return f"http://127.0.0.1:{self.port}/v1"
+
+    # -- scripting and inspection -----------------------------------------------------------
+    def push(self, *replies: str | Reply) -> None:
+        """Queue replies, served in order before the handler."""
+        with self._lock:
+            self._queue.extend(replies)
+
+    @property
+    def pending(self) -> int:
+        """Queued replies not served yet."""
+        with self._lock:
+            return len(self._queue)
+
+    @property
+    def requests(self) -> list[Request]:
+        """Every request received so far, in order."""
+        with self._lock:
+            return list(self._requests)
+
+    @property
+    def chat_requests(self) -> list[Request]:
+        """Only the chat completion requests."""
+        return [r for r in self.requests if r.path.rstrip("/").endswith("/chat/completions")]
+
+    # -- serving (called from the handler thread) -------------------------------------------
+    def _record(self, request: Request) -> int:
+        with self._lock:
+            self._requests.append(request)
+            return len(self._requests)
+
+    def _next_reply(self, messages: list[dict[str, Any]]) -> str | Reply:
+        with self._lock:
+            if self._queue:
+                return self._queue.popleft()
+        if self.handler is not None:
+            return self.handler(messages)
+        return Reply.error(400, "scripted server: no scripted reply left")
+
+    def _count_usage(self, prompt: int, completion: int) -> None:
+        with self._lock:
+            self.reported_prompt_tokens += prompt
+            self.reported_completion_tokens += completion
+
+
+def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:
+    class _Handler(BaseHTTPRequestHandler):
+        def log_message(self, format: str, *args: Any) -> None:  # noqa: A002 - stdlib name
+            pass  # keep pytest output clean
+
+        def _read(self) -> Request:
+            length = int(self.headers.get("Content-Length") or 0)
+            raw = self.rfile.read(length) if length else b""
+            try:
+                body = json.loads(raw) if raw else None
+            except ValueError:
+                body = None
+            request = Request(self.command, self.path, dict(self.headers.items()), body, raw)
+            self._n = server._record(request)
+            return request
+
+        def _send(
+            self, status: int, body: bytes, content_type: str, headers: dict[str, str]
+        ) -> None:
+            try:
+                self.send_response(status)
+                self.send_header("Content-Type", content_type)
+                self.send_header("Content-Length", str(len(body)))
+                for name, value in headers.items():
+                    self.send_header(name, value)
+                self.end_headers()
+                self.wfile.write(body)
+            except (BrokenPipeError, ConnectionResetError):
+                pass  # the client gave up (a timeout test): nothing to do
+
+        def _json(self, status: int, payload: Any) -> None:
+            self._send(status, json.dumps(payload).encode(), "application/json", {})
+
+        def do_GET(self) -> None:
+            self._read()
+            if self.path.rstrip("/").endswith("/models"):
+                data = [
+                    {"id": m, "object": "model", "created": 0, "owned_by": "tests"}
+                    for m in server.models
+                ]
+                self._json(200, {"object": "list", "data": data})
+            else:
+                self._json(404, {"error": {"message": f"no route {self.path}", "type": "scripted"}})
+
+        def do_POST(self) -> None:
+            request = self._read()
+            if not request.path.rstrip("/").endswith("/chat/completions"):
+                self._json(404, {"error": {"message": f"no route {self.path}", "type": "scripted"}})
+                return
+            if self._n > server.max_requests or server._stopping.is_set():
+                self._json(400, {"error": {"message": "scripted server: request budget spent"}})
+                return
+            reply = server._next_reply(request.messages)
+            if isinstance(reply, str):
+                reply = Reply(text=reply)
+            if reply.delay_s and server._stopping.wait(reply.delay_s):
+                return
+            if reply.drop:
+                self.close_connection = True
+                try:
+                    self.connection.shutdown(socket.SHUT_RDWR)
+                except OSError:
+                    pass
+                return
+            if reply.body is not None:
+                self._send(reply.status, reply.body, reply.content_type, reply.headers)
+                return
+            self._send(
+                reply.status, self._completion(request, reply), "application/json", reply.headers
+            )
+
+        def _completion(self, request: Request, reply: Reply) -> bytes:
+            payload: dict[str, Any] = {
+                "id": f"chatcmpl-scripted-{self._n}",
+                "object": "chat.completion",
+                "created": int(time.time()),
+                "model": (request.body or {}).get("model", "scripted"),
+                "choices": [
+                    {
+                        "index": 0,
+                        "message": {"role": "assistant", "content": reply.text},
+                        "finish_reason": "stop",
+                    }
+                ],
+            }
+            if reply.usage:
+                prompt, completion = prompt_tokens(request.messages), count_tokens(reply.text)
+                server._count_usage(prompt, completion)
+                payload["usage"] = {
+                    "prompt_tokens": prompt,
+                    "completion_tokens": completion,
+                    "total_tokens": prompt + completion,
+                }
+            return json.dumps(payload).encode()
+
+    return _Handler
