@@ -10,6 +10,7 @@ from llmdp.errors import LLMDPError
 
 # subcommand -> (module, help); modules are imported only when their subcommand runs.
 COMMANDS = {
+    "eval": ("llmdp.evaluate", "run the agent on a split and print the paper's table"),
     "replay": ("llmdp.replay", "play each game's expert walkthrough (smoke test, env speed)"),
 }
 

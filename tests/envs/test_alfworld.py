@@ -71,3 +71,10 @@ def test_intro_parsing_pure() -> None:
     scene, task = split_intro(text)
     assert task == "put a clean plate in microwave."
     assert scene_receptacles(scene) == ("cabinet 2", "cabinet 1", "sinkbasin 1")
+
+
+def test_adapter_conforms(examine_game) -> None:
+    from llmdp.envs.check import check_env
+
+    with AlfworldEnv(examine_game, step_limit=4) as env:
+        check_env(env)

@@ -49,7 +49,7 @@ class Game:
 
 
 def resolve_data_dir(data: str | os.PathLike | None = None) -> Path:
-    """The data folder: `--data`, then $ALFWORLD_DATA, then ALFWorld's own default (~/.cache/alfworld)."""
+    """The data folder: `--data`, else $ALFWORLD_DATA, else ALFWorld's default."""
     if data:
         source, folder = "--data", Path(data)
     elif os.environ.get("ALFWORLD_DATA"):

@@ -1,4 +1,4 @@
-"""One JSON line per finished episode in ``runs/NAME/results.jsonl``, appended and flushed as each ends.
+"""One JSON line per finished episode in ``runs/NAME/results.jsonl``, appended as each ends.
 
 The file is the run's source of truth: resuming skips games already recorded, and a line cut
 short by a crash (the only line that can be, since each is written with one flush) is dropped
@@ -66,7 +66,7 @@ def _iter_results(path: Path) -> Iterator[EpisodeResult]:
 
 
 def repair(path: Path) -> int:
-    """Drop a truncated or unreadable tail so appends start on a clean line; returns lines dropped."""
+    """Drop truncated or unreadable lines so appends start clean; returns how many were dropped."""
     if not path.exists():
         return 0
     raw = path.read_bytes()

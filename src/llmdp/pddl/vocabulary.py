@@ -1,4 +1,4 @@
-"""ALFWorld's classes of receptacles and items (built from train games by scripts/build_vocabulary.py)."""
+"""ALFWorld's receptacle and item classes (from train games, by scripts/build_vocabulary.py)."""
 
 from __future__ import annotations
 
@@ -33,5 +33,5 @@ def light_types() -> frozenset[str]:
 
 
 def class_of(name: str) -> str:
-    """The class of an ALFWorld or PDDL name: ``"alarmclock 1"`` or ``"alarmclock_1"`` -> ``alarmclock``."""
+    """The class of a name: ``"alarmclock 1"`` or ``"alarmclock_1"`` -> ``alarmclock``."""
     return name.replace("_", " ").split(" ")[0]

@@ -1,0 +1,156 @@
+"""`llmdp eval`: run an agent on every game of a split, resumably, and print the paper's table."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+from rich.console import Console
+
+from llmdp.config import RunConfig, check_resume
+from llmdp.envs.games import list_games
+from llmdp.errors import ConfigError
+from llmdp.eval.records import write_results
+from llmdp.eval.runner import load_results, pending_games, record, results_path, run_episode_safely
+from llmdp.sampling import SAMPLERS
+from llmdp.selector import SELECTORS
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--split", default="valid_unseen", help="split to evaluate on")
+    parser.add_argument("--data", default=None, help="ALFWorld data folder (else $ALFWORLD_DATA)")
+    parser.add_argument("--out", default=None,
+                        help="run folder (default runs/<split>-<language>-<sampler>-n<N>-s<seed>)")
+    parser.add_argument("--agent", default="llmdp", choices=["llmdp"], help="which agent plays")
+    parser.add_argument("--language", default=None, choices=["offline", "llm"],
+                        help="goal generation: offline rules or an LLM (default: llm when "
+                             "OPENAI_BASE_URL or OPENAI_API_KEY is set, else offline)")
+    parser.add_argument("--model", default=None, help="chat model name for --language llm")
+    parser.add_argument("--base-url", default=None, help="OpenAI-compatible endpoint URL")
+    parser.add_argument("--sampler", default="random", choices=sorted(SAMPLERS),
+                        help="belief sampler")
+    parser.add_argument("--selector", default="shortest", choices=sorted(SELECTORS),
+                        help="action selector")
+    parser.add_argument("--n", type=int, default=3, help="worlds sampled per replan")
+    parser.add_argument("--seed", type=int, default=1, help="run seed (fixes every random choice)")
+    parser.add_argument("--no-fallback", dest="fallback", action="store_false",
+                        help="no random resampling when no sampled world gives a plan")
+    parser.add_argument("--step-limit", type=int, default=50, help="actions per episode")
+    parser.add_argument("--planner-timeout", type=float, default=10.0,
+                        help="seconds per planning problem")
+    parser.add_argument("--limit", type=int, default=None, help="only the first K games")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                        help="episodes played in parallel processes (default: number of cores)")
+    parser.add_argument("--retry-errors", action="store_true",
+                        help="re-run only the episodes that ended in an error")
+    parser.add_argument("--no-progress", dest="progress", action="store_false",
+                        help="no progress bar")
+
+
+def config_from_args(args: argparse.Namespace) -> RunConfig:
+    """Check every option and build the run configuration."""
+    if args.n < 1:
+        raise ConfigError(f"--n must be at least 1 (got {args.n})")
+    if args.step_limit < 1:
+        raise ConfigError(f"--step-limit must be at least 1 (got {args.step_limit})")
+    if args.limit is not None and args.limit < 1:
+        raise ConfigError(f"--limit must be at least 1 (got {args.limit})")
+    if args.workers < 1:
+        raise ConfigError(f"--workers must be at least 1 (got {args.workers})")
+    if args.planner_timeout <= 0:
+        raise ConfigError(f"--planner-timeout must be positive (got {args.planner_timeout})")
+    language = args.language or (
+        "llm" if (args.base_url or os.environ.get("OPENAI_BASE_URL")
+                  or os.environ.get("OPENAI_API_KEY")) else "offline"
+    )
+    out = args.out or f"runs/{args.split}-{language}-{args.sampler}-n{args.n}-s{args.seed}"
+    return RunConfig(
+        out=out, split=args.split, data=args.data, agent=args.agent, language=language,
+        model=args.model, base_url=args.base_url, sampler=args.sampler, selector=args.selector,
+        n=args.n, seed=args.seed, fallback=args.fallback, step_limit=args.step_limit,
+        planner_timeout=args.planner_timeout, limit=args.limit, workers=args.workers,
+        retry_errors=args.retry_errors,
+        progress=args.progress,
+    )
+
+
+def prepare_out(out: Path) -> None:
+    """Create the run folder, or say why it cannot be written."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / ".write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as exc:
+        raise ConfigError(f"cannot write to run folder {out} ({exc.strerror}): "
+                          "choose another --out") from None
+
+
+def main(args: argparse.Namespace) -> int:
+    from llmdp.agent_factory import OFFLINE_NOTE, build_agent
+
+    console = Console(stderr=False)
+    config = config_from_args(args)
+    games = list_games(config.split, config.data)
+    if config.limit is not None:
+        games = games[: config.limit]
+    out = Path(config.out)
+    prepare_out(out)
+    check_resume(config, out)
+    (out / "config.json").write_text(config.to_json(), encoding="utf-8")
+    results = load_results(out)
+    from llmdp.eval.records import repair
+
+    dropped = repair(results_path(out))
+    if dropped:
+        console.print(f"repaired {results_path(out)}: dropped {dropped} truncated line(s)")
+        results = load_results(out)
+    if config.retry_errors:
+        kept = [r for r in results if not r.error]
+        if len(kept) != len(results):
+            write_results(results_path(out), kept)
+            console.print(f"retrying {len(results) - len(kept)} episode(s) that ended in an error")
+        results = kept
+    todo = pending_games(games, results, retry_errors=False)
+    names = {g.name for g in games}
+    done = [r for r in results if r.game in names]
+    if len(todo) < len(games):
+        console.print(f"resuming {out}: {len(games) - len(todo)} of {len(games)} games done")
+    interrupted = False
+    from llmdp.eval.progress import Progress
+
+    quiet = None if config.progress else True
+    with Progress(total=len(games), done=done, quiet=quiet, console=console) as bar:
+
+        def on_result(result, trace) -> None:
+            record(out, result, trace)
+            done.append(result)
+            bar.update(result)
+
+        try:
+            if config.workers > 1 and len(todo) > 1:
+                from llmdp.eval.parallel import run_parallel
+
+                if config.language == "offline":
+                    console.print(OFFLINE_NOTE, style="dim")
+                run_parallel(todo, config, config.workers, on_result)
+            else:
+                with build_agent(config, console) as play:
+                    for game in todo:
+                        on_result(*run_episode_safely(play, game, config))
+        except KeyboardInterrupt:
+            interrupted = True
+    from llmdp.eval.tables import print_table
+
+    print_table(done, console)
+    console.print(f"results: {results_path(out)}")
+    if interrupted:
+        console.print("interrupted: re-run the same command to resume", style="yellow")
+        return 130
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main(argparse.Namespace()))
