@@ -9,11 +9,17 @@ inspect ``openai_server.chat_requests``. Loopback never goes through a proxy (NO
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 
 from tests.support.openai_server import ScriptedOpenAIServer
+
+# The real ALFWorld games: $ALFWORLD_DATA, else ../shared/alfworld beside the repo (as in CI).
+_SHARED_DATA = Path(__file__).resolve().parents[2] / "shared" / "alfworld"
+os.environ.setdefault("ALFWORLD_DATA", str(_SHARED_DATA))
 
 
 @pytest.fixture

@@ -11,6 +11,8 @@ from llmdp.errors import LLMDPError
 # subcommand -> (module, help); modules are imported only when their subcommand runs.
 COMMANDS = {
     "eval": ("llmdp.evaluate", "run the agent on a split and print the paper's table"),
+    "report": ("llmdp.eval.report", "the paper's tables and an HTML report for one or more runs"),
+    "play": ("llmdp.play", "play one game in the terminal, with the agent's hints"),
     "replay": ("llmdp.replay", "play each game's expert walkthrough (smoke test, env speed)"),
 }
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+from dataclasses import asdict
 import sys
 from pathlib import Path
 
@@ -144,7 +145,7 @@ def main(args: argparse.Namespace) -> int:
             interrupted = True
     from llmdp.eval.tables import print_table
 
-    print_table(done, console)
+    print_table(done, console, config=asdict(config), title=f"{out}")
     console.print(f"results: {results_path(out)}")
     if interrupted:
         console.print("interrupted: re-run the same command to resume", style="yellow")
