@@ -13,6 +13,7 @@ COMMANDS = {
     "eval": ("llmdp.evaluate", "run the agent on a split and print the paper's table"),
     "report": ("llmdp.eval.report", "the paper's tables and an HTML report for one or more runs"),
     "play": ("llmdp.play", "play one game in the terminal, with the agent's hints"),
+    "bench": ("llmdp.bench_cli", "speed benchmarks: planner paths, or env vs agent and workers"),
     "replay": ("llmdp.replay", "play each game's expert walkthrough (smoke test, env speed)"),
 }
 

@@ -14,6 +14,7 @@ from contextlib import redirect_stdout
 from dataclasses import dataclass
 from pathlib import Path
 
+from llmdp.envs import translate_cache
 from llmdp.envs.games import Game, read_game_file, task_type_of
 from llmdp.errors import DataError
 
@@ -62,7 +63,8 @@ def scene_receptacles(scene: str) -> tuple[str, ...]:
 class AlfworldEnv:
     """One ALFWorld game: `reset()`, then `step(command)` until `done`."""
 
-    def __init__(self, game: Game | Path | str, step_limit: int = DEFAULT_STEP_LIMIT) -> None:
+    def __init__(self, game: Game | Path | str, step_limit: int = DEFAULT_STEP_LIMIT,
+                 fast_reset: bool = True) -> None:
         if not isinstance(game, Game):
             path = Path(game)
             if path.is_dir():
@@ -72,6 +74,7 @@ class AlfworldEnv:
             raise ValueError("step_limit must be at least 1")
         self.game = game
         self.step_limit = step_limit
+        self.fast_reset = fast_reset  # memoise TextWorld's PDDL translation (translate_cache)
         self.walkthrough: tuple[str, ...] = tuple(read_game_file(game.path).get("walkthrough", ()))
         self._env = None
         self._steps = 0
@@ -81,6 +84,9 @@ class AlfworldEnv:
     def _start(self):
         import textworld
         from alfworld.agents.environment.alfred_tw_env import AlfredDemangler, AlfredInfos
+
+        if self.fast_reset:
+            translate_cache.install()
 
         infos = textworld.EnvInfos(won=True, admissible_commands=True, command_templates=True)
         try:

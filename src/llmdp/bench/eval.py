@@ -1,0 +1,88 @@
+"""`llmdp bench eval`: the environment alone vs the agent with 1 worker and with all cores.
+
+In one run on the same games it measures the expert replay (the floor under any agent; with and
+without the memoised PDDL translation of `envs.translate_cache`), then `llmdp eval` with one
+worker and with every core, each in a fresh subprocess so that their peak memory can be read
+from the kernel (`RUSAGE_CHILDREN` keeps the largest resident size of any waited-for child). It
+ends with one machine-readable line:
+
+    eval overhead=<eval 1 worker / replay> speedup=<1 worker / all cores> peak_rss_mb=<max>
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from rich.console import Console
+from rich.table import Table
+
+
+def _run(cmd: list[str]) -> tuple[float, float]:
+    """Wall seconds of a child command and the peak RSS (MB) of any child so far."""
+    start = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    wall = time.perf_counter() - start
+    peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    return wall, peak_kb / 1024
+
+
+def _planner_seconds(out: Path) -> tuple[float, int, int]:
+    total, calls, won = 0.0, 0, 0
+    for line in (out / "results.jsonl").read_text().splitlines():
+        record = json.loads(line)
+        total += record.get("planner_s", 0.0)
+        calls += record.get("planner_calls", 0)
+        won += bool(record.get("success"))
+    return total, calls, won
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="llmdp bench eval", description=__doc__.splitlines()[0])
+    parser.add_argument("--split", default="valid_unseen")
+    parser.add_argument("--data", default=None)
+    parser.add_argument("--limit", type=int, default=None, help="only the first K games")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                        help="the 'all cores' run (default: number of cores)")
+    args = parser.parse_args(argv)
+    llmdp = [sys.executable, "-m", "llmdp.cli"]
+    common = ["--split", args.split] + (["--data", args.data] if args.data else [])
+    limit = ["--limit", str(args.limit)] if args.limit else []
+    console = Console()
+    rows: list[tuple[str, float, str]] = []
+    with tempfile.TemporaryDirectory(prefix="llmdp-bench-") as tmp:
+        replay_slow, _ = _run([*llmdp, "replay", *common, *limit, "--no-fast-reset"])
+        rows.append(("replay (TextWorld as shipped)", replay_slow, ""))
+        replay, _ = _run([*llmdp, "replay", *common, *limit])
+        rows.append(("replay (memoised translation)", replay, f"{replay_slow / replay:.2f}x"))
+        out1, out_n = Path(tmp, "w1"), Path(tmp, "wn")
+        eval1, peak1 = _run([*llmdp, "eval", *common, *limit, "--out", str(out1),
+                             "--workers", "1", "--no-progress"])
+        plan1, calls1, won1 = _planner_seconds(out1)
+        rows.append(("eval, 1 worker", eval1,
+                     f"won {won1}, planning {plan1:.1f} s in {calls1} problems"))
+        eval_n, peak = _run([*llmdp, "eval", *common, *limit, "--out", str(out_n),
+                             "--workers", str(args.workers), "--no-progress"])
+        _, _, won_n = _planner_seconds(out_n)
+        rows.append((f"eval, {args.workers} workers", eval_n, f"won {won_n}"))
+    scope = f"{args.split}, {args.limit} games" if args.limit else args.split
+    table = Table(title=f"llmdp bench eval ({scope})")
+    table.add_column("what")
+    table.add_column("wall s", justify="right")
+    table.add_column("notes")
+    for name, wall, note in rows:
+        table.add_row(name, f"{wall:.1f}", note)
+    console.print(table)
+    overhead, speedup = eval1 / replay, eval1 / eval_n
+    console.print(f"agent overhead over the environment: {overhead:.2f}x; "
+                  f"parallel speed-up with {args.workers} workers: {speedup:.2f}x; "
+                  f"peak RSS per process: {max(peak1, peak):.0f} MB", highlight=False)
+    print(f"eval overhead={overhead:.3f} speedup={speedup:.3f} peak_rss_mb={max(peak1, peak):.0f}")
+    return 0
