@@ -12,30 +12,22 @@ from llmdp.errors import ConfigError
 from llmdp.sampling import SAMPLERS
 from llmdp.selector import SELECTORS
 
-OFFLINE_NOTE = (
-    "language: offline rule-based module (a stand-in for the LLM; set OPENAI_BASE_URL or "
-    "OPENAI_API_KEY, or pass --language llm, to use a model)"
-)
-
 
 def build_language(config: RunConfig, console: Console | None = None):
-    """The goal generator: the offline rules, or an LLM behind the OpenAI-compatible client."""
-    if config.language == "offline":
-        from llmdp.language.offline import OfflineLanguage
+    """The goal generator named by `--language`, from the registry in `language.base`."""
+    from llmdp.language.base import build_language as from_registry
 
-        if console is not None:
-            console.print(OFFLINE_NOTE, style="dim")
-        return OfflineLanguage()
-    if config.language == "llm":
-        from llmdp.language.llm import build_llm_language
-
-        return build_llm_language(config, console)
-    raise ConfigError(f"unknown language {config.language!r}: choose offline or llm")
+    return from_registry(config.language, config, console)
 
 
 @contextmanager
 def build_agent(config: RunConfig, console: Console | None = None) -> Iterator[Callable]:
     """Yield `play(env, rng) -> Episode` for the configured agent; closes what it opened."""
+    if config.agent == "react":
+        from llmdp.baselines.react import build_react_agent
+
+        yield build_react_agent(config, console).run
+        return
     from llmdp.agent import LLMDPAgent
     from llmdp.planners.pool import PlannerPool
 

@@ -33,6 +33,8 @@ class RunConfig:
     planner_timeout: float = 10.0
     limit: int | None = None
     workers: int = 1
+    react_show_admissible: bool = False
+    react_max_context: int = 16384
     retry_errors: bool = False
     progress: bool = True
 

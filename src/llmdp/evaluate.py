@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 import os
-from dataclasses import asdict
 import sys
+from dataclasses import asdict
 from pathlib import Path
 
 from rich.console import Console
@@ -24,7 +24,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--data", default=None, help="ALFWorld data folder (else $ALFWORLD_DATA)")
     parser.add_argument("--out", default=None,
                         help="run folder (default runs/<split>-<language>-<sampler>-n<N>-s<seed>)")
-    parser.add_argument("--agent", default="llmdp", choices=["llmdp"], help="which agent plays")
+    parser.add_argument("--agent", default="llmdp", choices=["llmdp", "react"],
+                        help="llmdp (the paper's planner agent) or react (the LLM-only baseline)")
+    parser.add_argument("--react-show-admissible", action="store_true",
+                        help="ReAct: append the admissible commands to each observation")
+    parser.add_argument("--react-max-context", type=int, default=16384,
+                        help="ReAct: stop an episode whose conversation would exceed this many "
+                             "tokens")
     parser.add_argument("--language", default=None, choices=["offline", "llm"],
                         help="goal generation: offline rules or an LLM (default: llm when "
                              "OPENAI_BASE_URL or OPENAI_API_KEY is set, else offline)")
@@ -66,14 +72,20 @@ def config_from_args(args: argparse.Namespace) -> RunConfig:
         "llm" if (args.base_url or os.environ.get("OPENAI_BASE_URL")
                   or os.environ.get("OPENAI_API_KEY")) else "offline"
     )
-    out = args.out or f"runs/{args.split}-{language}-{args.sampler}-n{args.n}-s{args.seed}"
+    if args.agent == "react" and args.language == "offline":
+        raise ConfigError("--agent react is LLM-only: it has no offline mode; configure an "
+                          "endpoint (OPENAI_BASE_URL / OPENAI_API_KEY, --base-url)")
+    name = (f"react-{args.model or 'model'}" if args.agent == "react"
+            else f"{language}-{args.sampler}-n{args.n}")
+    out = args.out or f"runs/{args.split}-{name}-s{args.seed}"
     return RunConfig(
         out=out, split=args.split, data=args.data, agent=args.agent, language=language,
         model=args.model, base_url=args.base_url, sampler=args.sampler, selector=args.selector,
         n=args.n, seed=args.seed, fallback=args.fallback, step_limit=args.step_limit,
         planner_timeout=args.planner_timeout, limit=args.limit, workers=args.workers,
         retry_errors=args.retry_errors,
-        progress=args.progress,
+        progress=args.progress, react_show_admissible=args.react_show_admissible,
+        react_max_context=args.react_max_context,
     )
 
 
@@ -90,7 +102,8 @@ def prepare_out(out: Path) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from llmdp.agent_factory import OFFLINE_NOTE, build_agent
+    from llmdp.agent_factory import build_agent
+    from llmdp.language.offline import STAND_IN_NOTE
 
     console = Console(stderr=False)
     config = config_from_args(args)
@@ -135,7 +148,7 @@ def main(args: argparse.Namespace) -> int:
                 from llmdp.eval.parallel import run_parallel
 
                 if config.language == "offline":
-                    console.print(OFFLINE_NOTE, style="dim")
+                    console.print(f"language: {STAND_IN_NOTE}", style="dim")
                 run_parallel(todo, config, config.workers, on_result)
             else:
                 with build_agent(config, console) as play:
