@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import random
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from llmdp.commands import alfworld_name, to_command
 from llmdp.envs.alfworld import NOTHING_HAPPENS, AlfworldEnv
@@ -18,9 +18,10 @@ from llmdp.errors import GoalError, LLMDPError
 from llmdp.language.base import LanguageModel
 from llmdp.pddl.goal import Goal, parse_goal
 from llmdp.pddl.model import Action
+from llmdp.plan_polish import eliminate_actions
 from llmdp.planners.base import PlanResult
 from llmdp.sampling import BeliefSampler, RandomSampler, World
-from llmdp.selector import ActionSelector, Choice
+from llmdp.selector import ActionSelector, Choice, SelectionContext
 from llmdp.world.state import WorldState, is_placeholder
 
 MAX_REPLANS_WITHOUT_PROGRESS = 8  # consecutive failed actions before giving up on an episode
@@ -143,7 +144,10 @@ class LLMDPAgent:
     ) -> Choice | None:
         problems = [world.to_problem(goal, sample) for sample in worlds]
         start = time.perf_counter()
-        results: list[PlanResult] = self.solve_all(problems)
+        results: list[PlanResult] = [
+            replace(r, plan=eliminate_actions(p, r.plan)) if r.plan else r
+            for p, r in zip(problems, self.solve_all(problems), strict=True)
+        ]
         episode.planner_s += time.perf_counter() - start
         episode.planner_calls += len(problems)
         record.setdefault("worlds", []).extend(worlds)
@@ -157,7 +161,8 @@ class LLMDPAgent:
             }
             for r in results
         )
-        choice = self.selector.choose(results, worlds)
+        context = SelectionContext(world, self.sampler)
+        choice = self.selector.choose(results, worlds, context=context)
         if choice is None:
             choice = _verify_choice(world, results, worlds)
         if choice is not None:
