@@ -77,6 +77,9 @@ class LLMDPAgent:
             episode.error = f"goal: {exc}"
             return episode
         world = WorldState.from_scene(start.receptacles, goal)
+        start_episode = getattr(self.sampler, "start_episode", None)
+        if start_episode is not None:  # stateful samplers (the LLM's rankings) start afresh
+            start_episode(world, goal)
         plan: list[Action] = []
         failures = 0
         admissible = start.admissible
@@ -120,6 +123,11 @@ class LLMDPAgent:
         episode.completion_tokens += answer.completion_tokens
         episode.goal = answer.goal_text
         episode.trace[0]["goal"] = answer.goal_text
+        if answer.prompt_tokens or answer.completion_tokens:
+            episode.trace[0]["llm_calls"] = [{
+                "purpose": "goal", "prompt_tokens": answer.prompt_tokens,
+                "completion_tokens": answer.completion_tokens,
+            }]
         try:
             return parse_goal(answer.goal_text)
         except GoalError as exc:
@@ -132,12 +140,21 @@ class LLMDPAgent:
         record["replanned"] = True
         record["beliefs"] = {obj: len(cands) for obj, cands in beliefs.items()}
         worlds = self.sampler.sample(beliefs, self.n, rng)
+        self._count_sampler_calls(episode, record)
         choice = self._plan_worlds(world, goal, worlds, episode, record)
         if choice is None and self.fallback and beliefs:  # the paper's random fallback, once
             worlds = self._random.sample(beliefs, self.n, rng)
             record["fallback"] = True
             choice = self._plan_worlds(world, goal, worlds, episode, record)
         return choice
+
+    def _count_sampler_calls(self, episode: Episode, record: dict) -> None:
+        """LLM calls a sampler made (``drain_calls``: dicts with purpose and token counts)."""
+        drain = getattr(self.sampler, "drain_calls", None)
+        for call in drain() if drain is not None else ():
+            episode.prompt_tokens += call.get("prompt_tokens", 0)
+            episode.completion_tokens += call.get("completion_tokens", 0)
+            record.setdefault("llm_calls", []).append(call)
 
     def _plan_worlds(
         self, world: WorldState, goal: Goal, worlds: list[World], episode: Episode, record: dict
