@@ -11,6 +11,7 @@ from __future__ import annotations
 import multiprocessing as mp
 import os
 import queue
+import signal
 from collections.abc import Callable, Sequence
 from dataclasses import asdict
 from pathlib import Path
@@ -36,11 +37,18 @@ def _worker(config_dict: dict, tasks, events, worker_id: int) -> None:
     from llmdp.eval.runner import run_episode_safely
 
     _silence_native_stdout()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    parent = os.getppid()
     config = RunConfig(**config_dict)
     with build_agent(config, console=None) as play:
         events.put(("ready", worker_id))
         while True:
-            item = tasks.get()
+            try:
+                item = tasks.get(timeout=POLL_S)
+            except queue.Empty:
+                if os.getppid() != parent:  # the parent was killed: nobody will record results
+                    return
+                continue
             if item is None:
                 return
             result, trace = run_episode_safely(play, Game(item[0], Path(item[1]), item[2]), config)
