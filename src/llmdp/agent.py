@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import random
 import time
+from collections import Counter
 from dataclasses import dataclass, field, replace
 
 from llmdp.commands import alfworld_name, to_command
@@ -88,7 +89,7 @@ class LLMDPAgent:
             if not plan or _uses_placeholder(plan[0], world):
                 choice = self._replan(world, goal, rng, episode, record)
                 if choice is None:
-                    episode.error = episode.error or "no plan: no sampled world gave a plan"
+                    episode.error = episode.error or _no_plan_reason(record)
                     episode.trace.append(record)
                     return episode
                 plan = list(choice.plan)
@@ -197,6 +198,16 @@ class LLMDPAgent:
             if f"examine {target}" in admissible:
                 return f"examine {target}"
         return command
+
+
+def _no_plan_reason(record: dict) -> str:
+    """'no plan: ...' with the planner's statuses, so a failed episode says why."""
+    plans = record.get("plans", [])
+    counts = Counter(p["status"] for p in plans)
+    detail = ", ".join(f"{n} {status}" for status, n in sorted(counts.items()))
+    message = next((p["message"] for p in plans if p.get("message")), "")
+    return (f"no plan: none of {len(plans)} sampled worlds gave a plan ({detail})"
+            + (f": {message}" if message else ""))
 
 
 def _uses_placeholder(action: Action, world: WorldState) -> bool:
