@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 ALFWORLD_DATA ?= $(abspath ../shared/alfworld)
 export ALFWORLD_DATA
 SPLIT ?= valid_unseen
-RUN ?= runs/$(SPLIT)-offline-random-n3-s1
+EVAL_ARGS ?=
 PYTEST_ARGS ?=
 
 .PHONY: setup eval replay test lint clean
@@ -20,7 +20,7 @@ $(BIN)/.installed: pyproject.toml
 setup: $(BIN)/.installed
 
 eval: setup
-	$(BIN)/llmdp eval --split $(SPLIT) --out $(RUN)
+	$(BIN)/llmdp eval --split $(SPLIT) $(EVAL_ARGS)
 
 replay: setup
 	$(BIN)/llmdp replay --split $(SPLIT)

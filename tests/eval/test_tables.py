@@ -127,7 +127,7 @@ def test_other_settings_make_other_rows(run_copy) -> None:
     _edit_config(moved, out="elsewhere", workers=4, data="/some/where")  # no effect on results
     summary = summarize([*LLMDP_RUNS, no_fallback, other_planner, moved])
     labels = [row.label for row in summary.rows]
-    assert labels == [f"{LLMDP} [planner=null]", "LLM-DP (gpt-3.5-turbo-0613, random, n=3, no "
+    assert labels == [f"{LLMDP} [planner=bfsf]", "LLM-DP (gpt-3.5-turbo-0613, random, n=3, no "
                       "fallback)", f"{LLMDP} [planner=<fd>]"]
     assert summary.rows[0].seeds == (1, 2, 3, 3)
 

@@ -28,6 +28,17 @@ COLUMNS = (*TASK_TYPES, OVERALL)
 # Config keys that do not change what a run measures; runs differing only in these share a row
 # (`limit` is not among them: runs over different games are not averaged).
 NOT_GROUPING = ("seed", "out", "data", "workers", "retry_errors", "progress")
+
+
+def _with_defaults(config: dict) -> dict:
+    """The config with RunConfig's defaults for fields an older run did not record yet, without
+    the fields that never change what a run computes (so old and new runs still group)."""
+    from dataclasses import asdict
+
+    from llmdp.config import NOT_IDENTITY, RunConfig
+
+    merged = {**asdict(RunConfig(out="")), **config}
+    return {k: v for k, v in merged.items() if k not in NOT_GROUPING and k not in NOT_IDENTITY}
 FORMATS = ("rich", "markdown", "csv", "latex")
 Format = Literal["rich", "markdown", "csv", "latex"]
 RESULTS_FILE = "results.jsonl"
@@ -213,8 +224,7 @@ def group_key(run: Run) -> str:
     """Runs with equal keys differ only by seed or output folder."""
     if not run.config:  # nothing says what it is: it stands alone
         return f"path:{run.path}"
-    kept = {k: v for k, v in run.config.items() if k not in NOT_GROUPING}
-    return json.dumps(kept, sort_keys=True, default=str)
+    return json.dumps(_with_defaults(run.config), sort_keys=True, default=str)
 
 
 def summarize(runs: Sequence[Path]) -> Summary:
@@ -249,7 +259,7 @@ def summarize_runs(runs: Sequence[Run]) -> Summary:
 
 
 def _shared_config(group: Sequence[Run]) -> dict:
-    return {k: v for k, v in group[0].config.items() if k not in NOT_GROUPING}
+    return _with_defaults(group[0].config)
 
 
 # ---------------------------------------------------------------- row labels
