@@ -9,7 +9,6 @@ Types form a two-level hierarchy under PDDL's ``object``: every ALFWorld recepta
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Union
 
 
 @dataclass(frozen=True, order=True)
@@ -50,7 +49,7 @@ class Exists:
     body: Formula
 
 
-Formula = Union[Atom, Not, And, Equals, Exists]
+Formula = Atom | Not | And | Equals | Exists
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,81 @@
+; json_2.1.1/train/pick_clean_then_place_in_recep-Apple-None-DiningTable-19/trial_T20190907_230021_185388/game.tw-pddl, start: 0% of receptacles seen
+(define (problem clean-00-start)
+  (:domain alfred)
+  (:requirements :typing :negative-preconditions :equality :existential-preconditions)
+  (:objects
+    apple_unseen1 - apple
+    cabinet_1 cabinet_10 cabinet_11 cabinet_12 cabinet_13 cabinet_14 cabinet_15 cabinet_16 cabinet_17 cabinet_18 cabinet_19 cabinet_2 cabinet_20 cabinet_21 cabinet_3 cabinet_4 cabinet_5 cabinet_6 cabinet_7 cabinet_8 cabinet_9 - cabinet
+    coffeemachine_1 - coffeemachine
+    countertop_1 countertop_2 - countertop
+    diningtable_1 - diningtable
+    drawer_1 drawer_2 drawer_3 drawer_4 drawer_5 - drawer
+    fridge_1 - fridge
+    garbagecan_1 - garbagecan
+    microwave_1 - microwave
+    sinkbasin_1 - sinkbasin
+    stoveburner_1 stoveburner_2 stoveburner_3 stoveburner_4 - stoveburner
+    toaster_1 - toaster
+  )
+  (:init
+    (handEmpty)
+    (inReceptacle apple_unseen1 cabinet_11)
+    (isFridge fridge_1)
+    (isMicrowave microwave_1)
+    (isReceptacle cabinet_1)
+    (isReceptacle cabinet_10)
+    (isReceptacle cabinet_11)
+    (isReceptacle cabinet_12)
+    (isReceptacle cabinet_13)
+    (isReceptacle cabinet_14)
+    (isReceptacle cabinet_15)
+    (isReceptacle cabinet_16)
+    (isReceptacle cabinet_17)
+    (isReceptacle cabinet_18)
+    (isReceptacle cabinet_19)
+    (isReceptacle cabinet_2)
+    (isReceptacle cabinet_20)
+    (isReceptacle cabinet_21)
+    (isReceptacle cabinet_3)
+    (isReceptacle cabinet_4)
+    (isReceptacle cabinet_5)
+    (isReceptacle cabinet_6)
+    (isReceptacle cabinet_7)
+    (isReceptacle cabinet_8)
+    (isReceptacle cabinet_9)
+    (isReceptacle coffeemachine_1)
+    (isReceptacle countertop_1)
+    (isReceptacle countertop_2)
+    (isReceptacle diningtable_1)
+    (isReceptacle drawer_1)
+    (isReceptacle drawer_2)
+    (isReceptacle drawer_3)
+    (isReceptacle drawer_4)
+    (isReceptacle drawer_5)
+    (isReceptacle fridge_1)
+    (isReceptacle garbagecan_1)
+    (isReceptacle microwave_1)
+    (isReceptacle sinkbasin_1)
+    (isReceptacle stoveburner_1)
+    (isReceptacle stoveburner_2)
+    (isReceptacle stoveburner_3)
+    (isReceptacle stoveburner_4)
+    (isReceptacle toaster_1)
+    (isSink sinkbasin_1)
+    (openable cabinet_10)
+    (openable cabinet_11)
+    (openable cabinet_12)
+    (openable cabinet_13)
+    (openable cabinet_14)
+    (openable cabinet_15)
+    (openable cabinet_21)
+    (openable cabinet_3)
+    (openable cabinet_4)
+    (openable cabinet_6)
+    (openable cabinet_7)
+    (openable cabinet_8)
+    (openable cabinet_9)
+    (openable fridge_1)
+    (openable microwave_1)
+  )
+  (:goal (exists (?t - apple ?r - diningtable) (and (inReceptacle ?t ?r) (isClean ?t))))
+)

@@ -1,0 +1,1 @@
+"""Speed benchmarks behind ``llmdp bench``: planner paths (`planner`), env vs agent (`eval`)."""

@@ -1,0 +1,307 @@
+"""Parse and validate PDDL goals (from the LLM or the offline translator) against our domain.
+
+Goals may use ``exists`` with typed variables, ``and``, ``not``, ``=`` and the domain's
+predicates, nothing else; every error names what is wrong and how to write it instead.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from collections import Counter
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass
+
+from llmdp.errors import GoalError
+from llmdp.pddl import vocabulary
+from llmdp.pddl.domain import PREDICATES, canonical_predicate, is_receptacle_class, is_subtype
+from llmdp.pddl.domain import known_types as _known_types
+from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not
+from llmdp.pddl.printer import goal_text
+from llmdp.pddl.sexpr import Node, SExprError, SList, Sym, read_all, strip_comments, text_of
+
+_ALLOWED = "exists, and, not, = and the domain's predicates"
+_FORBIDDEN_CONNECTIVES = {
+    "or": "disjunctions are not supported; state one conjunction of facts",
+    "forall": "universal quantifiers are not supported; use exists",
+    "imply": "implications are not supported; state the facts that must hold",
+    "when": "conditional effects belong to actions, not goals",
+    "either": "either-types are not supported; give each variable one type",
+}
+_FORMULA_HEADS = {"exists", "and", "not", "="} | set(_FORBIDDEN_CONNECTIVES)
+_FENCE = re.compile(r"^[ \t]*```[^\n]*$", re.MULTILINE)
+_EXAMPLE = "(:goal (exists (?t - plate ?r - microwave) (and (inReceptacle ?t ?r) (isClean ?t))))"
+
+
+@dataclass(frozen=True)
+class Goal:
+    """A validated goal: its formula and its canonical ``(:goal ...)`` text."""
+
+    formula: Formula
+    text: str
+
+    def required_items(self) -> dict[str, int]:
+        """How many items of each class the goal needs (its existential item variables)."""
+        counts: Counter[str] = Counter()
+        for type_, _ in _positive_terms(self.formula):
+            if not is_receptacle_class(type_):
+                counts[type_] += 1
+        return dict(counts)
+
+    def receptacle_types(self) -> set[str]:
+        """The receptacle classes the goal's existential variables range over."""
+        return {t for t, _ in _positive_terms(self.formula) if is_receptacle_class(t)}
+
+
+def _positive_terms(f: Formula, positive: bool = True) -> list[tuple[str, str]]:
+    """(type, name) of variables bound by exists under an even number of negations."""
+    if isinstance(f, Exists):
+        own = list((t, v) for v, t in f.variables) if positive else []
+        return own + _positive_terms(f.body, positive)
+    if isinstance(f, And):
+        return [x for p in f.parts for x in _positive_terms(p, positive)]
+    if isinstance(f, Not):
+        return _positive_terms(f.arg, not positive)
+    return []
+
+
+_PARAM_NAMES = {
+    p: ("?o", "?l") if p == "examined" else tuple("?o" if t == "item" else "?r" for t in sig)
+    for p, sig in PREDICATES.items()
+}
+
+
+def _a(noun: str) -> str:
+    return ("an " if noun[0] in "aeiou" else "a ") + noun
+
+
+def _excerpt(node: Node, limit: int = 80) -> str:
+    text = text_of(node)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _suggest(word: str, options: Iterable[str]) -> str:
+    close = difflib.get_close_matches(word, list(options), n=3, cutoff=0.6)
+    return f" (did you mean {' or '.join(close)}?)" if close else ""
+
+
+def _looks_like_formula(node: SList) -> bool:
+    head = node.head()
+    if head in _FORMULA_HEADS or canonical_predicate(head):
+        return True
+    return any(isinstance(i, Sym) and i.text.startswith("?") for i in node.items[1:])
+
+
+def extract_goal_form(text: str) -> Node:
+    """The one goal formula in ``text``: inside ``(:goal ...)`` or bare, prose and fences around."""
+    cleaned = strip_comments(_FENCE.sub(lambda m: " " * len(m.group()), text))
+    try:
+        nodes = read_all(cleaned)
+    except SExprError as e:
+        snippet = cleaned[max(0, e.pos - 30) : e.pos + 30].strip()
+        raise GoalError(f"{e} near `{snippet}`; balance every '(' with a ')'") from None
+    lists = [n for n in nodes if isinstance(n, SList)]
+    for node in lists:
+        head = node.head()
+        if head == "define" or (head.startswith(":") and head != ":goal"):
+            raise GoalError(
+                f"the answer contains `({head} ...)`; only a goal is accepted, "
+                f"answer with exactly one (:goal ...) such as {_EXAMPLE}"
+            )
+    goals = [n for n in lists if n.head() == ":goal"]
+    formulas = [n for n in lists if n.head() != ":goal" and _looks_like_formula(n)]
+    if len(goals) + len(formulas) > 1:
+        raise GoalError(
+            f"found {len(goals) + len(formulas)} top-level goal forms; answer with exactly one "
+            f"(:goal ...) that combines every condition with (and ...)"
+        )
+    if goals:
+        goal = goals[0]
+        if len(goal.items) != 2:
+            raise GoalError(
+                f"(:goal ...) must hold exactly one formula, found {len(goal.items) - 1} in "
+                f"`{_excerpt(goal)}`; combine conditions with (and ...)"
+            )
+        return goal.items[1]
+    if formulas:
+        return formulas[0]
+    if len(lists) == 1 and not any(isinstance(n, Sym) for n in nodes):
+        return lists[0]
+    raise GoalError(f"no goal found in the answer; write one such as {_EXAMPLE}")
+
+
+TypeOf = Callable[[str], "str | None"]
+
+
+def _constant_class(name: str, types: frozenset[str]) -> str | None:
+    cls = vocabulary.class_of(name)
+    return cls if cls in types else None
+
+
+class _FormulaParser:
+    """Recursive descent over the s-expression, with a scope of typed variables."""
+
+    def __init__(self, types: frozenset[str], constant_type: TypeOf) -> None:
+        self.types = types
+        self.constant_type = constant_type
+
+    def formula(self, node: Node, scope: Mapping[str, str]) -> Formula:
+        if isinstance(node, Sym):
+            raise GoalError(f"expected a formula in parentheses, found `{node.text}`")
+        if not node.items:
+            raise GoalError("empty parentheses `()` are not a formula")
+        first = node.items[0]
+        if isinstance(first, SList):
+            raise GoalError(
+                f"`{_excerpt(node)}` starts with a list; a formula starts with a predicate or "
+                f"one of {_ALLOWED}"
+            )
+        head = first.text.lower()
+        args = node.items[1:]
+        if head == "and":
+            if not args:
+                raise GoalError("`(and)` has no conditions; list at least one inside it")
+            return And(tuple(self.formula(a, scope) for a in args))
+        if head == "not":
+            if len(args) != 1:
+                raise GoalError(f"`not` takes exactly one formula, got {len(args)} in "
+                                f"`{_excerpt(node)}`")
+            return Not(self.formula(args[0], scope))
+        if head == "=":
+            if len(args) != 2:
+                raise GoalError(f"`=` compares exactly two terms, got {len(args)} in "
+                                f"`{_excerpt(node)}`")
+            left, right = (self.term(a, scope, node)[0] for a in args)
+            return Equals(left, right)
+        if head == "exists":
+            return self.exists(node, scope)
+        if head in _FORBIDDEN_CONNECTIVES:
+            raise GoalError(f"`{head}` is not allowed in a goal ({_FORBIDDEN_CONNECTIVES[head]}); "
+                            f"use only {_ALLOWED}")
+        if head.startswith(":"):
+            raise GoalError(f"`({first.text} ...)` cannot appear inside a goal; answer with only "
+                            f"one (:goal ...)")
+        if head.startswith("?"):
+            raise GoalError(f"`{_excerpt(node)}` uses the variable {first.text} as a predicate; "
+                            f"start the atom with a predicate such as (holds {first.text})")
+        return self.atom(first, args, node, scope)
+
+    def exists(self, node: SList, scope: Mapping[str, str]) -> Formula:
+        if len(node.items) != 3 or not isinstance(node.items[1], SList):
+            raise GoalError(f"`exists` takes a list of typed variables and one formula: "
+                            f"(exists (?t - mug) (holds ?t)); got `{_excerpt(node)}`")
+        variables = self.typed_variables(node.items[1], scope)
+        inner = dict(scope)
+        inner.update(variables)
+        return Exists(tuple(variables), self.formula(node.items[2], inner))
+
+    def typed_variables(self, node: SList, scope: Mapping[str, str]) -> list[tuple[str, str]]:
+        if not node.items:
+            raise GoalError("`exists` declares no variables; write (exists (?t - mug) ...)")
+        out: list[tuple[str, str]] = []
+        pending: list[str] = []
+        items = list(node.items)
+        i = 0
+        while i < len(items):
+            item = items[i]
+            if not isinstance(item, Sym):
+                raise GoalError(f"variable list `{_excerpt(node)}` contains a list; write "
+                                f"(?t - mug ?r - countertop)")
+            if item.text == "-":
+                if not pending or i + 1 >= len(items) or not isinstance(items[i + 1], Sym):
+                    raise GoalError(f"misplaced `-` in `{_excerpt(node)}`; write "
+                                    f"(?t - mug ?r - countertop)")
+                type_ = items[i + 1].text.lower()
+                if type_ not in self.types:
+                    raise GoalError(
+                        f"unknown type `{type_}` for {' '.join(pending)}"
+                        f"{_suggest(type_, self.types)}; use an ALFWorld class such as mug, "
+                        f"countertop or desklamp (or item / receptacle)"
+                    )
+                out.extend((v, type_) for v in pending)
+                pending = []
+                i += 2
+                continue
+            name = item.text.lower()
+            if not name.startswith("?") or len(name) < 2:
+                raise GoalError(f"`{item.text}` in `{_excerpt(node)}` is not a variable; "
+                                f"variables start with ? as in ?t")
+            if name in scope or name in pending or any(v == name for v, _ in out):
+                raise GoalError(f"variable {name} is declared twice; give each variable its own "
+                                f"name (?t1, ?t2)")
+            pending.append(name)
+            i += 1
+        if pending:
+            raise GoalError(f"variable {' '.join(pending)} has no type; write "
+                            f"({pending[0]} - mug) with the object's class")
+        return out
+
+    def term(self, node: Node, scope: Mapping[str, str], where: SList) -> tuple[str, str]:
+        if isinstance(node, SList):
+            raise GoalError(f"`{_excerpt(where)}` has a nested list as an argument; arguments are "
+                            f"variables like ?t")
+        name = node.text.lower()
+        if name.startswith("?"):
+            if name not in scope:
+                raise GoalError(f"free variable {name} in `{_excerpt(where)}`; declare it with "
+                                f"(exists ({name} - <class>) ...) around its use")
+            return name, scope[name]
+        type_ = self.constant_type(name)
+        if type_ is None:
+            raise GoalError(f"unknown object `{node.text}` in `{_excerpt(where)}`; refer to "
+                            f"objects through variables bound by exists: (exists (?t - mug) ...)")
+        return name, type_
+
+    def atom(self, first: Sym, args: tuple[Node, ...], node: SList,
+             scope: Mapping[str, str]) -> Atom:
+        predicate = canonical_predicate(first.text)
+        if predicate is None or predicate not in PREDICATES:
+            raise GoalError(
+                f"unknown predicate `{first.text}`{_suggest(first.text, PREDICATES)}; "
+                f"use one of: {', '.join(PREDICATES)}"
+            )
+        signature = PREDICATES[predicate]
+        if len(args) != len(signature):
+            params = " ".join(f"{v} - {t}" for v, t in zip(_PARAM_NAMES[predicate], signature,
+                                                              strict=True))
+            raise GoalError(f"wrong arity: {predicate} takes {len(signature)} argument"
+                            f"{'s' if len(signature) != 1 else ''} ({params}), got {len(args)} in "
+                            f"`{_excerpt(node)}`")
+        terms = []
+        for position, (arg, expected) in enumerate(zip(args, signature, strict=True), start=1):
+            name, type_ = self.term(arg, scope, node)
+            if not is_subtype(type_, expected):
+                raise GoalError(self._type_message(predicate, position, expected, name, type_))
+            terms.append(name)
+        return Atom(predicate, tuple(terms))
+
+    @staticmethod
+    def _type_message(predicate: str, position: int, expected: str, name: str, type_: str) -> str:
+        head = (f"wrong type: argument {position} of {predicate} must be {_a(expected)}, but "
+                f"{name} is {_a(type_)}")
+        if expected == "receptacle" and type_ not in ("object", "receptacle"):
+            return (f"{head}; receptacles are the fixed places (countertop, fridge, cabinet, "
+                    f"...) and a {type_} is a movable item, so drop `({predicate} {name})` or "
+                    f"use a variable of a receptacle class")
+        if expected == "item" and type_ not in ("object", "item"):
+            return (f"{head}; {type_} is a receptacle (a fixed place), so use a variable of an "
+                    f"item class such as mug here")
+        return f"{head}; declare {name} with a class that is {_a(expected)}"
+
+
+def parse_formula(node: Node, *, types: frozenset[str], constant_type: TypeOf,
+                  scope: Mapping[str, str] | None = None) -> Formula:
+    """Validate one formula node; constants are typed by ``constant_type`` (None = unknown)."""
+    return _FormulaParser(types, constant_type).formula(node, dict(scope or {}))
+
+
+def parse_goal(text: str, *, types: Iterable[str] = ()) -> Goal:
+    """Parse an LLM answer or a bare formula into a validated `Goal` (raises `GoalError`).
+
+    ``types`` adds classes beyond the vocabulary; predicate names may be in any case.
+    """
+    known = _known_types(types)
+    node = extract_goal_form(text)
+    formula = parse_formula(node, types=known,
+                            constant_type=lambda name: _constant_class(name, known))
+    return Goal(formula, goal_text(formula))

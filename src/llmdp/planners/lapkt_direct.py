@@ -1,0 +1,96 @@
+"""The default planner ("bfsf"): our grounding fed straight to LAPKT's C++ BFS(f).
+
+No PDDL text, no Tarski parse and no clingo: `ground.ground` computes the reachable actions and
+LAPKT's ``Tarski_Instantiator`` (which only needs strings and small formula objects) builds the
+STRIPS task. Calling the planner's own ``add_action``/``add_precondition`` segfaults in lapkt
+0.2.1, and so does an instantiator action whose precondition object Python has already freed
+(it keeps a raw pointer), hence ``keep`` below.
+"""
+
+from __future__ import annotations
+
+import time
+
+from llmdp.pddl.domain import derived_facts
+from llmdp.pddl.model import Problem
+from llmdp.pddl.simulate import satisfied
+from llmdp.planners._lapkt import error_result, import_lapkt, new_bfsf, parse_plan, run_bfsf
+from llmdp.planners.base import PlanResult, PlanStatus
+from llmdp.planners.compile import GOAL_PREDICATE
+from llmdp.planners.ground import GroundTask, Unreachable, ground
+
+
+def load_task(task: GroundTask, name: str = "problem") -> tuple[object, list]:
+    """A BFS_f_Planner holding ``task``, ready for `run_bfsf`, and the formulas to keep alive."""
+    _, ti = import_lapkt()
+
+    def ident(term: str):
+        return ti.TI_Identifier("v" if term.startswith("?") else "c", term)
+
+    def atom(predicate: str, args: tuple[str, ...]):
+        return ti.TI_Atom(predicate, [ident(a) for a in args])
+
+    true = ti.TI_Formula("T", [], [], True)
+    keep = [true]  # the instantiator stores raw pointers to precondition formulas
+    bfsf = new_bfsf(problem=name)
+    inst = ti.Tarski_Instantiator(bfsf)
+    inst.add_fluents(task.fluents)
+    inst.add_init(task.init)
+    goal = ti.TI_Formula("and", [atom(GOAL_PREDICATE, ())], [], True)
+    keep.append(goal)
+    inst.add_goal(goal)
+    inst.add_functions([])
+    cost = (ti.TI_Atom("", []), 1)
+    for schema in task.schemas:
+        positive = [atom(c.predicate, c.args) for c in schema.pre if c.positive]
+        negative = [ti.TI_Formula("not", [atom(c.predicate, c.args)], [], True)
+                    for c in schema.pre if not c.positive]
+        pre = ti.TI_Formula("and", positive, negative, True) if schema.pre else true
+        keep.append(pre)
+        plain = [(atom(e.predicate, e.args), e.delete) for e in schema.effects if not e.unless]
+        effects = [(true, plain)] if plain else []
+        for e in schema.effects:
+            if e.unless:
+                same = ti.TI_Formula("not", [ti.TI_Atom("=", [ident(x) for x in e.unless])],
+                                     [], True)
+                effects.append((same, [(atom(e.predicate, e.args), e.delete)]))
+        action = ti.TI_Action(schema.name, [ident(p) for p in schema.params], pre, effects, cost)
+        inst.instantiate_action(action, schema.bindings)
+    inst.finalize_actions()
+    inst.set_init()
+    inst.set_goal()
+    return bfsf, keep
+
+
+class BfsfPlanner:
+    """In-process BFS(f) on our own grounding (the fast default).
+
+    The C++ search cannot be interrupted, so ``timeout`` is not enforced here; use
+    `llmdp.planners.pool.PlannerPool` for hard timeouts and to keep crashes out of the caller.
+    """
+
+    name = "bfsf"
+
+    def solve(self, problem: Problem, timeout: float = 10.0) -> PlanResult:
+        """Plan for ``problem`` in this process."""
+        start = time.perf_counter()
+        try:
+            if satisfied(problem.goal, derived_facts(problem.init), problem.objects):
+                return PlanResult(PlanStatus.SOLVED, (), time.perf_counter() - start,
+                                  message="the goal already holds")
+            try:
+                task = ground(problem)
+            except Unreachable as e:
+                return PlanResult(PlanStatus.UNSOLVABLE, (), time.perf_counter() - start,
+                                  time.perf_counter() - start, message=str(e))
+            bfsf, _keep = load_task(task, problem.name or "problem")
+            ground_s = time.perf_counter() - start
+            lines, search_s = run_bfsf(bfsf)
+            plan = parse_plan(lines)
+        except Exception as e:  # noqa: BLE001 - every failure becomes a status, never a crash
+            return error_result(e, start)
+        wall = time.perf_counter() - start
+        if not lines:
+            return PlanResult(PlanStatus.UNSOLVABLE, (), wall, ground_s, search_s,
+                              "BFS(f) exhausted the reachable states without reaching the goal")
+        return PlanResult(PlanStatus.SOLVED, plan, wall, ground_s, search_s)

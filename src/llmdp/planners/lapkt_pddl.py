@@ -1,0 +1,153 @@
+"""The checked alternative ("bfsf-pddl"): PDDL text, Tarski's parser and clingo grounding, BFS(f).
+
+This is the path a plain LAPKT user takes (what ``lapkt_cmd.py BFS_f_Planner`` does), run in
+process: the full domain with no relevance pruning, so it also checks `ground`'s shortcuts.
+The ``exists`` goal is compiled into hidden ``reach-goal-<k>`` actions in a per-problem copy of
+the domain, because LAPKT's Tarski front end needs a quantifier-free goal.
+"""
+
+from __future__ import annotations
+
+import copy
+import time
+
+from llmdp.errors import PlannerError
+from llmdp.pddl.domain import derived_facts, domain_text
+from llmdp.pddl.model import Atom, Not, Problem
+from llmdp.pddl.printer import formula_text, problem_text
+from llmdp.pddl.simulate import satisfied
+from llmdp.planners._lapkt import error_result, import_lapkt, new_bfsf, parse_plan, run_bfsf
+from llmdp.planners.base import PlanResult, PlanStatus
+from llmdp.planners.compile import GOAL_ACTION, GOAL_PREDICATE, Disjunct, goal_disjuncts
+
+_PREDICATES_END = "    (handEmpty) ; internal: the agent holds nothing\n"
+
+
+def _reach_goal_action(k: int, d: Disjunct) -> str:
+    params = " ".join(f"{v} - {t}" for v, t in d.variables)
+    literals = [lit.atom if lit.positive else Not(lit.atom) for lit in d.literals]
+    pre = " ".join(formula_text(f) for f in literals)
+    precondition = f"\n    :precondition (and {pre})" if literals else ""
+    return (f"  (:action {GOAL_ACTION}-{k}\n    :parameters ({params}){precondition}\n"
+            f"    :effect ({GOAL_PREDICATE}))\n")
+
+
+def compiled_pddl(problem: Problem) -> tuple[str, str] | None:
+    """(domain, problem) texts with the goal compiled away; None if no disjunct can hold."""
+    objects = dict(problem.objects)
+    disjuncts = goal_disjuncts(problem.goal, objects)
+    if not disjuncts:
+        return None
+    domain = domain_text(set(objects.values()))
+    if _PREDICATES_END not in domain:
+        raise PlannerError("domain.pddl's predicate list changed; update lapkt_pddl's anchor")
+    domain = domain.replace(_PREDICATES_END, _PREDICATES_END + f"    ({GOAL_PREDICATE})\n")
+    actions = "".join(_reach_goal_action(k, d) for k, d in enumerate(disjuncts))
+    domain = domain.rstrip()[:-1] + "\n" + actions + ")\n"  # before the final ")" of define
+    compiled = Problem(problem.name, problem.objects, problem.init, Atom(GOAL_PREDICATE))
+    return domain, problem_text(compiled)
+
+
+def _tarski_to_lapkt(domain: str, instance: str, name: str):
+    """Parse with Tarski, ground with clingo, instantiate in LAPKT (lapkt's own recipe, quiet).
+
+    Returns the loaded planner and the objects to keep alive, or None when clingo finds
+    ``goal-reached`` unreachable (LAPKT would call exit() on such a goal).
+    """
+    from lapkt.pddl.tarski.tarski_util import convert_to_TI_formula, process_problem
+    from tarski.fstrips import AddEffect, DelEffect
+    from tarski.grounding import LPGroundingStrategy
+    from tarski.grounding.errors import ReachabilityLPUnsolvable
+    from tarski.io import FstripsReader
+    from tarski.syntax import CompoundTerm, Constant, Variable
+
+    _, ti = import_lapkt()
+    reader = FstripsReader(raise_on_error=True, theories=None)
+    reader.parse_domain_string(domain)
+    reader.parse_instance_string(instance)
+    tproblem = reader.problem
+    process_problem(tproblem)
+    grounding = LPGroundingStrategy(tproblem)
+    try:
+        reachable = copy.deepcopy(grounding.ground_actions())
+        fluents = sorted(str(f) for f in grounding.ground_state_variables())
+    except ReachabilityLPUnsolvable:
+        return None
+    if f"{GOAL_PREDICATE}()" not in fluents:
+        return None
+    bfsf = new_bfsf(problem=name)
+    inst = ti.Tarski_Instantiator(bfsf)
+    inst.add_fluents(fluents)
+    inst.add_init([str(atom) for atom in tproblem.init_bk])
+    goal = convert_to_TI_formula(tproblem.goal)
+    keep = [goal]
+    inst.add_goal(goal)
+    inst.add_functions(tproblem.fvals)
+
+    def ti_atom(atom):
+        return ti.TI_Atom(atom.symbol.symbol, [
+            ti.TI_Identifier("v" if isinstance(t, Variable) else "c", t.symbol)
+            for t in atom.subterms])
+
+    for action_name, action in tproblem.actions.items():
+        pre = convert_to_TI_formula(action.precondition)
+        keep.append(pre)
+        by_condition: dict[str, list] = {}
+        conditions = {}
+        for effect in action.effects:
+            if not isinstance(effect, (AddEffect, DelEffect)):
+                raise TypeError(f"unexpected effect {effect}: only add/delete effects")
+            key = str(effect.condition)
+            by_condition.setdefault(key, []).append(
+                (ti_atom(effect.atom), isinstance(effect, DelEffect)))
+            conditions[key] = effect.condition
+        effects = [(convert_to_TI_formula(conditions[k]), atoms)
+                   for k, atoms in by_condition.items()]
+        cost = action.cost
+        if isinstance(cost, CompoundTerm):
+            cost_pair = (ti_atom(cost), -1)
+        else:
+            value = cost.symbol if isinstance(cost, Constant) else cost
+            cost_pair = (ti.TI_Atom("", []), value)
+        parameters = [ti.TI_Identifier("v", p.symbol) for p in action.parameters]
+        ti_action = ti.TI_Action(action_name, parameters, pre, effects, cost_pair)
+        inst.instantiate_action(ti_action, sorted(reachable.get(action_name, ())))
+    inst.finalize_actions()
+    inst.set_init()
+    inst.set_goal()
+    return bfsf, keep
+
+
+class BfsfPddlPlanner:
+    """In-process BFS(f) through PDDL text, Tarski and clingo (slow; the reference path).
+
+    Like `BfsfPlanner`, it cannot interrupt the C++ search; the pool enforces timeouts.
+    """
+
+    name = "bfsf-pddl"
+
+    def solve(self, problem: Problem, timeout: float = 10.0) -> PlanResult:
+        """Plan for ``problem`` in this process."""
+        start = time.perf_counter()
+        try:
+            if satisfied(problem.goal, derived_facts(problem.init), problem.objects):
+                return PlanResult(PlanStatus.SOLVED, (), time.perf_counter() - start,
+                                  message="the goal already holds")
+            texts = compiled_pddl(problem)
+            loaded = texts and _tarski_to_lapkt(*texts, problem.name or "problem")
+            if not loaded:
+                elapsed = time.perf_counter() - start
+                return PlanResult(PlanStatus.UNSOLVABLE, (), elapsed, elapsed,
+                                  message="clingo finds the goal unreachable even ignoring "
+                                          "deletes")
+            bfsf, _keep = loaded
+            ground_s = time.perf_counter() - start
+            lines, search_s = run_bfsf(bfsf)
+            plan = parse_plan(lines)
+        except Exception as e:  # noqa: BLE001 - every failure becomes a status, never a crash
+            return error_result(e, start)
+        wall = time.perf_counter() - start
+        if not lines:
+            return PlanResult(PlanStatus.UNSOLVABLE, (), wall, ground_s, search_s,
+                              "BFS(f) exhausted the reachable states without reaching the goal")
+        return PlanResult(PlanStatus.SOLVED, plan, wall, ground_s, search_s)

@@ -1,0 +1,143 @@
+"""The goal parser: the paper's goals in, every kind of bad goal out with a useful message."""
+
+from __future__ import annotations
+
+import pytest
+
+from llmdp.errors import GoalError
+from llmdp.pddl.goal import Goal, parse_goal
+from llmdp.pddl.model import And, Atom, Equals, Exists, Not
+
+# The paper's three few-shot goals and the valid generated ones (appendix, Tables 4 and 5).
+PAPER_GOALS = {
+    "clean plate in microwave": """(:goal
+        (exists (?t - plate ?r - microwave)
+        (and (inReceptacle ?t ?r)
+        (isClean ?t)
+        )))""",
+    "examine alarmclock": """(:goal
+        (exists (?t - alarmclock ?l - desklamp)
+        (and (examined ?t ?l) (holds ?t)
+        )))""",
+    "two cellphones in bed": """(:goal
+        (exists (?t1 - cellphone ?t2 - cellphone ?r - bed)
+        (and (inReceptacle ?t1 ?r)
+        (inReceptacle ?t2 ?r)
+        (not (= ?t1 ?t2))
+        )))""",
+    "peppershaker on drawer": """(:goal
+        (exists (?t - peppershaker ?r - drawer)
+            (inReceptacle ?t ?r)
+        ))""",
+    "clean mug in coffeemachine": """(:goal
+        (exists (?t - mug ?r - coffeemachine)
+            (and (inReceptacle ?t ?r)
+                 (isClean ?t)
+        )))""",
+    "two cds in safe": """(:goal
+        (exists (?t1 - cd ?t2 - cd ?r - safe)
+            (and (inReceptacle ?t1 ?r)
+                 (inReceptacle ?t2 ?r)
+                 (not (= ?t1 ?t2))
+        )))""",
+}
+
+
+@pytest.mark.parametrize("name", sorted(PAPER_GOALS))
+def test_paper_goals_are_accepted(name: str) -> None:
+    goal = parse_goal(PAPER_GOALS[name])
+    assert isinstance(goal, Goal) and isinstance(goal.formula, Exists)
+    assert parse_goal(goal.text) == goal  # the canonical text reads back to the same goal
+
+
+def test_structure_of_the_puttwo_goal() -> None:
+    goal = parse_goal(PAPER_GOALS["two cellphones in bed"])
+    assert goal.formula == Exists(
+        (("?t1", "cellphone"), ("?t2", "cellphone"), ("?r", "bed")),
+        And((Atom("inReceptacle", ("?t1", "?r")), Atom("inReceptacle", ("?t2", "?r")),
+             Not(Equals("?t1", "?t2")))),
+    )
+    assert goal.text == ("(:goal (exists (?t1 - cellphone ?t2 - cellphone ?r - bed) (and "
+                         "(inReceptacle ?t1 ?r) (inReceptacle ?t2 ?r) (not (= ?t1 ?t2)))))")
+
+
+def test_required_items_and_receptacle_types() -> None:
+    assert parse_goal(PAPER_GOALS["two cellphones in bed"]).required_items() == {"cellphone": 2}
+    examine = parse_goal(PAPER_GOALS["examine alarmclock"])
+    assert examine.required_items() == {"alarmclock": 1, "desklamp": 1}
+    assert examine.receptacle_types() == set()
+    assert parse_goal(PAPER_GOALS["clean plate in microwave"]).receptacle_types() == {"microwave"}
+    negated = parse_goal("(and (exists (?t - mug) (holds ?t)) "
+                         "(not (exists (?p - plate) (holds ?p))))")
+    assert negated.required_items() == {"mug": 1}
+
+
+def test_bare_formula_any_case_and_llm_wrapping() -> None:
+    bare = parse_goal("(EXISTS (?T - Mug) (HOLDS ?T))")
+    assert bare.formula == Exists((("?t", "mug"),), Atom("holds", ("?t",)))
+    answer = ("Sure! Here is the goal:\n```pddl\n"
+              "(:goal (exists (?t - mug ?r - countertop) (and (inreceptacle ?t ?r) "
+              "(ishot ?t)))) ; hot mug\n```\nLet me know if you need more.")
+    goal = parse_goal(answer)
+    assert goal.text == ("(:goal (exists (?t - mug ?r - countertop) (and (inReceptacle ?t ?r) "
+                         "(isHot ?t))))")
+
+
+def test_constants_of_known_classes_are_allowed() -> None:
+    goal = parse_goal("(:goal (and (holds mug_1) (isHot mug_1)))")
+    assert goal.formula == And((Atom("holds", ("mug_1",)), Atom("isHot", ("mug_1",))))
+
+
+BAD_GOALS = {
+    # the paper's known failure: a mug is an item, not a receptacle
+    "(:goal (exists (?m - mug ?c - coffeemachine) (and (isReceptacle ?m) (isHot ?m) "
+    "(inReceptacle ?m ?c))))": ("wrong type", "isReceptacle", "?m is a mug", "receptacle"),
+    "(:goal (exists (?t - mug ?r - countertop) (inReceptacle ?r ?t)))":
+        ("wrong type", "inReceptacle"),
+    "(:goal (exists (?t - mug) (isHeated ?t)))": ("unknown predicate `isHeated`", "isHot"),
+    "(:goal (exists (?t - mug) (handEmpty)))": ("unknown predicate", "handEmpty"),
+    "(:goal (exists (?t - mug) (inReceptacle ?t)))":
+        ("wrong arity", "inReceptacle takes 2 arguments", "?o - item ?r - receptacle"),
+    "(:goal (exists (?t - mug) (holds ?t ?t)))": ("wrong arity", "holds takes 1 argument"),
+    "(:goal (exists (?t - mugg) (holds ?t)))": ("unknown type `mugg`", "did you mean mug"),
+    "(:goal (exists (?t - mug) (holds ?t))": ("unbalanced parentheses", "never closed"),
+    "(:goal (exists (?t - mug) (holds ?t))))": ("unbalanced parentheses", "closes nothing"),
+    "(:goal (exists (?t - mug) (holds ?x)))": ("free variable ?x", "exists"),
+    "(:goal (holds ?t))": ("free variable ?t",),
+    "(:goal (exists (?t) (holds ?t)))": ("?t has no type",),
+    "(:goal (exists (?t - mug ?t - cup) (holds ?t)))": ("declared twice",),
+    "(:goal (or (exists (?t - mug) (holds ?t))))": ("`or` is not allowed",),
+    "(:goal (forall (?t - mug) (isClean ?t)))": ("`forall` is not allowed",),
+    "(:goal (exists (?t - mug) (imply (holds ?t) (isHot ?t))))": ("`imply` is not allowed",),
+    "(:goal (exists (?t - mug) (holds ?t))) (:init (holds mug_1))": ("(:init ...)", "only a goal"),
+    "(:goal (exists (?t - mug) (holds ?t)))\n(:action cheat :effect (holds mug_1))":
+        ("(:action ...)",),
+    "(define (problem p) (:goal (exists (?t - mug) (holds ?t))))": ("(define ...)",),
+    "(:goal (and (holds mug_1) (:init (holds mug_1))))": ("cannot appear inside a goal",),
+    "(:goal (exists (?t - mug) (holds ?t))) (:goal (exists (?c - cup) (holds ?c)))":
+        ("2 top-level goal forms", "exactly one"),
+    "(exists (?t - mug) (holds ?t))\n(exists (?c - cup) (holds ?c))": ("2 top-level goal forms",),
+    "(:goal (exists (?t - mug) (holds ?t)) (exists (?c - cup) (holds ?c)))":
+        ("exactly one formula",),
+    "(:goal (and))": ("`(and)` has no conditions",),
+    "(:goal (not (holds mug_1) (holds cup_1)))": ("`not` takes exactly one formula",),
+    "(:goal (exists (?t - mug) (holds widget_9)))": ("unknown object `widget_9`",),
+    "I could not find a goal for this task.": ("no goal found",),
+    "": ("no goal found",),
+}
+
+
+@pytest.mark.parametrize("text", list(BAD_GOALS), ids=range(len(BAD_GOALS)))
+def test_bad_goals_are_rejected_with_a_message_that_says_why(text: str) -> None:
+    with pytest.raises(GoalError) as info:
+        parse_goal(text)
+    message = str(info.value)
+    for fragment in BAD_GOALS[text]:
+        assert fragment in message, message
+
+
+def test_extra_types_can_be_allowed() -> None:
+    with pytest.raises(GoalError):
+        parse_goal("(exists (?t - spaceship) (holds ?t))")
+    goal = parse_goal("(exists (?t - spaceship) (holds ?t))", types=["spaceship"])
+    assert goal.required_items() == {"spaceship": 1}

@@ -1,0 +1,26 @@
+"""Fixtures for the planner tests: the saved benchmark set and a shared pool."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import pytest
+from planner_cases import SAVED_DIR
+
+from llmdp.pddl.model import Problem
+from llmdp.pddl.reader import read_problem
+
+
+@pytest.fixture(scope="session")
+def saved_problems() -> list[tuple[str, Problem]]:
+    files = sorted(SAVED_DIR.glob("*.pddl"))
+    assert files, f"no saved problems in {SAVED_DIR}; run python -m llmdp.bench.scenes"
+    return [(f.stem, read_problem(f)) for f in files]
+
+
+@pytest.fixture(scope="module")
+def pool() -> Iterator[object]:
+    from llmdp.planners.pool import PlannerPool
+
+    with PlannerPool(workers=2) as p:
+        yield p
