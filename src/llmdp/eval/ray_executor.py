@@ -1,0 +1,229 @@
+"""Episodes on a Ray cluster (`llmdp eval --executor ray`); the driver alone writes results.
+
+One actor per CPU of the cluster builds its agent once and keeps it warm (the process's imports
+and the planner zygote's LAPKT warm-up cost about a second; the agent itself is cheap) and plays
+the games it is handed one at a time, so a slow game never holds others back. An actor that dies
+mid-episode (a segfault in native code, an OOM kill, a lost node) is replaced and its game
+recorded as an error rather than lost. Results equal a sequential run's: each episode's
+randomness derives from the run seed and the game (`runner.episode_rng`), not from which actor
+played it or when. Ctrl-C kills the actors, which ends the episodes they were playing.
+
+Every node needs llmdp installed (`pip install 'llmdp[ray]'`) and the ALFWorld data, either at
+the driver's path or under the node's own $ALFWORLD_DATA. Secrets never travel through Ray: an
+LLM run needs OPENAI_API_KEY in the environment the nodes' `ray start` ran in.
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+from collections.abc import Callable, Sequence
+from contextlib import ExitStack
+from dataclasses import asdict
+from pathlib import Path
+
+from llmdp.config import RunConfig
+from llmdp.envs.games import GAME_FILE, JSON_DIR, Game, resolve_data_dir
+from llmdp.errors import ConfigError, DataError, LLMDPError
+from llmdp.eval.records import EpisodeResult
+
+MAX_FAILED_STARTS = 3
+CONNECT_TIMEOUT_S = 5.0
+NEED_RAY = ("--executor ray needs Ray, an optional extra: pip install 'llmdp[ray]' "
+            "(or use the default --executor local)")
+# Settings (no secrets) that change how, not what, a node computes; a local instance inherits
+# the driver's environment anyway, a cluster started elsewhere does not.
+FORWARDED_ENV = ("OPENAI_BASE_URL", "LLMDP_PLANNER_MEMORY_MB")
+
+
+def import_ray():
+    """Ray, or a ConfigError saying how to install it."""
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError(NEED_RAY) from None
+    return ray
+
+
+def locate(game: Game) -> Game:
+    """The game at the driver's path, else under this node's own ALFWorld data folder."""
+    if game.path.exists():
+        return game
+    try:
+        moved = resolve_data_dir(None) / JSON_DIR / game.name / GAME_FILE
+    except DataError:
+        return game  # the episode's error will name the missing file
+    return Game(game.name, moved, game.task_type) if moved.exists() else game
+
+
+class EpisodeActor:
+    """One agent, built once, that plays the games the driver hands it."""
+
+    def __init__(self, config_dict: dict) -> None:
+        from llmdp.agent_factory import build_agent
+
+        _silence_native_stdout()
+        self._config = RunConfig(**config_dict)
+        self._stack = ExitStack()
+        self._play = self._stack.enter_context(build_agent(self._config, console=None))
+
+    def ready(self) -> int:
+        return os.getpid()
+
+    def play(self, name: str, path: str, task_type: str) -> tuple[dict, list[dict]]:
+        from llmdp.eval.runner import run_episode_safely
+
+        game = locate(Game(name, Path(path), task_type))
+        result, trace = run_episode_safely(self._play, game, self._config)
+        return asdict(result), trace
+
+    def close(self) -> None:
+        self._stack.close()
+
+
+def _silence_native_stdout() -> None:
+    """Native planner code prints to fd 1; an actor's stdout is never used, so send it away."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, 1)
+    os.close(devnull)
+
+
+def connect(ray, address: str | None) -> bool:
+    """Join the cluster at `address` (None: $RAY_ADDRESS or a running one, else a new local
+    instance; "local": always a new one); True when this call started Ray and must stop it.
+    If the caller already called `ray.init`, its cluster is used and `address` is ignored."""
+    if ray.is_initialized():  # the caller (a notebook, a test, a sweep script) owns it
+        return False
+    check_address(address)
+    env = {k: os.environ[k] for k in FORWARDED_ENV if os.environ.get(k)}
+    try:
+        ray.init(address=address, include_dashboard=False, log_to_driver=False,
+                 runtime_env={"env_vars": env} if env else None)
+    except (ConnectionError, ValueError, RuntimeError) as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        where = f"at {address}" if address else "(from $RAY_ADDRESS or a running cluster)"
+        raise ConfigError(
+            f"cannot join a Ray cluster {where}: {first}; start one with `ray start --head`, "
+            "pass its address with --ray-address, or use --ray-address local"
+        ) from None
+    return True
+
+
+def check_address(address: str | None) -> None:
+    """Ray waits minutes on an address nobody listens at; a TCP probe says so at once."""
+    if address is None or address in ("auto", "local"):
+        return
+    hostport = address.split("://", 1)[-1].rstrip("/")
+    host, sep, port = hostport.rpartition(":")
+    if not sep or not port.isdigit():
+        raise ConfigError(f"--ray-address {address!r} is not host:port, ray://host:port, auto "
+                          "or local: pass one of those")
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=CONNECT_TIMEOUT_S).close()
+    except OSError as exc:
+        raise ConfigError(
+            f"no Ray cluster answers at {address} ({exc.strerror or exc}): start one there with "
+            "`ray start --head`, check the address, or use --ray-address local"
+        ) from None
+
+
+def _cluster_cpus(ray) -> int:
+    return max(1, int(ray.cluster_resources().get("CPU", 1)))
+
+
+def run_ray(
+    games: Sequence[Game],
+    config: RunConfig,
+    on_result: Callable[[EpisodeResult, list[dict]], None],
+    address: str | None,
+    max_in_flight: int | None = None,
+) -> None:
+    """Play `games` on Ray actors (at most `max_in_flight`, default one per cluster CPU),
+    calling `on_result` in the driver as each episode ends."""
+    if not games:
+        return
+    ray = import_ray()
+    from ray.exceptions import RayActorError, RayError
+
+    started = connect(ray, address)
+    actor_class = ray.remote(num_cpus=1, max_restarts=0)(EpisodeActor)
+    config_dict = asdict(config)
+    pending = list(games)
+    size = min(len(games), max_in_flight or _cluster_cpus(ray))
+    in_flight: dict = {}  # ObjectRef -> (actor, the game it plays, or None while it starts)
+    closing: list = []  # (actor, ObjectRef of its close call)
+    failed_starts = 0
+
+    def start_actor() -> None:
+        actor = actor_class.remote(config_dict)
+        in_flight[actor.ready.remote()] = (actor, None)
+
+    def hand_out(actor) -> None:
+        if pending:
+            game = pending.pop(0)
+            in_flight[actor.play.remote(game.name, str(game.path), game.task_type)] = (actor, game)
+        else:  # nothing left for it: close its planner pool cleanly
+            closing.append((actor, actor.close.remote()))
+
+    def failed_start(exc: Exception) -> None:
+        nonlocal failed_starts
+        failed_starts += 1
+        if failed_starts >= MAX_FAILED_STARTS:
+            raise LLMDPError(
+                f"{failed_starts} Ray actors died while building the agent; the last said: "
+                f"{_last_line(exc)} (run with --executor local --workers 1 to see it in full)"
+            ) from None
+
+    try:
+        for _ in range(size):
+            start_actor()
+        while in_flight:
+            done, _ = ray.wait(list(in_flight), num_returns=1, timeout=0.5)  # Ctrl-C between
+            for ref in done:
+                actor, game = in_flight.pop(ref)
+                try:
+                    value = ray.get(ref)
+                except RayActorError as exc:  # the process or its node is gone: replace it
+                    ray.kill(actor)
+                    if game is None:
+                        failed_start(exc)
+                    else:
+                        on_result(*_failed_result(game, config, "Ray actor died", exc))
+                    if pending:
+                        start_actor()
+                    continue
+                except RayError as exc:  # the call failed but the actor lives on
+                    if game is None:
+                        ray.kill(actor)
+                        failed_start(exc)
+                        if pending:
+                            start_actor()
+                        continue
+                    on_result(*_failed_result(game, config, "Ray call failed", exc))
+                else:
+                    if game is not None:
+                        result, trace = value
+                        on_result(EpisodeResult.from_dict(result), trace)
+                hand_out(actor)
+        if closing:
+            ray.wait([ref for _actor, ref in closing], num_returns=len(closing), timeout=10)
+    finally:
+        for actor, _ in [*in_flight.values(), *closing]:  # after Ctrl-C this ends the episodes
+            ray.kill(actor)
+        if started:
+            ray.shutdown()
+
+
+def _failed_result(game: Game, config: RunConfig, what: str, exc: Exception
+                   ) -> tuple[EpisodeResult, list[dict]]:
+    reason = f"{what} during this episode ({type(exc).__name__}: {_last_line(exc)})"[:400]
+    result = EpisodeResult(game=game.name, task_type=game.task_type, success=False, steps=0,
+                           error=reason, agent=config.agent, seed=config.seed)
+    return result, [{"kind": "episode", "game": game.name},
+                    {"kind": "end", "success": False, "error": reason}]
+
+
+def _last_line(exc: Exception) -> str:
+    """Ray's messages end with the cause (after a traceback); that line says the most."""
+    lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
+    return lines[-1][:300] if lines else type(exc).__name__
