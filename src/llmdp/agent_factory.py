@@ -20,6 +20,18 @@ def build_language(config: RunConfig, console: Console | None = None):
     return from_registry(config.language, config, console)
 
 
+def build_sampler(config: RunConfig, console: Console | None = None):
+    """The belief sampler named by `--sampler`; the LLM one gets the configured chat model."""
+    if config.sampler != "llm":
+        return SAMPLERS[config.sampler]()
+    from llmdp.llm.factory import build_chat, describe
+
+    chat = build_chat(config)  # ConfigError naming OPENAI_BASE_URL/OPENAI_API_KEY/--base-url
+    if console is not None:
+        console.print(f"sampler: LLM, {describe(chat)}", style="dim")
+    return SAMPLERS["llm"](chat, resample_every_replan=config.resample_every_replan)
+
+
 @contextmanager
 def build_agent(config: RunConfig, console: Console | None = None) -> Iterator[Callable]:
     """Yield `play(env, rng) -> Episode` for the configured agent; closes what it opened."""
@@ -37,10 +49,11 @@ def build_agent(config: RunConfig, console: Console | None = None) -> Iterator[C
         raise ConfigError(
             f"unknown selector {config.selector!r}: choose one of {sorted(SELECTORS)}")
     language = build_language(config, console)
+    sampler = build_sampler(config, console)
     with PlannerPool(workers=min(config.n, 2), planner=config.planner) as pool:
         agent = LLMDPAgent(
             language=language,
-            sampler=SAMPLERS[config.sampler](),
+            sampler=sampler,
             selector=SELECTORS[config.selector](),
             solve_all=lambda problems: pool.solve_all(problems, timeout=config.planner_timeout),
             n=config.n,

@@ -9,7 +9,10 @@ from pathlib import Path
 from llmdp.errors import ConfigError
 
 # Fields that do not change what a run computes: a resumed run may differ in these.
-NOT_IDENTITY = {"out", "limit", "workers", "data", "retry_errors", "progress"}
+# The LLM cache and its patience only change how answers are fetched, not which ones.
+NOT_IDENTITY = {"out", "limit", "workers", "data", "retry_errors", "progress",
+                "cache", "no_cache", "llm_timeout", "llm_retries",
+                "executor", "ray_address"}  # where episodes run, not what they compute
 
 
 @dataclass(frozen=True)
@@ -37,6 +40,13 @@ class RunConfig:
     react_max_context: int = 16384
     retry_errors: bool = False
     progress: bool = True
+    cache: str | None = None
+    no_cache: bool = False
+    llm_timeout: float = 60.0
+    llm_retries: int = 5
+    resample_every_replan: bool = False
+    executor: str = "local"  # local (processes on this machine) or ray (a Ray cluster)
+    ray_address: str | None = None
 
     def identity(self) -> dict:
         """The fields two runs must share for one to resume the other."""

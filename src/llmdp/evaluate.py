@@ -36,6 +36,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "OPENAI_BASE_URL or OPENAI_API_KEY is set, else offline)")
     parser.add_argument("--model", default=None, help="chat model name for --language llm")
     parser.add_argument("--base-url", default=None, help="OpenAI-compatible endpoint URL")
+    parser.add_argument("--cache", default=None, metavar="PATH",
+                        help="LLM response cache file (default ~/.cache/llmdp/responses.sqlite)")
+    parser.add_argument("--no-cache", action="store_true",
+                        help="ask the LLM every time: no response cache")
+    parser.add_argument("--llm-timeout", type=float, default=60.0, metavar="S",
+                        help="seconds to wait for one LLM answer before retrying")
+    parser.add_argument("--llm-retries", type=int, default=5, metavar="K",
+                        help="retries of an LLM call (rate limits, 5xx, dropped connections)")
+    parser.add_argument("--resample-every-replan", action="store_true",
+                        help="--sampler llm: ask the LLM again at every replan (the paper's "
+                             "behaviour) instead of once per object and episode")
     parser.add_argument("--sampler", default="random", choices=sorted(SAMPLERS),
                         help="belief sampler")
     parser.add_argument("--selector", default="shortest", choices=sorted(SELECTORS),
@@ -50,6 +61,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--limit", type=int, default=None, help="only the first K games")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                         help="episodes played in parallel processes (default: number of cores)")
+    parser.add_argument("--executor", default="local", choices=["local", "ray"],
+                        help="local: --workers processes on this machine; ray: one actor per "
+                             "CPU of a Ray cluster (needs `pip install 'llmdp[ray]'`)")
+    parser.add_argument("--ray-address", default=None, metavar="ADDR",
+                        help="--executor ray: the cluster to join (host:port, ray://host:port, "
+                             "auto, or local for a new instance; default $RAY_ADDRESS, else a "
+                             "running local cluster, else a new one)")
     parser.add_argument("--retry-errors", action="store_true",
                         help="re-run only the episodes that ended in an error")
     parser.add_argument("--no-progress", dest="progress", action="store_false",
@@ -66,17 +84,45 @@ def config_from_args(args: argparse.Namespace) -> RunConfig:
         raise ConfigError(f"--limit must be at least 1 (got {args.limit})")
     if args.workers < 1:
         raise ConfigError(f"--workers must be at least 1 (got {args.workers})")
+    if args.ray_address is not None and args.executor != "ray":
+        raise ConfigError("--ray-address only applies to --executor ray: add --executor ray "
+                          "or drop --ray-address")
+    if args.ray_address is not None and not args.ray_address.strip():
+        raise ConfigError("--ray-address is empty: pass host:port, ray://host:port, auto or "
+                          "local, or leave it out")
+    if args.executor == "ray":
+        import importlib.util
+
+        from llmdp.eval.ray_executor import NEED_RAY, check_address
+
+        if importlib.util.find_spec("ray") is None:
+            raise ConfigError(NEED_RAY)
+        check_address(args.ray_address)  # now, not after minutes of Ray retrying
     if args.planner_timeout <= 0:
         raise ConfigError(f"--planner-timeout must be positive (got {args.planner_timeout})")
-    language = args.language or (
-        "llm" if (args.base_url or os.environ.get("OPENAI_BASE_URL")
-                  or os.environ.get("OPENAI_API_KEY")) else "offline"
-    )
+    if args.llm_timeout <= 0:
+        raise ConfigError(f"--llm-timeout must be positive (got {args.llm_timeout})")
+    if args.llm_retries < 0:
+        raise ConfigError(f"--llm-retries must be 0 or more (got {args.llm_retries})")
+    if args.cache is not None and args.no_cache:
+        raise ConfigError("--cache PATH and --no-cache contradict each other: pass one of them")
+    if args.resample_every_replan and args.sampler != "llm":
+        raise ConfigError("--resample-every-replan only applies to --sampler llm "
+                          f"(got --sampler {args.sampler})")
+    endpoint = bool(args.base_url or os.environ.get("OPENAI_BASE_URL")
+                    or os.environ.get("OPENAI_API_KEY"))
+    language = args.language or ("llm" if endpoint else "offline")
+    if args.agent == "llmdp" and "llm" in (language, args.sampler) and not endpoint:
+        from llmdp.llm.factory import NO_ENDPOINT
+
+        raise ConfigError(NO_ENDPOINT)  # here, not in worker processes that would just die
     if args.agent == "react" and args.language == "offline":
         raise ConfigError("--agent react is LLM-only: it has no offline mode; configure an "
                           "endpoint (OPENAI_BASE_URL / OPENAI_API_KEY, --base-url)")
     name = (f"react-{args.model or 'model'}" if args.agent == "react"
             else f"{language}-{args.sampler}-n{args.n}")
+    if args.resample_every_replan:
+        name += "-every"
     out = args.out or f"runs/{args.split}-{name}-s{args.seed}"
     return RunConfig(
         out=out, split=args.split, data=args.data, agent=args.agent, language=language,
@@ -85,7 +131,10 @@ def config_from_args(args: argparse.Namespace) -> RunConfig:
         planner_timeout=args.planner_timeout, limit=args.limit, workers=args.workers,
         retry_errors=args.retry_errors,
         progress=args.progress, react_show_admissible=args.react_show_admissible,
-        react_max_context=args.react_max_context,
+        react_max_context=args.react_max_context, cache=args.cache, no_cache=args.no_cache,
+        llm_timeout=args.llm_timeout, llm_retries=args.llm_retries,
+        resample_every_replan=args.resample_every_replan,
+        executor=args.executor, ray_address=args.ray_address,
     )
 
 
@@ -144,12 +193,21 @@ def main(args: argparse.Namespace) -> int:
             bar.update(result)
 
         try:
-            if config.workers > 1 and len(todo) > 1:
+            if config.executor == "ray" or (config.workers > 1 and len(todo) > 1):
                 from llmdp.eval.parallel import run_parallel
 
                 if config.language == "offline":
                     console.print(f"language: {STAND_IN_NOTE}", style="dim")
-                run_parallel(todo, config, config.workers, on_result)
+                if config.agent == "llmdp" and "llm" in (config.language, config.sampler):
+                    from llmdp.llm.factory import build_chat, describe
+
+                    console.print(f"LLM: {describe(build_chat(config))}", style="dim")
+                if config.executor == "ray":
+                    from llmdp.eval.ray_executor import run_ray
+
+                    run_ray(todo, config, on_result, config.ray_address)
+                else:
+                    run_parallel(todo, config, config.workers, on_result)
             else:
                 with build_agent(config, console) as play:
                     for game in todo:

@@ -1,9 +1,13 @@
-"""The paper's LLM belief sampling: the model ranks the likely values of one unknown predicate.
+"""The paper's LLM belief sampling, made cheap: the model ranks where an unseen object may be.
 
-Given the known world as text, an unknown such as ``(inReceptacle mug_1 ?x)`` and its options,
-the model answers with a list of its top-N values. The answer is parsed leniently (JSON, a
-Python literal, quoted names or a plain comma list); values that are not among the options
-are hallucinations and are replaced by random options, as in the paper, and counted.
+Given the known world as PDDL facts, an unknown such as ``(inReceptacle mug ?x)`` and its
+options, the model answers with a list of its likeliest values. The answer is parsed leniently
+(JSON, a Python literal, quoted names or a plain comma list); values that are not among the
+options are hallucinations and are replaced by random options, as in the paper, and counted.
+
+`LLMSampler` (``--sampler llm``) asks once per object class and episode for a ranking and
+reuses it as candidates are ruled out; the paper asked again at every replan, which is most of
+its 4.7k tokens per episode (``--resample-every-replan`` restores that behaviour).
 """
 
 from __future__ import annotations
@@ -12,16 +16,23 @@ import ast
 import json
 import random
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from llmdp.llm.client import ChatModel
+from llmdp.pddl import vocabulary
+from llmdp.sampling import World, dedupe
 
-SYSTEM = "You help a household robot guess where things are. What it knows, as PDDL facts:\n{facts}"
+if TYPE_CHECKING:
+    from llmdp.world.state import WorldState
+
+SYSTEM = "You guess where unseen objects are in a household. Known facts (PDDL):\n{facts}"
+# Options space-separated as in PDDL: a third fewer tokens than a JSON list of the same names.
 QUESTION = (
     "Unknown: ({predicate} {obj} ?x)\n"
-    "Possible values of ?x: {options}\n"
-    "Reply with only a JSON list of the {n} most likely values of ?x, most likely first."
+    "Options for ?x: {options}\n"
+    "Reply with a JSON list of the {n} likeliest options, most likely first."
 )
 
 
@@ -52,7 +63,7 @@ def belief_messages(
         {
             "role": "user",
             "content": QUESTION.format(
-                predicate=predicate, obj=obj, options=json.dumps(list(options)), n=n
+                predicate=predicate, obj=obj, options=" ".join(options), n=n
             ),
         },
     ]
@@ -116,11 +127,14 @@ def choose_values(
 ) -> tuple[list[str], int, int]:
     """Map answer items onto ``n`` distinct options: (values, hallucinated, filled)."""
     by_norm = {_norm(o): o for o in options}
+    named = {by_norm[_norm(i)] for i in items if _norm(i) in by_norm}
     values: list[str] = []
     hallucinated = 0
 
     def unused() -> list[str]:
-        return [o for o in options if o not in values]
+        # Not one the model names further on either, so a stand-in never takes its place.
+        free = [o for o in options if o not in values]
+        return [o for o in free if o not in named] or free
 
     for item in items:
         if len(values) >= n:
@@ -170,4 +184,152 @@ def rank_candidates(
         completion_tokens=answer.completion_tokens,
         cached=answer.cached,
         answer=answer.text,
+    )
+
+
+# ----- the sampler -----
+
+PREDICATE = "inReceptacle"
+RANKING_SIZE = 6  # values asked for once per object: two replans' worth at the default n=3
+NOTHING_KNOWN = "(nothing seen yet)"
+
+
+def known_facts(world: WorldState | None) -> str:
+    """W in a few PDDL facts: where the agent is, what it holds, where seen objects are.
+
+    The receptacles themselves are the question's options, and those already looked in are
+    left out of them, so neither is repeated here.
+    """
+    if world is None:
+        return NOTHING_KNOWN
+    lines = []
+    if world.location is not None:
+        lines.append(f"(atReceptacleLocation {world.location})")
+    if world.held is not None:
+        lines.append(f"(holds {world.held})")
+    lines += [f"({PREDICATE} {o} {r})" for o, r in sorted(world.at.items())]
+    return "\n".join(lines) or NOTHING_KNOWN
+
+
+class LLMSampler:
+    """``--sampler llm``: worlds from the model's ranking of each unseen object's candidates.
+
+    By default each object class is asked about once per episode (copies of a class, as in
+    "put two pens", share the answer: the model cannot tell them apart), for a ranking of
+    ``ranking_size`` candidates. As receptacles are looked in, they drop out of the ranking and
+    the next ones move up; when it runs out, the remaining candidates follow in random order.
+    World i places every placeholder at its i-th remaining choice. With
+    ``resample_every_replan`` the model is asked again, for the top n, at every replan, with
+    the facts known by then (the paper's behaviour, and its token cost).
+
+    Unlike random draws, these worlds do not change while nothing is learned, so a plan that
+    learns nothing would be chosen again and again: a step that did nothing (the domain lets
+    "use desklamp" assume a lamp in a closed drawer), or walks between closed receptacles where
+    the sampled worlds already satisfy the goal. A replan in a state of W already seen at an
+    earlier replan of the episode therefore moves the receptacles that state's worlds used at
+    the agent's spot (else all of them) to the end of every order for the rest of the episode.
+    """
+
+    name = "llm"
+
+    def __init__(
+        self,
+        client: ChatModel,
+        *,
+        resample_every_replan: bool = False,
+        ranking_size: int = RANKING_SIZE,
+    ) -> None:
+        self.client = client
+        self.resample_every_replan = resample_every_replan
+        self.ranking_size = ranking_size
+        self._world: WorldState | None = None
+        self._rankings: dict[str, tuple[str, ...]] = {}
+        self._calls: list[dict] = []
+        self._demoted: list[str] = []
+        self._offered: dict[tuple, list[World]] = {}  # W's fingerprint -> the worlds offered
+
+    def start_episode(self, world: WorldState, goal: object = None) -> None:
+        """Forget the last episode's rankings; read the facts from this episode's W."""
+        self._world = world
+        self._rankings = {}
+        self._calls = []
+        self._demoted = []
+        self._offered = {}
+
+    def drain_calls(self) -> list[dict]:
+        """The LLM calls made since the last drain (for the episode's tokens and trace)."""
+        calls, self._calls = self._calls, []
+        return calls
+
+    def sample(
+        self, beliefs: Mapping[str, frozenset[str]], n: int, rng: random.Random
+    ) -> list[World]:
+        live = {obj: sorted(cands) for obj, cands in sorted(beliefs.items()) if cands}
+        if not live:
+            return [{}]
+        fingerprint = _fingerprint(self._world)
+        if self._world is not None and fingerprint in self._offered:
+            self._demote(self._offered[fingerprint])
+        if self.resample_every_replan:
+            self._rankings = {}  # this replan's answers; copies of a class still share one
+        orders = {}
+        for obj, candidates in live.items():
+            ranking = self._ranking(vocabulary.class_of(obj), candidates, n, rng)
+            ranked = [r for r in ranking if r in candidates and r not in self._demoted]
+            rest = [r for r in candidates if r not in ranked and r not in self._demoted]
+            rng.shuffle(rest)
+            orders[obj] = ranked + rest + [r for r in self._demoted if r in candidates]
+        worlds = dedupe([
+            {obj: order[i % len(order)] for obj, order in orders.items()} for i in range(n)
+        ])
+        self._offered[fingerprint] = worlds
+        return worlds
+
+    def _demote(self, worlds: list[World]) -> None:
+        """Back here with nothing learned: what these worlds assumed led nowhere."""
+        used = list(dict.fromkeys(r for world in worlds for r in world.values()))
+        here = self._world.here() if self._world is not None else frozenset()
+        stale = [r for r in used if r in here] or used
+        self._demoted += [r for r in stale if r not in self._demoted]
+
+    def _ranking(
+        self, cls: str, candidates: list[str], n: int, rng: random.Random
+    ) -> tuple[str, ...]:
+        if cls in self._rankings:
+            return self._rankings[cls]
+        size = n if self.resample_every_replan else max(n, self.ranking_size)
+        ranking = rank_candidates(
+            self.client, known_facts(self._world), PREDICATE, cls, candidates, size, rng=rng
+        )
+        self._rankings[cls] = ranking.values
+        self._calls.append({
+            "purpose": "belief",
+            "object": cls,
+            "options": len(candidates),
+            "values": list(ranking.values),
+            "prompt_tokens": ranking.prompt_tokens,
+            "completion_tokens": ranking.completion_tokens,
+            "cached": ranking.cached,
+            "hallucinated": ranking.hallucinated,
+            "filled": ranking.filled,
+        })
+        return ranking.values
+
+
+def _fingerprint(world: WorldState | None) -> tuple:
+    """What W knows, to tell a replan that learned something from one that did not."""
+    if world is None:
+        return ()
+    return (
+        world.location,
+        world.held,
+        tuple(sorted(world.at.items())),
+        frozenset(world.opened),
+        frozenset(world.contents_seen),
+        frozenset(world.cleaned),
+        frozenset(world.heated),
+        frozenset(world.cooled),
+        frozenset(world.examined),
+        frozenset(world.here()),
+        tuple(world.placeholders),
     )

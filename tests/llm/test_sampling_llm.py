@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import random
 
 import pytest
@@ -38,7 +37,8 @@ def test_valid_ranking_and_the_question_asked(openai_server, client):
     system, user = request.messages
     assert FACTS in system["content"]
     assert "(inReceptacle mug_1 ?x)" in user["content"]
-    assert json.dumps(OPTIONS) in user["content"] and "3 most likely" in user["content"]
+    assert "Options for ?x: " + " ".join(OPTIONS) in user["content"]
+    assert "3 likeliest" in user["content"]
     assert request.params["temperature"] == 0.0
     assert ranking.prompt_tokens == prompt_tokens(request.messages)
     assert ranking.completion_tokens == count_tokens('["fridge_1", "countertop_1", "cabinet_10"]')
@@ -71,7 +71,7 @@ def test_top_n_is_capped_by_the_options(openai_server, client):
     openai_server.push('["b", "a"]')
     ranking = rank_candidates(client, FACTS, "inReceptacle", "mug_1", ["a", "b"], 5)
     assert ranking.values == ("b", "a")
-    assert "2 most likely" in openai_server.chat_requests[0].messages[1]["content"]
+    assert "2 likeliest" in openai_server.chat_requests[0].messages[1]["content"]
     assert rank_candidates(client, FACTS, "inReceptacle", "mug_1", [], 3).values == ()
     assert len(openai_server.chat_requests) == 1  # no options: no call
 

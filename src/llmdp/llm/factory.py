@@ -12,7 +12,7 @@ NO_ENDPOINT = (
     "--language llm / --sampler llm need an LLM endpoint: set OPENAI_API_KEY (OpenAI), or "
     "OPENAI_BASE_URL / --base-url for a local OpenAI-compatible server (e.g. "
     "http://localhost:8000/v1 for vLLM, http://localhost:11434/v1 for Ollama); "
-    "or use --language offline"
+    "or run offline (--language offline, --sampler random)"
 )
 
 

@@ -1,0 +1,65 @@
+"""`llmdp eval`'s LLM options: checked up front with one clear line, carried into RunConfig."""
+
+from __future__ import annotations
+
+import pytest
+
+from llmdp.agent_factory import build_sampler
+from llmdp.cli import build_parser
+from llmdp.cli import main as llmdp
+from llmdp.config import RunConfig
+from llmdp.errors import ConfigError
+from llmdp.evaluate import config_from_args
+from llmdp.sampling_llm import LLMSampler
+
+
+@pytest.fixture(autouse=True)
+def no_endpoint(monkeypatch: pytest.MonkeyPatch, tmp_path) -> None:
+    for name in ("OPENAI_API_KEY", "OPENAI_BASE_URL"):
+        monkeypatch.delenv(name, raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+
+
+def config(*args: str) -> RunConfig:
+    return config_from_args(build_parser().parse_args(["eval", *args]))
+
+
+def test_llm_options_reach_the_config_but_not_its_identity() -> None:
+    c = config("--language", "llm", "--sampler", "llm", "--base-url", "http://127.0.0.1:9/v1",
+               "--cache", "/tmp/x.sqlite", "--llm-timeout", "5", "--llm-retries", "0",
+               "--resample-every-replan")
+    assert (c.cache, c.no_cache, c.llm_timeout, c.llm_retries) == ("/tmp/x.sqlite", False, 5.0, 0)
+    assert c.resample_every_replan and c.out.endswith("llm-llm-n3-every-s1")
+    same = RunConfig(**{**c.__dict__, "cache": None, "no_cache": True, "llm_timeout": 60.0})
+    assert same.identity() == c.identity()
+    other = RunConfig(**{**c.__dict__, "resample_every_replan": False})
+    assert other.identity() != c.identity()  # a different run, not a resumable one
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("--sampler", "llm"), "OPENAI_BASE_URL / --base-url"),
+        (("--language", "llm"), "OPENAI_API_KEY"),
+        (("--llm-timeout", "0"), "--llm-timeout must be positive"),
+        (("--llm-retries", "-1"), "--llm-retries must be 0 or more"),
+        (("--cache", "c.sqlite", "--no-cache"), "contradict"),
+        (("--resample-every-replan",), "only applies to --sampler llm"),
+    ],
+)
+def test_bad_llm_options_are_one_clear_line(args, message, capsys) -> None:
+    with pytest.raises(ConfigError, match=message.replace("?", r"\?")):
+        config(*args)
+    assert llmdp(["eval", *args, "--limit", "1", "--workers", "2"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("llmdp: error:") and message in err[0]
+
+
+def test_the_sampler_factory_needs_an_endpoint_and_builds_the_llm_sampler() -> None:
+    offline = RunConfig(out="x", sampler="llm")
+    with pytest.raises(ConfigError, match="OPENAI_BASE_URL"):
+        build_sampler(offline)
+    sampler = build_sampler(RunConfig(out="x", sampler="llm", base_url="http://127.0.0.1:9/v1",
+                                      resample_every_replan=True, no_cache=True))
+    assert isinstance(sampler, LLMSampler) and sampler.resample_every_replan
+    assert build_sampler(RunConfig(out="x")).name == "random"
