@@ -93,6 +93,11 @@ class LLMDPAgent:
                     episode.trace.append(record)
                     return episode
                 plan = list(choice.plan)
+                worlds = record.get("worlds", [])
+                if _uses_placeholder(plan[0], world) and choice.world < len(worlds):
+                    # The plan acts on an object nobody has seen (e.g. a lamp assumed in a closed
+                    # drawer here): look where that world puts it instead, then replan.
+                    plan = [_look_for(plan[0], world, worlds[choice.world])]
             action = plan.pop(0)
             command = self._command(action, world, env, admissible)
             step = env.step(command)
@@ -223,7 +228,21 @@ def _verify_choice(
         if result.plan or not sample:
             continue
         for obj, receptacle in sorted(sample.items()):
-            if receptacle != world.location:
-                step = Action("GotoReceptacle", (receptacle,))
-                return Choice(index, (step,), f"look for {obj} at {alfworld_name(receptacle)}")
+            step = _look_at(world, receptacle)
+            return Choice(index, (step,), f"look for {obj} at {alfworld_name(receptacle)}")
     return None
+
+
+def _look_at(world: WorldState, receptacle: str) -> Action:
+    """The step that shows a receptacle's contents: go there; if there, open it or examine it
+    (a "go to" where the agent stands is sent as "examine", see `_command`)."""
+    if receptacle in world.here() and receptacle in world.openable \
+            and receptacle not in world.opened:
+        return Action("OpenReceptacle", (receptacle,))
+    return Action("GotoReceptacle", (receptacle,))
+
+
+def _look_for(action: Action, world: WorldState, sample: World) -> Action:
+    """Look at the receptacle where the sampled world puts the first unseen object `action` uses."""
+    obj = next(a for a in action.args if is_placeholder(a))
+    return _look_at(world, sample.get(obj, action.args[-1]))

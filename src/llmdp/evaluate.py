@@ -116,7 +116,7 @@ def config_from_args(args: argparse.Namespace) -> RunConfig:
         from llmdp.llm.factory import NO_ENDPOINT
 
         raise ConfigError(NO_ENDPOINT)  # here, not in worker processes that would just die
-    if args.agent == "react" and args.language == "offline":
+    if args.agent == "react" and (args.language == "offline" or not endpoint):
         raise ConfigError("--agent react is LLM-only: it has no offline mode; configure an "
                           "endpoint (OPENAI_BASE_URL / OPENAI_API_KEY, --base-url)")
     name = (f"react-{args.model or 'model'}" if args.agent == "react"
