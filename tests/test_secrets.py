@@ -1,0 +1,42 @@
+"""An API key never lands in anything a run writes; the cache is private to the user."""
+
+from __future__ import annotations
+
+import os
+import stat
+from pathlib import Path
+
+from llmdp.cli import main as llmdp
+from tests.support.scripted_model import KnowingModel
+
+SECRET = "sk-test-SECRET-6d1f0c9a77"
+
+
+def test_key_appears_in_no_file_of_a_run_and_the_cache_is_private(openai_server, monkeypatch,
+                                                                  tmp_path: Path, capsys) -> None:
+    monkeypatch.setenv("OPENAI_API_KEY", SECRET)
+    monkeypatch.delenv("OPENAI_BASE_URL", raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    openai_server.handler = KnowingModel(seed=3)
+    out = tmp_path / "run"
+    code = llmdp(["eval", "--split", "valid_train", "--limit", "1", "--workers", "1",
+                  "--no-progress", "--language", "llm", "--sampler", "llm", "--base-url",
+                  openai_server.url, "--model", "scripted", "--out", str(out)])
+    printed = capsys.readouterr()
+    assert code == 0
+    assert openai_server.chat_requests, "the run must have talked to the server"
+    # The key went to the server (that is its job) ...
+    assert any(SECRET in str(r.headers) for r in openai_server.chat_requests)
+    # ... and nowhere else: not the console, the run folder, nor the cache.
+    assert SECRET not in printed.out + printed.err
+    written = [p for p in tmp_path.rglob("*") if p.is_file()]
+    assert any(p.name == "config.json" for p in written)
+    assert any(p.suffix == ".sqlite" for p in written)
+    for path in written:
+        assert SECRET.encode() not in path.read_bytes(), f"{path} holds the API key"
+    cache = next(p for p in written if p.suffix == ".sqlite")
+    assert stat.S_IMODE(cache.stat().st_mode) & 0o077 == 0  # not readable by group or others
+    umask = os.umask(0)
+    os.umask(umask)
+    results = out / "results.jsonl"
+    assert stat.S_IMODE(results.stat().st_mode) == 0o666 & ~umask  # the user's default
