@@ -29,7 +29,7 @@ def test_llm_options_reach_the_config_but_not_its_identity() -> None:
                "--cache", "/tmp/x.sqlite", "--llm-timeout", "5", "--llm-retries", "0",
                "--resample-every-replan")
     assert (c.cache, c.no_cache, c.llm_timeout, c.llm_retries) == ("/tmp/x.sqlite", False, 5.0, 0)
-    assert c.resample_every_replan and c.out.endswith("llm-llm-n3-every-s1")
+    assert c.resample_every_replan and c.out.endswith("llm-llm-expected-n3-every-s1")
     same = RunConfig(**{**c.__dict__, "cache": None, "no_cache": True, "llm_timeout": 60.0})
     assert same.identity() == c.identity()
     other = RunConfig(**{**c.__dict__, "resample_every_replan": False})
@@ -62,4 +62,4 @@ def test_the_sampler_factory_needs_an_endpoint_and_builds_the_llm_sampler() -> N
     sampler = build_sampler(RunConfig(out="x", sampler="llm", base_url="http://127.0.0.1:9/v1",
                                       resample_every_replan=True, no_cache=True))
     assert isinstance(sampler, LLMSampler) and sampler.resample_every_replan
-    assert build_sampler(RunConfig(out="x")).name == "random"
+    assert build_sampler(RunConfig(out="x")).name == "prior"  # the default since the ablation

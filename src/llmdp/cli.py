@@ -14,6 +14,8 @@ COMMANDS = {
     "report": ("llmdp.eval.report", "the paper's tables and an HTML report for one or more runs"),
     "play": ("llmdp.play", "play one game in the terminal, with the agent's hints"),
     "bench": ("llmdp.bench_cli", "speed benchmarks: planner paths, or env vs agent and workers"),
+    "prior": ("llmdp.prior_cli", "fit the location prior on train games, or show what it believes"),
+    "ablate": ("llmdp.ablation", "a sampler x selector x n grid on a split, as one table"),
     "replay": ("llmdp.replay", "play each game's expert walkthrough (smoke test, env speed)"),
 }
 

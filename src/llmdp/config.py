@@ -26,8 +26,8 @@ class RunConfig:
     language: str = "offline"
     model: str | None = None
     base_url: str | None = None
-    sampler: str = "random"
-    selector: str = "shortest"
+    sampler: str = "prior"
+    selector: str = "expected"
     n: int = 3
     seed: int = 1
     fallback: bool = True

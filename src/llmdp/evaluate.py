@@ -47,10 +47,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--resample-every-replan", action="store_true",
                         help="--sampler llm: ask the LLM again at every replan (the paper's "
                              "behaviour) instead of once per object and episode")
-    parser.add_argument("--sampler", default="random", choices=sorted(SAMPLERS),
-                        help="belief sampler")
-    parser.add_argument("--selector", default="shortest", choices=sorted(SELECTORS),
-                        help="action selector")
+    parser.add_argument("--sampler", default="prior", choices=sorted(SAMPLERS),
+                        help="belief sampler (prior: learned from train games; random: the "
+                             "paper's LLM-DP-random; llm: the paper's LLM-DP)")
+    parser.add_argument("--selector", default="expected", choices=sorted(SELECTORS),
+                        help="action selector (expected: fewest expected search steps; "
+                             "shortest: the paper's)")
     parser.add_argument("--n", type=int, default=3, help="worlds sampled per replan")
     parser.add_argument("--seed", type=int, default=1, help="run seed (fixes every random choice)")
     parser.add_argument("--no-fallback", dest="fallback", action="store_false",
@@ -120,7 +122,7 @@ def config_from_args(args: argparse.Namespace) -> RunConfig:
         raise ConfigError("--agent react is LLM-only: it has no offline mode; configure an "
                           "endpoint (OPENAI_BASE_URL / OPENAI_API_KEY, --base-url)")
     name = (f"react-{args.model or 'model'}" if args.agent == "react"
-            else f"{language}-{args.sampler}-n{args.n}")
+            else f"{language}-{args.sampler}-{args.selector}-n{args.n}")
     if args.resample_every_replan:
         name += "-every"
     out = args.out or f"runs/{args.split}-{name}-s{args.seed}"

@@ -41,7 +41,8 @@ def test_results_lines_and_config(first_run: Path) -> None:
         assert record["game"].startswith("valid_train/")
         assert (first_run / "traces" / (record["game"].replace("/", "__") + ".jsonl")).exists()
     config = json.loads((first_run / "config.json").read_text())
-    assert config["sampler"] == "random" and config["n"] == 3 and config["seed"] == 1
+    assert config["sampler"] == "prior" and config["selector"] == "expected"
+    assert config["n"] == 3 and config["seed"] == 1
 
 
 def test_resume_skips_finished_games(first_run: Path, tmp_path: Path) -> None:

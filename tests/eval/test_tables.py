@@ -229,7 +229,7 @@ def test_print_table_for_one_run_in_memory() -> None:
     buffer = io.StringIO()
     console = Console(file=buffer, width=220, color_system=None)
     print_table(results[:6], console, config={"agent": "llmdp", "language": "offline",
-                                               "sampler": "random", "n": 3},
+                                               "sampler": "random", "selector": "shortest", "n": 3},
                 title="partial results (interrupted)")
     text = buffer.getvalue()
     assert "partial results (interrupted)" in text and "LLM-DP (offline, random, n=3)" in text
