@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from llmdp.world.observe import (
@@ -225,6 +225,7 @@ def test_unknown_text_is_unknown(text: str) -> None:
     assert parse_observation(text).kind is Kind.UNKNOWN
 
 
+@settings(max_examples=2000, deadline=None)
 @given(st.text())
 def test_any_text_parses_without_error(text: str) -> None:
     obs = parse_observation(text)
