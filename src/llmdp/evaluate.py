@@ -15,6 +15,7 @@ from llmdp.envs.games import list_games
 from llmdp.errors import ConfigError
 from llmdp.eval.records import write_results
 from llmdp.eval.runner import load_results, pending_games, record, results_path, run_episode_safely
+from llmdp.planners import PLANNERS
 from llmdp.sampling import SAMPLERS
 from llmdp.selector import SELECTORS
 
@@ -58,6 +59,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--no-fallback", dest="fallback", action="store_false",
                         help="no random resampling when no sampled world gives a plan")
     parser.add_argument("--step-limit", type=int, default=50, help="actions per episode")
+    parser.add_argument("--planner", default="bfsf", choices=sorted(PLANNERS),
+                        help="bfsf: our grounding fed to LAPKT's BFS(f) (fast); bfsf-pddl: PDDL "
+                             "text through Tarski and clingo (the reference path)")
     parser.add_argument("--planner-timeout", type=float, default=10.0,
                         help="seconds per planning problem")
     parser.add_argument("--limit", type=int, default=None, help="only the first K games")
@@ -130,8 +134,8 @@ def config_from_args(args: argparse.Namespace) -> RunConfig:
         out=out, split=args.split, data=args.data, agent=args.agent, language=language,
         model=args.model, base_url=args.base_url, sampler=args.sampler, selector=args.selector,
         n=args.n, seed=args.seed, fallback=args.fallback, step_limit=args.step_limit,
-        planner_timeout=args.planner_timeout, limit=args.limit, workers=args.workers,
-        retry_errors=args.retry_errors,
+        planner=args.planner, planner_timeout=args.planner_timeout, limit=args.limit,
+        workers=args.workers, retry_errors=args.retry_errors,
         progress=args.progress, react_show_admissible=args.react_show_admissible,
         react_max_context=args.react_max_context, cache=args.cache, no_cache=args.no_cache,
         llm_timeout=args.llm_timeout, llm_retries=args.llm_retries,
