@@ -20,20 +20,14 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
+from llmdp.envs.games import TASK_PREFIXES
 from llmdp.errors import DataError
 from llmdp.pddl.domain import type_facts
 from llmdp.pddl.goal import parse_goal
 from llmdp.pddl.model import Atom, Problem
 from llmdp.pddl.printer import problem_text
 
-TASK_TYPES = {
-    "pick_and_place_simple": "put",
-    "look_at_obj_in_light": "examine",
-    "pick_clean_then_place_in_recep": "clean",
-    "pick_heat_then_place_in_recep": "heat",
-    "pick_cool_then_place_in_recep": "cool",
-    "pick_two_obj_and_place": "puttwo",
-}
+TASK_TYPES = TASK_PREFIXES  # folder-name prefix -> task type, as the game lister reads it
 _STATE = {"clean": "isClean", "heat": "isHot", "cool": "isCool"}
 
 

@@ -115,6 +115,18 @@ def run_bfsf(bfsf) -> tuple[list[str], float]:
     return [line for line in lines if line.startswith("(")], elapsed
 
 
+def search(bfsf, start: float) -> PlanResult:
+    """Run BFS(f) on a loaded task: SOLVED with the plan, or UNSOLVABLE when none exists."""
+    ground_s = time.perf_counter() - start
+    lines, search_s = run_bfsf(bfsf)
+    plan = parse_plan(lines)
+    wall = time.perf_counter() - start
+    if not lines:
+        return PlanResult(PlanStatus.UNSOLVABLE, (), wall, ground_s, search_s,
+                          "BFS(f) exhausted the reachable states without reaching the goal")
+    return PlanResult(PlanStatus.SOLVED, plan, wall, ground_s, search_s)
+
+
 def error_result(error: Exception, start: float) -> PlanResult:
     """An ERROR `PlanResult` naming what went wrong (and the memory cap when that was it)."""
     message = f"{type(error).__name__}: {error}"

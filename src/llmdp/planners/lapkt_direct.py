@@ -14,7 +14,7 @@ import time
 from llmdp.pddl.domain import derived_facts
 from llmdp.pddl.model import Problem
 from llmdp.pddl.simulate import satisfied
-from llmdp.planners._lapkt import error_result, import_lapkt, new_bfsf, parse_plan, run_bfsf
+from llmdp.planners._lapkt import error_result, import_lapkt, new_bfsf, search
 from llmdp.planners.base import PlanResult, PlanStatus
 from llmdp.planners.compile import GOAL_PREDICATE
 from llmdp.planners.ground import GroundTask, Unreachable, ground
@@ -84,13 +84,6 @@ class BfsfPlanner:
                 return PlanResult(PlanStatus.UNSOLVABLE, (), time.perf_counter() - start,
                                   time.perf_counter() - start, message=str(e))
             bfsf, _keep = load_task(task, problem.name or "problem")
-            ground_s = time.perf_counter() - start
-            lines, search_s = run_bfsf(bfsf)
-            plan = parse_plan(lines)
+            return search(bfsf, start)
         except Exception as e:  # noqa: BLE001 - every failure becomes a status, never a crash
             return error_result(e, start)
-        wall = time.perf_counter() - start
-        if not lines:
-            return PlanResult(PlanStatus.UNSOLVABLE, (), wall, ground_s, search_s,
-                              "BFS(f) exhausted the reachable states without reaching the goal")
-        return PlanResult(PlanStatus.SOLVED, plan, wall, ground_s, search_s)

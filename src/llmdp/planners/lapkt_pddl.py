@@ -16,7 +16,7 @@ from llmdp.pddl.domain import derived_facts, domain_text
 from llmdp.pddl.model import Atom, Not, Problem
 from llmdp.pddl.printer import formula_text, problem_text
 from llmdp.pddl.simulate import satisfied
-from llmdp.planners._lapkt import error_result, import_lapkt, new_bfsf, parse_plan, run_bfsf
+from llmdp.planners._lapkt import error_result, import_lapkt, new_bfsf, search
 from llmdp.planners.base import PlanResult, PlanStatus
 from llmdp.planners.compile import GOAL_ACTION, GOAL_PREDICATE, Disjunct, goal_disjuncts
 
@@ -141,13 +141,6 @@ class BfsfPddlPlanner:
                                   message="clingo finds the goal unreachable even ignoring "
                                           "deletes")
             bfsf, _keep = loaded
-            ground_s = time.perf_counter() - start
-            lines, search_s = run_bfsf(bfsf)
-            plan = parse_plan(lines)
+            return search(bfsf, start)
         except Exception as e:  # noqa: BLE001 - every failure becomes a status, never a crash
             return error_result(e, start)
-        wall = time.perf_counter() - start
-        if not lines:
-            return PlanResult(PlanStatus.UNSOLVABLE, (), wall, ground_s, search_s,
-                              "BFS(f) exhausted the reachable states without reaching the goal")
-        return PlanResult(PlanStatus.SOLVED, plan, wall, ground_s, search_s)
