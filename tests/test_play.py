@@ -45,12 +45,12 @@ def test_piped_walkthrough_wins(data_dir: Path) -> None:
     assert "[2] > go to desk 1" in out and "You move the alarmclock 3 to the desk 1." in out
 
 
-def test_help_commands_and_hint_without_an_agent(data_dir: Path) -> None:
+def test_help_commands_and_the_agents_hint(data_dir: Path) -> None:
     code, out = session(data_dir, ["help", "commands", "hint", "fly to the moon", "restart",
                                    "go to desk 1", "quit"])
     assert code == 1 and out.rstrip().endswith("left the game without winning")
     assert "`commands`" in out and "  go to sidetable 1\n" in out
-    assert play.NO_HINT in out
+    assert "hint: go to " in out  # the agent's own suggestion (llmdp.hint)
     assert "Nothing happens.\n(that command does not apply here" in out
     assert "[0] > go to desk 1" in out  # restart started the count again
 

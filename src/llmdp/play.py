@@ -83,6 +83,10 @@ def main(
     stdin = stdin if stdin is not None else sys.stdin
     out = stdout if stdout is not None else sys.stdout
     suggest = suggest if suggest is not None else getattr(args, "suggest", None)
+    if suggest is None:
+        from llmdp.hint import agent_suggestion
+
+        suggest = agent_suggestion
     interactive = stdin.isatty() and out.isatty()
     game = resolve_game(args.game, getattr(args, "data", None))
     env = AlfworldEnv(game, step_limit=getattr(args, "step_limit", DEFAULT_STEP_LIMIT))
