@@ -13,7 +13,7 @@ import time
 from collections import Counter
 from dataclasses import dataclass, field, replace
 
-from llmdp.commands import alfworld_name, to_command
+from llmdp.commands import to_command
 from llmdp.envs.alfworld import NOTHING_HAPPENS, AlfworldEnv
 from llmdp.errors import GoalError, LLMDPError
 from llmdp.language.base import LanguageModel
@@ -23,6 +23,7 @@ from llmdp.plan_polish import eliminate_actions
 from llmdp.planners.base import PlanResult
 from llmdp.sampling import BeliefSampler, RandomSampler, World
 from llmdp.selector import ActionSelector, Choice, SelectionContext
+from llmdp.world.names import to_alfworld
 from llmdp.world.state import WorldState, is_placeholder
 
 MAX_REPLANS_WITHOUT_PROGRESS = 8  # consecutive failed actions before giving up on an episode
@@ -229,7 +230,7 @@ def _verify_choice(
             continue
         for obj, receptacle in sorted(sample.items()):
             step = _look_at(world, receptacle)
-            return Choice(index, (step,), f"look for {obj} at {alfworld_name(receptacle)}")
+            return Choice(index, (step,), f"look for {obj} at {to_alfworld(receptacle)}")
     return None
 
 

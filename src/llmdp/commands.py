@@ -1,23 +1,14 @@
-"""Translate plan actions into the game's commands (and PDDL names back into ALFWorld names)."""
+"""Translate plan actions into the game's commands (names both ways: `llmdp.world.names`)."""
 
 from __future__ import annotations
 
 from llmdp.pddl.model import Action
-
-
-def alfworld_name(pddl_name: str) -> str:
-    """`alarmclock_1` -> `alarmclock 1`."""
-    return pddl_name.replace("_", " ")
-
-
-def pddl_name(alfworld: str) -> str:
-    """`alarmclock 1` -> `alarmclock_1`."""
-    return alfworld.strip().lower().replace(" ", "_")
+from llmdp.world.names import to_alfworld
 
 
 def to_command(action: Action, put_template: str = "move {o} to {r}") -> str:
     """The ALFWorld command for one plan step; `put_template` is the game's PutObject spelling."""
-    args = [alfworld_name(a) for a in action.args]
+    args = [to_alfworld(a) for a in action.args]
     name = action.name.lower()
     if name == "gotoreceptacle":
         return f"go to {args[-1]}"

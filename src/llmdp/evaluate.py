@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 from dataclasses import asdict
 from pathlib import Path
 
@@ -13,7 +12,7 @@ from rich.console import Console
 from llmdp.config import RunConfig, check_resume
 from llmdp.envs.games import list_games
 from llmdp.errors import ConfigError
-from llmdp.eval.records import write_results
+from llmdp.eval.records import repair, write_results
 from llmdp.eval.runner import load_results, pending_games, record, results_path, run_episode_safely
 from llmdp.planners import PLANNERS
 from llmdp.sampling import SAMPLERS
@@ -169,20 +168,17 @@ def main(args: argparse.Namespace) -> int:
     prepare_out(out)
     check_resume(config, out)
     (out / "config.json").write_text(config.to_json(), encoding="utf-8")
-    results = load_results(out)
-    from llmdp.eval.records import repair
-
     dropped = repair(results_path(out))
     if dropped:
         console.print(f"repaired {results_path(out)}: dropped {dropped} truncated line(s)")
-        results = load_results(out)
+    results = load_results(out)
     if config.retry_errors:
         kept = [r for r in results if not r.error]
         if len(kept) != len(results):
             write_results(results_path(out), kept)
             console.print(f"retrying {len(results) - len(kept)} episode(s) that ended in an error")
         results = kept
-    todo = pending_games(games, results, retry_errors=False)
+    todo = pending_games(games, results)
     names = {g.name for g in games}
     done = [r for r in results if r.game in names]
     if len(todo) < len(games):
@@ -229,6 +225,3 @@ def main(args: argparse.Namespace) -> int:
         return 130
     return 0
 
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main(argparse.Namespace()))

@@ -7,8 +7,8 @@ import random
 import re
 from types import SimpleNamespace
 
-from llmdp.commands import pddl_name
 from llmdp.pddl.model import Action
+from llmdp.world.names import to_pddl as pddl_name
 
 _COMMANDS = [
     (re.compile(r"^go to (.+)$"), lambda m, w: Action("GotoReceptacle", (pddl_name(m[1]),))),

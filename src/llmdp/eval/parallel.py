@@ -20,23 +20,17 @@ from llmdp.config import RunConfig
 from llmdp.envs.games import Game
 from llmdp.errors import LLMDPError
 from llmdp.eval.records import EpisodeResult
+from llmdp.planners._lapkt import silence_stdout_for_good  # loads no native code
 
 POLL_S = 0.5
 MAX_FAILED_STARTS = 3
-
-
-def _silence_native_stdout() -> None:
-    """Native planner code prints to fd 1; a worker's stdout is never used, so send it away."""
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(devnull, 1)
-    os.close(devnull)
 
 
 def _worker(config_dict: dict, tasks, events, worker_id: int) -> None:
     from llmdp.agent_factory import build_agent
     from llmdp.eval.runner import run_episode_safely
 
-    _silence_native_stdout()
+    silence_stdout_for_good()
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     parent = os.getppid()
     config = RunConfig(**config_dict)

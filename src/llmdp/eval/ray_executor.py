@@ -26,6 +26,7 @@ from llmdp.config import RunConfig
 from llmdp.envs.games import GAME_FILE, JSON_DIR, Game, resolve_data_dir
 from llmdp.errors import ConfigError, DataError, LLMDPError
 from llmdp.eval.records import EpisodeResult
+from llmdp.planners._lapkt import silence_stdout_for_good  # loads no native code
 
 MAX_FAILED_STARTS = 3
 CONNECT_TIMEOUT_S = 5.0
@@ -62,7 +63,7 @@ class EpisodeActor:
     def __init__(self, config_dict: dict) -> None:
         from llmdp.agent_factory import build_agent
 
-        _silence_native_stdout()
+        silence_stdout_for_good()
         self._config = RunConfig(**config_dict)
         self._stack = ExitStack()
         self._play = self._stack.enter_context(build_agent(self._config, console=None))
@@ -79,13 +80,6 @@ class EpisodeActor:
 
     def close(self) -> None:
         self._stack.close()
-
-
-def _silence_native_stdout() -> None:
-    """Native planner code prints to fd 1; an actor's stdout is never used, so send it away."""
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    os.dup2(devnull, 1)
-    os.close(devnull)
 
 
 def connect(ray, address: str | None) -> bool:

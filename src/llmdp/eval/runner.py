@@ -29,10 +29,9 @@ def episode_rng(seed: int, game: Game) -> random.Random:
     return random.Random(int.from_bytes(digest[:8], "big"))
 
 
-def pending_games(games: Iterable[Game], results: list[EpisodeResult], retry_errors: bool
-                  ) -> list[Game]:
-    """Games without a result yet (and, with retry_errors, those whose result was an error)."""
-    done = {r.game for r in results if not (retry_errors and r.error)}
+def pending_games(games: Iterable[Game], results: list[EpisodeResult]) -> list[Game]:
+    """Games without a result yet (`--retry-errors` drops error results before asking)."""
+    done = {r.game for r in results}
     return [g for g in games if g.name not in done]
 
 

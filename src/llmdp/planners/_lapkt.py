@@ -14,8 +14,9 @@ from collections.abc import Iterator
 from pathlib import Path
 
 from llmdp.errors import PlannerError
-from llmdp.pddl.domain import canonical_action
-from llmdp.pddl.model import Action
+from llmdp.pddl.domain import canonical_action, derived_facts
+from llmdp.pddl.model import Action, Problem
+from llmdp.pddl.simulate import satisfied
 from llmdp.planners.base import PlanResult, PlanStatus
 from llmdp.planners.compile import GOAL_ACTION
 
@@ -113,6 +114,11 @@ def run_bfsf(bfsf) -> tuple[list[str], float]:
         raise PlannerError("BFS(f) wrote no plan file; the LAPKT build may be broken")
     lines = [line.strip() for line in plan_file.read_text().splitlines()]
     return [line for line in lines if line.startswith("(")], elapsed
+
+
+def goal_holds(problem: Problem) -> bool:
+    """Whether the goal is already true in the initial state (then the plan is empty)."""
+    return satisfied(problem.goal, derived_facts(problem.init), problem.objects)
 
 
 def search(bfsf, start: float) -> PlanResult:

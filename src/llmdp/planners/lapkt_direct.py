@@ -11,10 +11,8 @@ from __future__ import annotations
 
 import time
 
-from llmdp.pddl.domain import derived_facts
 from llmdp.pddl.model import Problem
-from llmdp.pddl.simulate import satisfied
-from llmdp.planners._lapkt import error_result, import_lapkt, new_bfsf, search
+from llmdp.planners._lapkt import error_result, goal_holds, import_lapkt, new_bfsf, search
 from llmdp.planners.base import PlanResult, PlanStatus
 from llmdp.planners.compile import GOAL_PREDICATE
 from llmdp.planners.ground import GroundTask, Unreachable, ground
@@ -75,7 +73,7 @@ class BfsfPlanner:
         """Plan for ``problem`` in this process."""
         start = time.perf_counter()
         try:
-            if satisfied(problem.goal, derived_facts(problem.init), problem.objects):
+            if goal_holds(problem):
                 return PlanResult(PlanStatus.SOLVED, (), time.perf_counter() - start,
                                   message="the goal already holds")
             try:

@@ -12,11 +12,10 @@ import copy
 import time
 
 from llmdp.errors import PlannerError
-from llmdp.pddl.domain import derived_facts, domain_text
+from llmdp.pddl.domain import domain_text
 from llmdp.pddl.model import Atom, Not, Problem
 from llmdp.pddl.printer import formula_text, problem_text
-from llmdp.pddl.simulate import satisfied
-from llmdp.planners._lapkt import error_result, import_lapkt, new_bfsf, search
+from llmdp.planners._lapkt import error_result, goal_holds, import_lapkt, new_bfsf, search
 from llmdp.planners.base import PlanResult, PlanStatus
 from llmdp.planners.compile import GOAL_ACTION, GOAL_PREDICATE, Disjunct, goal_disjuncts
 
@@ -130,7 +129,7 @@ class BfsfPddlPlanner:
         """Plan for ``problem`` in this process."""
         start = time.perf_counter()
         try:
-            if satisfied(problem.goal, derived_facts(problem.init), problem.objects):
+            if goal_holds(problem):
                 return PlanResult(PlanStatus.SOLVED, (), time.perf_counter() - start,
                                   message="the goal already holds")
             texts = compiled_pddl(problem)
