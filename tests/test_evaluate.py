@@ -1,4 +1,4 @@
-"""`llmdp eval`'s LLM options: checked up front with one clear line, carried into RunConfig."""
+"""`llmdp eval`'s options: checked up front with one clear line, carried into RunConfig."""
 
 from __future__ import annotations
 
@@ -63,3 +63,8 @@ def test_the_sampler_factory_needs_an_endpoint_and_builds_the_llm_sampler() -> N
                                       resample_every_replan=True, no_cache=True))
     assert isinstance(sampler, LLMSampler) and sampler.resample_every_replan
     assert build_sampler(RunConfig(out="x")).name == "prior"  # the default since the ablation
+
+
+def test_no_fast_engine_reaches_the_config_and_a_run_may_resume_with_either() -> None:
+    assert config().fast_engine and not config("--no-fast-engine").fast_engine
+    assert config("--no-fast-engine").identity() == config().identity()

@@ -12,7 +12,8 @@ from llmdp.errors import ConfigError
 # The LLM cache and its patience only change how answers are fetched, not which ones.
 NOT_IDENTITY = {"out", "limit", "workers", "data", "retry_errors", "progress",
                 "cache", "no_cache", "llm_timeout", "llm_retries",
-                "executor", "ray_address"}  # where episodes run, not what they compute
+                "executor", "ray_address",  # where episodes run, not what they compute
+                "fast_engine"}  # the memoised TextWorld gives the same text, only sooner
 
 
 @dataclass(frozen=True)
@@ -47,6 +48,7 @@ class RunConfig:
     resample_every_replan: bool = False
     executor: str = "local"  # local (processes on this machine) or ray (a Ray cluster)
     ray_address: str | None = None
+    fast_engine: bool = True  # memoised TextWorld internals (envs.textgen_cache, translate_cache)
 
     def identity(self) -> dict:
         """The fields two runs must share for one to resume the other."""

@@ -73,6 +73,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="--executor ray: the cluster to join (host:port, ray://host:port, "
                              "auto, or local for a new instance; default $RAY_ADDRESS, else a "
                              "running local cluster, else a new one)")
+    parser.add_argument("--no-fast-engine", dest="fast_engine", action="store_false",
+                        help="run TextWorld as shipped, without the memoised PDDL translation "
+                             "and text-grammar parsing (same results, slower)")
     parser.add_argument("--retry-errors", action="store_true",
                         help="re-run only the episodes that ended in an error")
     parser.add_argument("--no-progress", dest="progress", action="store_false",
@@ -139,7 +142,7 @@ def config_from_args(args: argparse.Namespace) -> RunConfig:
         react_max_context=args.react_max_context, cache=args.cache, no_cache=args.no_cache,
         llm_timeout=args.llm_timeout, llm_retries=args.llm_retries,
         resample_every_replan=args.resample_every_replan,
-        executor=args.executor, ray_address=args.ray_address,
+        executor=args.executor, ray_address=args.ray_address, fast_engine=args.fast_engine,
     )
 
 

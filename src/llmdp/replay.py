@@ -28,10 +28,10 @@ class ReplayResult:
     step_s: float
 
 
-def replay_game(game: Game, fast_reset: bool = True) -> ReplayResult:
+def replay_game(game: Game, fast_engine: bool = True) -> ReplayResult:
     """Play one game's walkthrough through the adapter."""
     start = time.perf_counter()
-    with AlfworldEnv(game, fast_reset=fast_reset) as env:
+    with AlfworldEnv(game, fast_engine=fast_engine) as env:
         env.reset()
         reset_s = time.perf_counter() - start
         won, steps = False, 0
@@ -49,8 +49,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--split", default="valid_unseen", help="split to replay")
     parser.add_argument("--data", default=None, help="ALFWorld data folder (else $ALFWORLD_DATA)")
     parser.add_argument("--limit", type=int, default=None, help="replay only the first K games")
-    parser.add_argument("--no-fast-reset", dest="fast_reset", action="store_false",
-                        help="load games as TextWorld ships (no memoised PDDL translation)")
+    parser.add_argument("--no-fast-engine", "--no-fast-reset", dest="fast_engine",
+                        action="store_false",
+                        help="run TextWorld as shipped (no memoised PDDL translation or "
+                             "text-grammar parsing)")
 
 
 def main(args: argparse.Namespace) -> int:
@@ -60,7 +62,7 @@ def main(args: argparse.Namespace) -> int:
         games = games[: args.limit]
     start = time.perf_counter()
     results = [
-        replay_game(game, args.fast_reset)
+        replay_game(game, args.fast_engine)
         for game in track(games, description=f"replay {args.split}", console=console,
                           disable=not console.is_terminal)
     ]

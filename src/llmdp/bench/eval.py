@@ -1,10 +1,10 @@
 """`llmdp bench eval`: the environment alone vs the agent with 1 worker and with all cores.
 
 In one run on the same games it measures the expert replay (the floor under any agent; with and
-without the memoised PDDL translation of `envs.translate_cache`), then `llmdp eval` with one
-worker and with every core, each in a fresh subprocess so that their peak memory can be read
-from the kernel (`RUSAGE_CHILDREN` keeps the largest resident size of any waited-for child). It
-ends with one machine-readable line:
+without the memoised TextWorld internals of `envs.translate_cache` and `envs.textgen_cache`),
+then `llmdp eval` with one worker and with every core, each in a fresh subprocess so that their
+peak memory can be read from the kernel (`RUSAGE_CHILDREN` keeps the largest resident size of
+any waited-for child). It ends with one machine-readable line:
 
     eval overhead=<eval 1 worker / replay> speedup=<1 worker / all cores> peak_rss_mb=<max>
 """
@@ -58,10 +58,10 @@ def main(argv: list[str] | None = None) -> int:
     console = Console()
     rows: list[tuple[str, float, str]] = []
     with tempfile.TemporaryDirectory(prefix="llmdp-bench-") as tmp:
-        replay_slow, _ = _run([*llmdp, "replay", *common, *limit, "--no-fast-reset"])
+        replay_slow, _ = _run([*llmdp, "replay", *common, *limit, "--no-fast-engine"])
         rows.append(("replay (TextWorld as shipped)", replay_slow, ""))
         replay, _ = _run([*llmdp, "replay", *common, *limit])
-        rows.append(("replay (memoised translation)", replay, f"{replay_slow / replay:.2f}x"))
+        rows.append(("replay (memoised engine)", replay, f"{replay_slow / replay:.2f}x"))
         out1, out_n = Path(tmp, "w1"), Path(tmp, "wn")
         eval1, peak1 = _run([*llmdp, "eval", *common, *limit, "--out", str(out1),
                              "--workers", "1", "--no-progress"])

@@ -14,7 +14,7 @@ from contextlib import redirect_stdout
 from dataclasses import dataclass
 from pathlib import Path
 
-from llmdp.envs import translate_cache
+from llmdp.envs import textgen_cache, translate_cache
 from llmdp.envs.games import Game, read_game_file, task_type_of
 from llmdp.errors import DataError
 
@@ -64,7 +64,7 @@ class AlfworldEnv:
     """One ALFWorld game: `reset()`, then `step(command)` until `done`."""
 
     def __init__(self, game: Game | Path | str, step_limit: int = DEFAULT_STEP_LIMIT,
-                 fast_reset: bool = True) -> None:
+                 fast_engine: bool = True) -> None:
         if not isinstance(game, Game):
             path = Path(game)
             if path.is_dir():
@@ -74,7 +74,9 @@ class AlfworldEnv:
             raise ValueError("step_limit must be at least 1")
         self.game = game
         self.step_limit = step_limit
-        self.fast_reset = fast_reset  # memoise TextWorld's PDDL translation (translate_cache)
+        # memoise TextWorld's PDDL translation (translate_cache) and its text-grammar parsing
+        # (textgen_cache); False runs TextWorld exactly as shipped
+        self.fast_engine = fast_engine
         self.walkthrough: tuple[str, ...] = tuple(read_game_file(game.path).get("walkthrough", ()))
         self._env = None
         self._steps = 0
@@ -85,8 +87,9 @@ class AlfworldEnv:
         import textworld
         from alfworld.agents.environment.alfred_tw_env import AlfredDemangler, AlfredInfos
 
-        if self.fast_reset:
+        if self.fast_engine:
             translate_cache.install()
+            textgen_cache.install()
 
         infos = textworld.EnvInfos(won=True, admissible_commands=True, command_templates=True)
         try:

@@ -54,7 +54,8 @@ def run_episode_safely(play: Callable[[AlfworldEnv, random.Random], object], gam
     base = {"game": game.name, "task_type": game.task_type, "agent": config.agent,
             "seed": config.seed}
     try:
-        with AlfworldEnv(game, step_limit=config.step_limit) as env:
+        with AlfworldEnv(game, step_limit=config.step_limit,
+                         fast_engine=config.fast_engine) as env:
             episode = play(env, rng)
     except KeyboardInterrupt:
         raise
