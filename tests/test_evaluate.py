@@ -68,3 +68,8 @@ def test_the_sampler_factory_needs_an_endpoint_and_builds_the_llm_sampler() -> N
 def test_no_fast_engine_reaches_the_config_and_a_run_may_resume_with_either() -> None:
     assert config().fast_engine and not config("--no-fast-engine").fast_engine
     assert config("--no-fast-engine").identity() == config().identity()
+
+
+def test_label_names_the_row_without_changing_what_the_run_is() -> None:
+    assert config("--label", " mine ").label == "mine" and config().label is None
+    assert config("--label", "mine").identity() == config().identity()

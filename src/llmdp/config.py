@@ -13,7 +13,8 @@ from llmdp.errors import ConfigError
 NOT_IDENTITY = {"out", "limit", "workers", "data", "retry_errors", "progress",
                 "cache", "no_cache", "llm_timeout", "llm_retries",
                 "executor", "ray_address",  # where episodes run, not what they compute
-                "fast_engine"}  # the memoised TextWorld gives the same text, only sooner
+                "fast_engine",  # the memoised TextWorld gives the same text, only sooner
+                "label"}  # the row name in tables and reports
 
 
 @dataclass(frozen=True)
@@ -49,6 +50,7 @@ class RunConfig:
     executor: str = "local"  # local (processes on this machine) or ray (a Ray cluster)
     ray_address: str | None = None
     fast_engine: bool = True  # memoised TextWorld internals (envs.textgen_cache, translate_cache)
+    label: str | None = None  # row name in tables and reports (default: from the configuration)
 
     def identity(self) -> dict:
         """The fields two runs must share for one to resume the other."""

@@ -73,6 +73,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="--executor ray: the cluster to join (host:port, ray://host:port, "
                              "auto, or local for a new instance; default $RAY_ADDRESS, else a "
                              "running local cluster, else a new one)")
+    parser.add_argument("--label", default=None, metavar="NAME",
+                        help="this run's row name in tables and reports (default: built from "
+                             "the configuration, e.g. 'LLM-DP (offline, prior, expected, n=3)')")
     parser.add_argument("--no-fast-engine", dest="fast_engine", action="store_false",
                         help="run TextWorld as shipped, without the memoised PDDL translation "
                              "and text-grammar parsing (same results, slower)")
@@ -143,6 +146,7 @@ def config_from_args(args: argparse.Namespace) -> RunConfig:
         llm_timeout=args.llm_timeout, llm_retries=args.llm_retries,
         resample_every_replan=args.resample_every_replan,
         executor=args.executor, ray_address=args.ray_address, fast_engine=args.fast_engine,
+        label=args.label.strip() if args.label else None,
     )
 
 

@@ -258,3 +258,13 @@ def _edit_config(run: Path, **changes) -> None:
     config = json.loads(path.read_text())
     config.update(changes)
     path.write_text(json.dumps(config))
+
+
+def test_a_labelled_run_is_its_own_row_under_its_name(run_copy) -> None:
+    named = run_copy(LLMDP_RUNS[0], "named")
+    config = json.loads((named / "config.json").read_text())
+    (named / "config.json").write_text(json.dumps({**config, "label": "LLM-DP on vLLM"}))
+    summary = summarize([*LLMDP_RUNS, named])
+    assert [row.label for row in summary.rows] == [LLMDP, "LLM-DP on vLLM"]
+    assert summary.rows[0].seeds == (1, 2, 3) and summary.rows[1].seeds == (1,)
+    assert config_label({"agent": "react", "model": "m", "label": "ReAct, local"}) == "ReAct, local"

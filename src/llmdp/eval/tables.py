@@ -38,7 +38,10 @@ def _with_defaults(config: dict) -> dict:
     from llmdp.config import NOT_IDENTITY, RunConfig
 
     merged = {**asdict(RunConfig(out="")), **config}
-    return {k: v for k, v in merged.items() if k not in NOT_GROUPING and k not in NOT_IDENTITY}
+    kept = {k: v for k, v in merged.items() if k not in NOT_GROUPING and k not in NOT_IDENTITY}
+    if merged.get("label"):  # a named run is its own row, under its name
+        kept["label"] = merged["label"]
+    return kept
 FORMATS = ("rich", "markdown", "csv", "latex")
 Format = Literal["rich", "markdown", "csv", "latex"]
 RESULTS_FILE = "results.jsonl"
@@ -269,6 +272,8 @@ def config_label(config: dict, fallback: str = "run") -> str:
     """A short name for a configuration: "LLM-DP (offline, random, n=3)", "ReAct (gpt-4o)"."""
     if not config:
         return fallback
+    if config.get("label"):
+        return str(config["label"])
     agent = str(config.get("agent", "llmdp"))
     if agent == "react":
         return f"ReAct ({config['model']})" if config.get("model") else "ReAct"
