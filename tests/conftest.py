@@ -9,7 +9,10 @@ inspect ``openai_server.chat_requests``. Loopback never goes through a proxy (NO
 
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
+import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -20,6 +23,12 @@ from tests.support.openai_server import ScriptedOpenAIServer
 # The real ALFWorld games: $ALFWORLD_DATA, else ../shared/alfworld beside the repo (as in CI).
 _SHARED_DATA = Path(__file__).resolve().parents[2] / "shared" / "alfworld"
 os.environ.setdefault("ALFWORLD_DATA", str(_SHARED_DATA))
+# Translated games persist for the session only (tests write nothing under ~/.cache); the
+# subprocesses the tests start inherit it.
+if "LLMDP_TRANSLATIONS" not in os.environ:
+    _translations = tempfile.mkdtemp(prefix="llmdp-tests-translations-")
+    os.environ["LLMDP_TRANSLATIONS"] = _translations
+    atexit.register(shutil.rmtree, _translations, ignore_errors=True)
 
 
 @pytest.fixture

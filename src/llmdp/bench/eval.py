@@ -4,7 +4,9 @@ In one run on the same games it measures the expert replay (the floor under any 
 without the memoised TextWorld internals of `envs.translate_cache` and `envs.textgen_cache`),
 then `llmdp eval` with one worker and with every core, each in a fresh subprocess so that their
 peak memory can be read from the kernel (`RUSAGE_CHILDREN` keeps the largest resident size of
-any waited-for child). It ends with one machine-readable line:
+any waited-for child). Each of these is a first run (an empty on-disk translation memo); a last
+row repeats the all-cores eval with the memo its first run filled. It ends with one
+machine-readable line:
 
     eval overhead=<eval 1 worker / replay> speedup=<1 worker / all cores> peak_rss_mb=<max>
 """
@@ -25,10 +27,15 @@ from rich.console import Console
 from rich.table import Table
 
 
-def _run(cmd: list[str]) -> tuple[float, float]:
-    """Wall seconds of a child command and the peak RSS (MB) of any child so far."""
+def _run(cmd: list[str], translations: Path) -> tuple[float, float]:
+    """Wall seconds of a child command and the peak RSS (MB) of any child so far.
+
+    `translations` is the child's on-disk translation memo (envs.translate_cache): a fresh
+    folder times a first run over the games, a filled one a repeat run.
+    """
+    env = {**os.environ, "LLMDP_TRANSLATIONS": str(translations)}
     start = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
     wall = time.perf_counter() - start
     peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     return wall, peak_kb / 1024
@@ -58,20 +65,27 @@ def main(argv: list[str] | None = None) -> int:
     console = Console()
     rows: list[tuple[str, float, str]] = []
     with tempfile.TemporaryDirectory(prefix="llmdp-bench-") as tmp:
-        replay_slow, _ = _run([*llmdp, "replay", *common, *limit, "--no-fast-engine"])
+        fresh = iter(Path(tmp, f"translations-{i}") for i in range(4))  # first runs: cold
+        replay_slow, _ = _run([*llmdp, "replay", *common, *limit, "--no-fast-engine"],
+                              next(fresh))
         rows.append(("replay (TextWorld as shipped)", replay_slow, ""))
-        replay, _ = _run([*llmdp, "replay", *common, *limit])
+        replay, _ = _run([*llmdp, "replay", *common, *limit], next(fresh))
         rows.append(("replay (memoised engine)", replay, f"{replay_slow / replay:.2f}x"))
-        out1, out_n = Path(tmp, "w1"), Path(tmp, "wn")
+        out1, out_n, out_w = Path(tmp, "w1"), Path(tmp, "wn"), Path(tmp, "warm")
         eval1, peak1 = _run([*llmdp, "eval", *common, *limit, "--out", str(out1),
-                             "--workers", "1", "--no-progress"])
+                             "--workers", "1", "--no-progress"], next(fresh))
         plan1, calls1, won1 = _planner_seconds(out1)
         rows.append(("eval, 1 worker", eval1,
                      f"won {won1}, planning {plan1:.1f} s in {calls1} problems"))
+        filled = next(fresh)
         eval_n, peak = _run([*llmdp, "eval", *common, *limit, "--out", str(out_n),
-                             "--workers", str(args.workers), "--no-progress"])
+                             "--workers", str(args.workers), "--no-progress"], filled)
         _, _, won_n = _planner_seconds(out_n)
         rows.append((f"eval, {args.workers} workers", eval_n, f"won {won_n}"))
+        warm, _ = _run([*llmdp, "eval", *common, *limit, "--out", str(out_w),
+                        "--workers", str(args.workers), "--no-progress"], filled)
+        rows.append((f"eval, {args.workers} workers, a repeat run", warm,
+                     f"translations read from disk: {eval_n / warm:.2f}x"))
     scope = f"{args.split}, {args.limit} games" if args.limit else args.split
     table = Table(title=f"llmdp bench eval ({scope})")
     table.add_column("what")

@@ -1,4 +1,4 @@
-"""Translate each game's PDDL once, not four times: the bulk of an ALFWorld reset.
+"""Translate each game's PDDL once, not four times, and once per machine: the bulk of a reset.
 
 TextWorld builds a `PddlState` when a game loads and again at every reset, and each build runs
 Fast Downward's PDDL-to-SAS translation twice (a plain task, and an "optimised" one used only by
@@ -7,16 +7,84 @@ translation is a pure function of the domain and problem text, so we memoise it,
 plain translation where the optimised one was asked for: llmdp never requests the expert's
 `policy_commands`, the only user of the optimised task, and the plain one is equally valid (only
 the expert's search would be slower).
+
+The memo has two levels: a few games in memory (load + reset of the current game always hit),
+and one compressed pickle per game on disk, under ``$LLMDP_TRANSLATIONS`` or else
+``$XDG_CACHE_HOME/llmdp/translations`` (~60 KB a game), so that a second run over the same
+games skips translation altogether (a reset took 0.47 s, then 0.18 s here). The key hashes the
+problem and the versions of Python and Fast Downward's translator; an unreadable entry is
+recomputed and rewritten. ``LLMDP_TRANSLATIONS=off`` keeps the memo in memory only.
 """
 
 from __future__ import annotations
 
+import hashlib
+import logging
+import os
+import pickle
+import sys
+import zlib
 from collections import OrderedDict
+from importlib import metadata
+from pathlib import Path
+
+from llmdp.cache_dirs import cache_root, make_private_dirs
 
 _CACHE_SIZE = 4  # a few games' worth: load + reset of the current game always hit
+ENV_VAR = "LLMDP_TRANSLATIONS"
 _installed = False
 _cache: OrderedDict[tuple[str, str], tuple[object, str]] = OrderedDict()
-stats = {"hits": 0, "misses": 0}
+stats = {"hits": 0, "misses": 0, "disk_hits": 0, "disk_writes": 0}
+log = logging.getLogger(__name__)
+
+
+def disk_folder() -> Path | None:
+    """Where translations persist, or None when ``LLMDP_TRANSLATIONS=off``."""
+    setting = os.environ.get(ENV_VAR, "").strip()
+    if setting.lower() in {"off", "0", "none", "false"}:
+        return None
+    return Path(setting).expanduser() if setting else cache_root() / "translations"
+
+
+def _version_tag() -> str:
+    try:
+        textworld = metadata.version("textworld")  # ships fast_downward's translator
+    except metadata.PackageNotFoundError:
+        textworld = "?"
+    return f"py{sys.version_info[0]}.{sys.version_info[1]}-textworld{textworld}"
+
+
+def _disk_path(folder: Path, domain: str, problem: str) -> Path:
+    digest = hashlib.sha256()
+    for part in (_version_tag(), domain, problem):
+        digest.update(part.encode("utf-8"))
+        digest.update(b"\0")
+    name = digest.hexdigest()
+    return folder / name[:2] / f"{name}.pickle.z"
+
+
+def _read(path: Path) -> tuple[object, str] | None:
+    try:
+        blob = path.read_bytes()
+    except OSError:
+        return None
+    try:
+        task, sas = pickle.loads(zlib.decompress(blob))
+    except Exception as exc:  # a torn or foreign file: translate again and overwrite it
+        log.warning("ignoring unreadable translation cache entry %s (%s)", path, exc)
+        return None
+    return task, sas
+
+
+def _write(path: Path, result: tuple[object, str]) -> None:
+    try:
+        make_private_dirs(path.parent)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_bytes(zlib.compress(pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL), 1))
+        os.replace(tmp, path)  # atomic: parallel workers never see half a file
+        stats["disk_writes"] += 1
+    except OSError as exc:  # a read-only or full disk only costs speed
+        log.warning("cannot write the translation cache at %s (%s)", path, exc)
 
 
 def install() -> None:
@@ -35,7 +103,15 @@ def install() -> None:
             _cache.move_to_end(key)
             return _cache[key]
         stats["misses"] += 1
-        result = original(domain, problem, verbose=verbose, optimize=False)
+        folder = disk_folder()
+        path = _disk_path(folder, domain, problem) if folder is not None else None
+        result = _read(path) if path is not None else None
+        if result is not None:
+            stats["disk_hits"] += 1
+        else:
+            result = original(domain, problem, verbose=verbose, optimize=False)
+            if path is not None:
+                _write(path, result)
         _cache[key] = result
         if len(_cache) > _CACHE_SIZE:
             _cache.popitem(last=False)

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from llmdp.cache_dirs import cache_root, make_private_dirs
 from llmdp.errors import ConfigError
 from llmdp.llm.client import ChatModel, Completion, Message
 
@@ -41,9 +42,7 @@ CREATE TABLE IF NOT EXISTS responses (
 
 def default_cache_path() -> Path:
     """``$XDG_CACHE_HOME/llmdp/responses.sqlite``, or ``~/.cache/llmdp/responses.sqlite``."""
-    base = os.environ.get("XDG_CACHE_HOME") or ""
-    root = Path(base) if os.path.isabs(base) else Path.home() / ".cache"
-    return root / "llmdp" / "responses.sqlite"
+    return cache_root() / "responses.sqlite"
 
 
 def cache_key(model: str, messages: Sequence[Message], params: Mapping[str, Any]) -> str:
@@ -66,21 +65,6 @@ class CachedResponse:
     prompt_tokens: int
     completion_tokens: int
     estimated: bool
-
-
-def _make_private_dirs(folder: Path) -> None:
-    # Only folders we create are set to 0700; an existing folder (say /tmp) is left alone.
-    missing = []
-    probe = folder
-    while not probe.exists():
-        missing.append(probe)
-        probe = probe.parent
-    for path in reversed(missing):
-        try:
-            path.mkdir(mode=0o700)
-        except FileExistsError:
-            continue
-        os.chmod(path, 0o700)
 
 
 def _create_private_file(path: Path) -> None:
@@ -116,7 +100,7 @@ class ResponseCache:
         if self._conn is not None and self._pid == os.getpid():
             return self._conn
         try:
-            _make_private_dirs(self.path.parent)
+            make_private_dirs(self.path.parent)
             _create_private_file(self.path)
             conn = sqlite3.connect(
                 self.path,
