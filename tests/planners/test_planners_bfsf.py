@@ -37,6 +37,22 @@ def test_plans_spell_actions_like_the_domain(planner: Planner) -> None:
     assert result.plan[0].name == "GotoReceptacle" and result.plan[0].args == ("fridge_1",)
 
 
+def test_a_lamp_behind_a_door_is_used_only_once_the_door_is_open(planner: Planner) -> None:
+    """As in the game: a lamp in a closed drawer can't be switched on (the agent then opens the
+    drawer, so a sampled world that puts the lamp there is checked, not walked past)."""
+    problem = room_problem(TASKS["examine"],
+                           drop={Atom("inReceptacle", ("desklamp_1", "sidetable_1"))},
+                           extra={Atom("inReceptacle", ("desklamp_1", "drawer_1"))})
+    result = planner.solve(problem, 30.0)
+    assert result.status is PlanStatus.SOLVED and validate_plan(problem, result.plan)
+    names = [a.name for a in result.plan]
+    opened = names.index("OpenReceptacle")
+    assert result.plan[opened].args == ("drawer_1",) and opened < names.index(
+        "examineObjectInLight")
+    shut = result.plan[:opened] + result.plan[opened + 1:]
+    assert not validate_plan(problem, shut)  # the simulator agrees: no light through the door
+
+
 def test_a_goal_that_already_holds_gives_an_empty_plan(planner: Planner) -> None:
     problem = room_problem(TASKS["put"], extra={Atom("inReceptacle", ("mug_1", "cabinet_2"))})
     result = planner.solve(problem, 30.0)

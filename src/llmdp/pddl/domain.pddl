@@ -85,6 +85,7 @@
 
   (:action examineObjectInLight
     :parameters (?o - item ?l - item ?r - receptacle)
-    :precondition (and (isLight ?l) (holds ?o) (atReceptacleLocation ?r) (inReceptacle ?l ?r))
+    :precondition (and (isLight ?l) (holds ?o) (atReceptacleLocation ?r) (inReceptacle ?l ?r)
+                       (or (not (openable ?r)) (opened ?r))) ; no lamp is lit through a door
     :effect (examined ?o ?l))
 )

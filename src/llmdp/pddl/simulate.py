@@ -52,7 +52,7 @@ def _precondition(state: State, action: Action) -> bool:
     if name == "examineObjectInLight":
         o, light, r = args
         return (at and Atom("isLight", (light,)) in state and Atom("holds", (o,)) in state
-                and Atom("inReceptacle", (light, r)) in state)
+                and Atom("inReceptacle", (light, r)) in state and _open_or_fixed(state, r))
     return False
 
 

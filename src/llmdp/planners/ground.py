@@ -220,9 +220,11 @@ def _action_schemas(rel: _Relevant) -> tuple[list[Schema], set[str], set[str]]:
         lamp_places = sorted((a.args[0], a.args[1]) for a in rel.init
                              if a.predicate == _IN and a.args[0] in rel.lights)
         bindings = [(o, lamp, r) for o in rel.holdable for lamp, r in lamp_places]
-        schemas.append(Schema("examineObjectInLight", ("?o", "?l", "?r"),
-                              (Cond(_HOLDS, ("?o",)), Cond(_AT, ("?r",))),
-                              (Effect("examined", ("?o", "?l")),), bindings))
+        pre = (Cond(_HOLDS, ("?o",)), Cond(_AT, ("?r",)))
+        for extra, behind_door in (((), False), ((Cond("opened", ("?r",)),), True)):
+            schemas.append(Schema("examineObjectInLight", ("?o", "?l", "?r"), (*pre, *extra),
+                                  (Effect("examined", ("?o", "?l")),),
+                                  [b for b in bindings if (b[2] in rel.openable) == behind_door]))
         addable |= {fluent_name("examined", (o, lamp)) for o, lamp, _ in bindings}
     return schemas, addable, deletable
 
