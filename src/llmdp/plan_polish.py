@@ -11,20 +11,28 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from llmdp.pddl.model import Action, Problem
-from llmdp.pddl.simulate import validate_plan
+from llmdp.pddl.simulate import satisfied, trajectory
 
 
 def eliminate_actions(problem: Problem, plan: Sequence[Action]) -> tuple[Action, ...]:
-    """The plan with every step removed whose removal keeps it valid (first to last, repeated)."""
+    """The plan with every step removed whose removal keeps it valid (first to last, repeated).
+
+    Each candidate is simulated from the state before the removed step (kept from the current
+    plan's trajectory), not from the start: most removals break the very next step.
+    """
     current = tuple(plan)
-    if not current or not validate_plan(problem, current):
+    types = dict(problem.objects)
+    states = trajectory(problem.init, current, types) if current else None
+    if states is None or not satisfied(problem.goal, states[-1], types):
         return current  # only polish what the simulator accepts
     changed = True
     while changed:
         changed = False
         for index in range(len(current)):
-            shorter = current[:index] + current[index + 1:]
-            if validate_plan(problem, shorter):
-                current, changed = shorter, True
+            rest = trajectory(states[index], current[index + 1:], types)
+            if rest is not None and satisfied(problem.goal, rest[-1], types):
+                current = current[:index] + current[index + 1:]
+                states = states[:index] + rest
+                changed = True
                 break
     return current

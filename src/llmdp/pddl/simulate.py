@@ -183,12 +183,19 @@ def satisfied(formula: Formula, state: State, objects: Objects) -> bool:
     return _holds(formula, frozenset(state), _types(objects), {})
 
 
+def trajectory(state: State, plan: Sequence[Action], objects: Objects) -> list[State] | None:
+    """The states before each step and after the last (len(plan) + 1), or None if a step
+    does not apply in turn."""
+    types = _types(objects)
+    states = [public_facts(state)]
+    for action in plan:
+        if not applicable(states[-1], action, types):
+            return None
+        states.append(apply(states[-1], action, types))
+    return states
+
+
 def validate_plan(problem: Problem, plan: Sequence[Action]) -> bool:
     """Whether every step applies in turn from ``problem.init`` and the goal holds at the end."""
-    types = dict(problem.objects)
-    state = public_facts(problem.init)
-    for action in plan:
-        if not applicable(state, action, types):
-            return False
-        state = apply(state, action, types)
-    return satisfied(problem.goal, state, types)
+    states = trajectory(problem.init, plan, problem.objects)
+    return states is not None and satisfied(problem.goal, states[-1], problem.objects)
