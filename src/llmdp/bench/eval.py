@@ -5,7 +5,8 @@ without the memoised TextWorld internals of `envs.translate_cache` and `envs.tex
 then `llmdp eval` with one worker and with every core, each in a fresh subprocess so that their
 peak memory can be read from the kernel (`RUSAGE_CHILDREN` keeps the largest resident size of
 any waited-for child). Each of these is a first run (an empty on-disk translation memo); a last
-row repeats the all-cores eval with the memo its first run filled. It ends with one
+row repeats the all-cores eval with the memo its first run filled. The replay and the
+1-worker eval run `--repeats` times, alternating, and the fastest of each counts. It ends with one
 machine-readable line:
 
     eval overhead=<eval 1 worker / replay> speedup=<1 worker / all cores> peak_rss_mb=<max>
@@ -14,6 +15,7 @@ machine-readable line:
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import os
 import resource
@@ -41,6 +43,13 @@ def _run(cmd: list[str], translations: Path) -> tuple[float, float]:
     return wall, peak_kb / 1024
 
 
+def _tries(walls: list[float]) -> str:
+    """The note suffix ' (fastest of 2: 61.3, 58.5)' when a measurement was repeated."""
+    if len(walls) < 2:
+        return ""
+    return f" (fastest of {len(walls)}: {', '.join(f'{w:.1f}' for w in walls)})"
+
+
 def _planner_seconds(out: Path) -> tuple[float, int, int]:
     total, calls, won = 0.0, 0, 0
     for line in (out / "results.jsonl").read_text().splitlines():
@@ -58,25 +67,36 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--limit", type=int, default=None, help="only the first K games")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                         help="the 'all cores' run (default: number of cores)")
+    parser.add_argument("--repeats", type=int, default=2,
+                        help="times the replay and the 1-worker eval are run, alternating; the "
+                             "fastest of each counts (shared machines are noisy; default 2)")
     args = parser.parse_args(argv)
     llmdp = [sys.executable, "-m", "llmdp.cli"]
     common = ["--split", args.split] + (["--data", args.data] if args.data else [])
     limit = ["--limit", str(args.limit)] if args.limit else []
     console = Console()
     rows: list[tuple[str, float, str]] = []
+    if args.repeats < 1:
+        parser.error("--repeats must be at least 1")
     with tempfile.TemporaryDirectory(prefix="llmdp-bench-") as tmp:
-        fresh = iter(Path(tmp, f"translations-{i}") for i in range(4))  # first runs: cold
+        fresh = (Path(tmp, f"translations-{i}") for i in itertools.count())  # first runs: cold
         replay_slow, _ = _run([*llmdp, "replay", *common, *limit, "--no-fast-engine"],
                               next(fresh))
         rows.append(("replay (TextWorld as shipped)", replay_slow, ""))
-        replay, _ = _run([*llmdp, "replay", *common, *limit], next(fresh))
-        rows.append(("replay (memoised engine)", replay, f"{replay_slow / replay:.2f}x"))
-        out1, out_n, out_w = Path(tmp, "w1"), Path(tmp, "wn"), Path(tmp, "warm")
-        eval1, peak1 = _run([*llmdp, "eval", *common, *limit, "--out", str(out1),
-                             "--workers", "1", "--no-progress"], next(fresh))
+        replays, evals, peak1 = [], [], 0.0
+        for attempt in range(args.repeats):
+            replays.append(_run([*llmdp, "replay", *common, *limit], next(fresh))[0])
+            out1 = Path(tmp, f"w1-{attempt}")
+            wall, peak1 = _run([*llmdp, "eval", *common, *limit, "--out", str(out1),
+                                "--workers", "1", "--no-progress"], next(fresh))
+            evals.append(wall)
+        replay, eval1 = min(replays), min(evals)
+        rows.append(("replay (memoised engine)", replay,
+                     f"{replay_slow / replay:.2f}x{_tries(replays)}"))
         plan1, calls1, won1 = _planner_seconds(out1)
-        rows.append(("eval, 1 worker", eval1,
-                     f"won {won1}, planning {plan1:.1f} s in {calls1} problems"))
+        rows.append(("eval, 1 worker", eval1, f"won {won1}, planning {plan1:.1f} s in {calls1} "
+                     f"problems{_tries(evals)}"))
+        out_n, out_w = Path(tmp, "wn"), Path(tmp, "warm")
         filled = next(fresh)
         eval_n, peak = _run([*llmdp, "eval", *common, *limit, "--out", str(out_n),
                              "--workers", str(args.workers), "--no-progress"], filled)
