@@ -99,14 +99,22 @@ def _effects(state: State, action: Action) -> tuple[set[Atom], set[Atom]]:
     raise PlannerError(f"unknown action {name}; plans use the domain's actions {ACTION_PARAMETERS}")
 
 
-def apply(state: State, action: Action, objects: Objects) -> State:
-    """The state after ``action``; raises `PlannerError` if it does not apply (check first)."""
-    state = public_facts(state)
-    if not applicable(state, action, objects):
-        raise PlannerError(f"{action} does not apply in this state (wrong types or a false "
-                           f"precondition); call applicable() before apply()")
+def _successor(state: State, action: Action, types: Mapping[str, str]) -> State | None:
+    """The state after ``action`` from a state without internal facts, or None if it does not
+    apply (the successor has no internal facts either: effects never add them)."""
+    if not (_well_typed(action, types) and _precondition(state, action)):
+        return None
     add, delete = _effects(state, action)
     return frozenset((state - delete) | add)
+
+
+def apply(state: State, action: Action, objects: Objects) -> State:
+    """The state after ``action``; raises `PlannerError` if it does not apply (check first)."""
+    successor = _successor(public_facts(state), action, _types(objects))
+    if successor is None:
+        raise PlannerError(f"{action} does not apply in this state (wrong types or a false "
+                           f"precondition); call applicable() before apply()")
+    return successor
 
 
 def _conjuncts(f: Formula) -> list[Formula]:
@@ -189,9 +197,10 @@ def trajectory(state: State, plan: Sequence[Action], objects: Objects) -> list[S
     types = _types(objects)
     states = [public_facts(state)]
     for action in plan:
-        if not applicable(states[-1], action, types):
+        successor = _successor(states[-1], action, types)
+        if successor is None:
             return None
-        states.append(apply(states[-1], action, types))
+        states.append(successor)
     return states
 
 
