@@ -10,7 +10,7 @@ import os
 import sys
 import tempfile
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from llmdp.errors import PlannerError
@@ -140,6 +140,29 @@ def error_result(error: Exception, start: float) -> PlanResult:
         message += ("; the search hit the worker's memory cap (PlannerPool(memory_mb=...) or "
                     "$LLMDP_PLANNER_MEMORY_MB)")
     return PlanResult(PlanStatus.ERROR, (), time.perf_counter() - start, message=message)
+
+
+def solve_in_process(problem: Problem,
+                     load: Callable[[Problem], tuple[object, object] | str]) -> PlanResult:
+    """The frame both in-process paths share around their own loading step.
+
+    ``load`` gives a loaded BFS(f) planner and whatever must outlive the search (``keep``), or
+    a message when it already finds the goal unreachable. An empty plan when the goal holds,
+    and every failure an ERROR status, never a crash.
+    """
+    start = time.perf_counter()
+    try:
+        if goal_holds(problem):
+            return PlanResult(PlanStatus.SOLVED, (), time.perf_counter() - start,
+                              message="the goal already holds")
+        loaded = load(problem)
+        if isinstance(loaded, str):
+            elapsed = time.perf_counter() - start
+            return PlanResult(PlanStatus.UNSOLVABLE, (), elapsed, elapsed, message=loaded)
+        bfsf, _keep = loaded  # _keep: objects the C++ side points into, alive until the end
+        return search(bfsf, start)
+    except Exception as e:  # noqa: BLE001 - every failure becomes a status, never a crash
+        return error_result(e, start)
 
 
 def parse_plan(lines: list[str]) -> tuple[Action, ...]:

@@ -9,11 +9,9 @@ STRIPS task. Calling the planner's own ``add_action``/``add_precondition`` segfa
 
 from __future__ import annotations
 
-import time
-
 from llmdp.pddl.model import Problem
-from llmdp.planners._lapkt import error_result, goal_holds, import_lapkt, new_bfsf, search
-from llmdp.planners.base import PlanResult, PlanStatus
+from llmdp.planners._lapkt import import_lapkt, new_bfsf, solve_in_process
+from llmdp.planners.base import PlanResult
 from llmdp.planners.compile import GOAL_PREDICATE
 from llmdp.planners.ground import GroundTask, Unreachable, ground
 
@@ -71,17 +69,12 @@ class BfsfPlanner:
 
     def solve(self, problem: Problem, timeout: float = 10.0) -> PlanResult:
         """Plan for ``problem`` in this process."""
-        start = time.perf_counter()
-        try:
-            if goal_holds(problem):
-                return PlanResult(PlanStatus.SOLVED, (), time.perf_counter() - start,
-                                  message="the goal already holds")
-            try:
-                task = ground(problem)
-            except Unreachable as e:
-                return PlanResult(PlanStatus.UNSOLVABLE, (), time.perf_counter() - start,
-                                  time.perf_counter() - start, message=str(e))
-            bfsf, _keep = load_task(task, problem.name or "problem")
-            return search(bfsf, start)
-        except Exception as e:  # noqa: BLE001 - every failure becomes a status, never a crash
-            return error_result(e, start)
+        return solve_in_process(problem, _load)
+
+
+def _load(problem: Problem) -> tuple[object, list] | str:
+    try:
+        task = ground(problem)
+    except Unreachable as e:
+        return str(e)
+    return load_task(task, problem.name or "problem")

@@ -9,14 +9,13 @@ the domain, because LAPKT's Tarski front end needs a quantifier-free goal.
 from __future__ import annotations
 
 import copy
-import time
 
 from llmdp.errors import PlannerError
 from llmdp.pddl.domain import domain_text
 from llmdp.pddl.model import Atom, Not, Problem
 from llmdp.pddl.printer import formula_text, problem_text
-from llmdp.planners._lapkt import error_result, goal_holds, import_lapkt, new_bfsf, search
-from llmdp.planners.base import PlanResult, PlanStatus
+from llmdp.planners._lapkt import import_lapkt, new_bfsf, solve_in_process
+from llmdp.planners.base import PlanResult
 from llmdp.planners.compile import GOAL_ACTION, GOAL_PREDICATE, Disjunct, goal_disjuncts
 
 _PREDICATES_END = "    (handEmpty) ; internal: the agent holds nothing\n"
@@ -127,19 +126,10 @@ class BfsfPddlPlanner:
 
     def solve(self, problem: Problem, timeout: float = 10.0) -> PlanResult:
         """Plan for ``problem`` in this process."""
-        start = time.perf_counter()
-        try:
-            if goal_holds(problem):
-                return PlanResult(PlanStatus.SOLVED, (), time.perf_counter() - start,
-                                  message="the goal already holds")
-            texts = compiled_pddl(problem)
-            loaded = texts and _tarski_to_lapkt(*texts, problem.name or "problem")
-            if not loaded:
-                elapsed = time.perf_counter() - start
-                return PlanResult(PlanStatus.UNSOLVABLE, (), elapsed, elapsed,
-                                  message="clingo finds the goal unreachable even ignoring "
-                                          "deletes")
-            bfsf, _keep = loaded
-            return search(bfsf, start)
-        except Exception as e:  # noqa: BLE001 - every failure becomes a status, never a crash
-            return error_result(e, start)
+        return solve_in_process(problem, _load)
+
+
+def _load(problem: Problem) -> tuple[object, object] | str:
+    texts = compiled_pddl(problem)
+    loaded = texts and _tarski_to_lapkt(*texts, problem.name or "problem")
+    return loaded or "clingo finds the goal unreachable even ignoring deletes"
