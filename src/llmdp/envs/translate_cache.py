@@ -18,6 +18,7 @@ recomputed and rewritten. ``LLMDP_TRANSLATIONS=off`` keeps the memo in memory on
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import logging
 import os
@@ -46,6 +47,7 @@ def disk_folder() -> Path | None:
     return Path(setting).expanduser() if setting else cache_root() / "translations"
 
 
+@functools.cache  # reading package metadata scans site-packages: once per process
 def _version_tag() -> str:
     try:
         textworld = metadata.version("textworld")  # ships fast_downward's translator
