@@ -1,4 +1,4 @@
-"""Rebuild src/llmdp/data/react_examples.json: ReAct's two worked examples per task type.
+"""Rebuild envs/alfworld/data/react_examples.json: ReAct's two worked examples per task type.
 
 Only TRAIN games are used (json_2.1.1/train), never an evaluation split. Each example is a
 real episode: the game's expert walkthrough replayed through the ALFWorld engine, with short
@@ -20,12 +20,16 @@ import re
 import sys
 from pathlib import Path
 
-from llmdp.baselines.examples import EXAMPLES_PER_TYPE, TASK_TYPES, THINK_REPLY
-from llmdp.envs.alfworld import NOTHING_HAPPENS, AlfworldEnv, Step
-from llmdp.envs.games import Game, list_games, read_game_file
-from llmdp.pddl.vocabulary import class_of, openable_types
+from llmdp.baselines.react_format import THINK_REPLY
+from llmdp.envs.alfworld.engine import AlfworldEnv
+from llmdp.envs.alfworld.games import Game, list_games, read_game_file
+from llmdp.envs.alfworld.observe import NOTHING_HAPPENS, parse_scene
+from llmdp.envs.alfworld.react_examples import EXAMPLES_PER_TYPE, TASK_TYPES
+from llmdp.envs.alfworld.vocabulary import class_of, openable_types
+from llmdp.envs.contract import Step
 
-OUT = Path(__file__).resolve().parents[1] / "src" / "llmdp" / "data" / "react_examples.json"
+OUT = (Path(__file__).resolve().parents[1] / "src" / "llmdp" / "envs" / "alfworld" / "data"
+       / "react_examples.json")
 MAX_RECEPTACLES = 30  # smaller scenes keep the two examples, sent with every call, short
 MAX_DECOYS = 2
 MAX_ATTEMPTS = 6  # resets per game while looking for receptacles that really lack the object
@@ -155,7 +159,8 @@ def replay(game: Game, decoys: list[str]) -> tuple[dict | None, str | None]:
     with AlfworldEnv(game, step_limit=100) as env:
         start = env.reset()
         turns: list[dict] = [{"think": thinker.plan()}]
-        turns.append({"think": thinker.search([*decoys, thinker.source], start.receptacles)})
+        scene = parse_scene(start.info["scene"])
+        turns.append({"think": thinker.search([*decoys, thinker.source], scene)})
 
         def act(command: str) -> Step:
             step = env.step(command)
@@ -187,7 +192,7 @@ def replay(game: Game, decoys: list[str]) -> tuple[dict | None, str | None]:
             won = False
     if not won:
         return None, None
-    return {"game": game.name, "scene": start.scene, "task": start.task, "decoys": decoys,
+    return {"game": game.name, "scene": start.info["scene"], "task": start.task, "decoys": decoys,
             "turns": turns}, None
 
 
@@ -218,7 +223,7 @@ def build_one(game: Game, rng: random.Random) -> dict | None:
         return None
     thinker = Thinker(game.task_type, walkthrough)
     with AlfworldEnv(game) as env:
-        scene = env.reset().receptacles
+        scene = parse_scene(env.reset().info["scene"])
     if len(scene) > MAX_RECEPTACLES:
         return None
     candidates = decoy_candidates(game, thinker, scene, rng)

@@ -1,4 +1,4 @@
-"""Rebuild src/llmdp/data/vocabulary.json: ALFWorld's receptacle and item classes, from train games.
+"""Rebuild envs/alfworld/data/vocabulary.json: ALFWorld's receptacle and item classes (train games).
 
 The classes (and which receptacle classes open, which items are light sources) are properties of
 the environment, read from the training games' own PDDL so that no test game is consulted.
@@ -15,7 +15,8 @@ import re
 from collections import Counter
 from pathlib import Path
 
-OUT = Path(__file__).resolve().parents[1] / "src" / "llmdp" / "data" / "vocabulary.json"
+OUT = (Path(__file__).resolve().parents[1] / "src" / "llmdp" / "envs" / "alfworld" / "data"
+       / "vocabulary.json")
 
 
 def class_of(mangled: str) -> str:

@@ -1,0 +1,51 @@
+"""llmdp: the LLM Dynamic Planner (Dagan, Keller, Lascarides 2023) as a library and a command.
+
+The Python API in a few names (imported on first use, so ``import llmdp`` stays cheap)::
+
+    import llmdp
+
+    config = llmdp.RunConfig(split="valid_train", sampler="random", selector="shortest")
+    environment = llmdp.environment(config.env)
+    game = environment.list_games(config.split)[0]
+    with llmdp.build_agent(config) as agent:
+        result, trace = llmdp.play_episode(agent, environment, game, config)
+    print(result.success, result.steps, result.error)
+"""
+
+from __future__ import annotations
+
+from importlib import metadata
+from typing import TYPE_CHECKING, Any
+
+try:
+    __version__ = metadata.version("llmdp")
+except metadata.PackageNotFoundError:  # pragma: no cover - run from a source tree
+    __version__ = "0+unknown"
+
+if TYPE_CHECKING:
+    from llmdp.envs.contract import Environment
+
+_LAZY = {
+    "RunConfig": "llmdp.config",
+    "build_agent": "llmdp.build",
+    "play_episode": "llmdp.eval.episodes",
+    "Episode": "llmdp.episode",
+    "EpisodeResult": "llmdp.eval.records",
+}
+
+__all__ = ["__version__", "environment", *_LAZY]
+
+
+def environment(name: str = "alfworld") -> Environment:
+    """The environment registered under ``name`` (`llmdp.registry.ENVIRONMENTS`)."""
+    from llmdp.registry import ENVIRONMENTS
+
+    return ENVIRONMENTS.get(name)
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'llmdp' has no attribute {name!r}")

@@ -1,56 +1,102 @@
-"""One typed run configuration, built from the command line and written to runs/NAME/config.json."""
+"""One typed run configuration: every default once, the command line built from it.
+
+Each field of `RunConfig` carries its help text and flag in its metadata; `add_run_options`
+turns them into argparse options (choices from the registries), and `RunConfig.from_args`
+checks every value and resolves what depends on the environment (the split, the language when
+an endpoint is configured). The configuration is written to runs/NAME/config.json; secrets are
+never part of it.
+"""
 
 from __future__ import annotations
 
+import argparse
 import json
-from dataclasses import asdict, dataclass, fields
+import math
+import os
+from collections.abc import Iterable
+from dataclasses import MISSING, asdict, dataclass, field, fields
 from pathlib import Path
+from typing import Any
 
 from llmdp.errors import ConfigError
+from llmdp.llm.client import DEFAULT_TIMEOUT_S as LLM_TIMEOUT_S
+from llmdp.planners.base import DEFAULT_TIMEOUT_S
 
-# Fields that do not change what a run computes: a resumed run may differ in these.
-# The LLM cache and its patience only change how answers are fetched, not which ones.
-NOT_IDENTITY = {"out", "limit", "workers", "data", "retry_errors", "progress",
-                "cache", "no_cache", "llm_timeout", "llm_retries",
-                "executor", "ray_address",  # where episodes run, not what they compute
-                "fast_engine",  # the memoised TextWorld gives the same text, only sooner
-                "label"}  # the row name in tables and reports
+
+def option(default: Any, help: str, **kw: Any) -> Any:
+    """A configuration field with its command-line help (and flag, choices, type...)."""
+    return field(default=default, metadata={"help": help, **kw})
 
 
 @dataclass(frozen=True)
 class RunConfig:
     """Everything that decides what an evaluation computes (secrets are never part of it)."""
 
-    out: str
-    split: str = "valid_unseen"
-    data: str | None = None
-    agent: str = "llmdp"
-    language: str = "offline"
-    model: str | None = None
-    base_url: str | None = None
-    sampler: str = "prior"
-    selector: str = "expected"
-    n: int = 3
-    seed: int = 1
-    fallback: bool = True
-    step_limit: int = 50
-    planner: str = "bfsf"
-    planner_timeout: float = 10.0
-    limit: int | None = None
-    workers: int = 1
-    react_show_admissible: bool = False
-    react_max_context: int = 16384
-    retry_errors: bool = False
-    progress: bool = True
-    cache: str | None = None
-    no_cache: bool = False
-    llm_timeout: float = 60.0
-    llm_retries: int = 5
-    resample_every_replan: bool = False
-    executor: str = "local"  # local (processes on this machine) or ray (a Ray cluster)
-    ray_address: str | None = None
-    fast_engine: bool = True  # memoised TextWorld internals (envs.textgen_cache, translate_cache)
-    label: str | None = None  # row name in tables and reports (default: from the configuration)
+    out: str = option("", "run folder (default runs/<split>-<language>-<sampler>-...-s<seed>)")
+    env: str = option("alfworld", "environment", choices="ENVIRONMENTS")
+    split: str = option("", "split to evaluate on (default: the environment's test split, "
+                        "valid_unseen for ALFWorld)")
+    data: str | None = option(None, "data folder (ALFWorld: else $ALFWORLD_DATA, else "
+                              "ALFWorld's default)")
+    agent: str = option("llmdp", "llmdp (the paper's planner agent) or react (the LLM-only "
+                        "baseline)", choices="AGENTS")
+    language: str = option("", "goal generation: offline rules or an LLM (default: llm when "
+                           "OPENAI_BASE_URL or OPENAI_API_KEY is set, else offline)",
+                           choices="LANGUAGES")
+    model: str | None = option(None, "chat model name for the LLM parts (default gpt-4o-mini)")
+    base_url: str | None = option(None, "OpenAI-compatible endpoint URL (else $OPENAI_BASE_URL)")
+    sampler: str = option("prior", "belief sampler (prior: learned from train games; random: "
+                          "the paper's LLM-DP-random; llm: the paper's LLM-DP)",
+                          choices="SAMPLERS")
+    selector: str = option("expected", "action selector (expected: fewest expected search "
+                           "steps; shortest: the paper's)", choices="SELECTORS")
+    n: int = option(3, "worlds sampled per replan", minimum=1)
+    seed: int = option(1, "run seed (fixes every random choice)")
+    fallback: bool = option(True, "no random resampling when no sampled world gives a plan",
+                            flag="--no-fallback")
+    step_limit: int | None = option(None, "actions per episode (default: the environment's, 50 "
+                                    "for ALFWorld)", minimum=1, type=int)
+    planner: str = option("bfsf", "bfsf: the domain's grounding fed to LAPKT's BFS(f) (fast); "
+                          "bfsf-pddl: PDDL text through Tarski and clingo (the reference path)",
+                          choices="PLANNERS")
+    planner_timeout: float = option(DEFAULT_TIMEOUT_S, "seconds per planning problem",
+                                    positive=True)
+    limit: int | None = option(None, "only the first K games", minimum=1, type=int)
+    workers: int = option(os.cpu_count() or 1, "episodes played in parallel processes "
+                          "(default: number of cores)", minimum=1)
+    react_show_admissible: bool = option(False, "ReAct: append the admissible commands to each "
+                                         "observation")
+    react_max_context: int = option(16384, "ReAct: stop an episode whose conversation would "
+                                    "exceed this many tokens", minimum=1)
+    retry_errors: bool = option(False, "re-run only the episodes that ended in an error")
+    progress: bool = option(True, "no progress bar", flag="--no-progress")
+    cache: str | None = option(None, "LLM response cache file (default "
+                               "~/.cache/llmdp/responses.sqlite)", metavar="PATH")
+    no_cache: bool = option(False, "ask the LLM every time: no response cache")
+    llm_timeout: float = option(LLM_TIMEOUT_S, "seconds to wait for one LLM answer before retrying",
+                                positive=True, metavar="S")
+    llm_retries: int = option(5, "retries of an LLM call (rate limits, 5xx, dropped "
+                              "connections)", minimum=0, metavar="K")
+    resample_every_replan: bool = option(False, "--sampler llm: ask the LLM again at every "
+                                         "replan (the paper's behaviour) instead of once per "
+                                         "object and episode")
+    executor: str = option("local", "local: --workers processes on this machine; ray: one "
+                           "actor per CPU of a Ray cluster (needs `pip install 'llmdp[ray]'`)",
+                           choices="EXECUTORS")
+    ray_address: str | None = option(None, "--executor ray: the cluster to join (host:port, "
+                                     "ray://host:port, auto, or local for a new instance; "
+                                     "default $RAY_ADDRESS, else a running local cluster, else "
+                                     "a new one)", metavar="ADDR")
+    fast_engine: bool = option(True, "run the game engine as shipped, without llmdp's memoised "
+                               "internals (same results, slower)", flag="--no-fast-engine")
+    label: str | None = option(None, "this run's row name in tables and reports (default: "
+                               "built from the configuration, e.g. 'LLM-DP (offline, prior, "
+                               "expected, n=3)')", metavar="NAME")
+
+    def __post_init__(self) -> None:
+        """Fill what depends on the environment and the endpoint (`resolved_fields`)."""
+        for name, value in resolved_fields(self).items():
+            object.__setattr__(self, name, value)
 
     def identity(self) -> dict:
         """The fields two runs must share for one to resume the other."""
@@ -64,6 +110,127 @@ class RunConfig:
         data = json.loads(path.read_text(encoding="utf-8"))
         known = {f.name for f in fields(cls)}
         return cls(**{k: v for k, v in data.items() if k in known})
+
+    @classmethod
+    def from_args(cls, args: argparse.Namespace) -> RunConfig:
+        """Check every option and resolve the configuration (ConfigError naming the fix)."""
+        values = {f.name: getattr(args, f.name) for f in fields(cls) if hasattr(args, f.name)}
+        for f in fields(cls):  # "" defaults are resolved later; argparse leaves them None
+            if f.default == "" and values.get(f.name, "") is None:
+                values[f.name] = ""
+        for f in fields(cls):
+            if f.name in values:
+                _check_range(f, values[f.name])
+        config = cls(**values)
+        check_combinations(config)
+        return config
+
+
+# Fields that do not change what a run computes: a resumed run may differ in these.
+# The LLM cache and its patience only change how answers are fetched, not which ones.
+NOT_IDENTITY = {"out", "limit", "workers", "data", "retry_errors", "progress",
+                "cache", "no_cache", "llm_timeout", "llm_retries",
+                "executor", "ray_address",  # where episodes run, not what they compute
+                "fast_engine",  # the memoised engine gives the same text, only sooner
+                "label"}  # the row name in tables and reports
+
+
+
+def _flag(name: str) -> str:
+    return "--" + name.replace("_", "-")
+
+
+def _check_range(f: Any, value: Any) -> None:
+    meta = f.metadata
+    flag = meta.get("flag", _flag(f.name))
+    if value is None or isinstance(value, bool):
+        return
+    if isinstance(value, float) and not math.isfinite(value):
+        raise ConfigError(f"{flag} must be a finite number (got {value})")
+    if "minimum" in meta and value < meta["minimum"]:
+        least = "0 or more" if meta["minimum"] == 0 else f"at least {meta['minimum']}"
+        raise ConfigError(f"{flag} must be {least} (got {value})")
+    if meta.get("positive") and value <= 0:
+        raise ConfigError(f"{flag} must be positive (got {value})")
+
+
+def add_run_options(parser: argparse.ArgumentParser, names: Iterable[str] | None = None) -> None:
+    """Argparse options for the `RunConfig` fields ``names`` (default: all), from their
+    metadata; every default is the field's own, and `--help` shows it."""
+    from llmdp import registry
+
+    wanted = set(names) if names is not None else None
+    for f in fields(RunConfig):
+        if wanted is not None and f.name not in wanted:
+            continue
+        meta = dict(f.metadata)
+        kwargs: dict[str, Any] = {"dest": f.name, "help": meta["help"]}
+        default = f.default if f.default is not MISSING else None
+        if isinstance(default, bool):
+            flag = meta.get("flag", _flag(f.name))
+            kwargs["action"] = "store_false" if default else "store_true"
+        else:
+            flag = _flag(f.name)
+            kwargs["default"] = None if default == "" else default
+            kwargs["type"] = meta.get("type") or (type(default) if isinstance(default, int | float)
+                                                  else str)
+            if "choices" in meta:
+                kwargs["choices"] = getattr(registry, meta["choices"]).names()
+            if "metavar" in meta:
+                kwargs["metavar"] = meta["metavar"]
+        parser.add_argument(flag, **kwargs)
+
+
+def endpoint_configured(config: RunConfig) -> bool:
+    """Whether an LLM endpoint is set (--base-url, OPENAI_BASE_URL or OPENAI_API_KEY)."""
+    return bool(config.base_url or os.environ.get("OPENAI_BASE_URL")
+                or os.environ.get("OPENAI_API_KEY"))
+
+
+def check_combinations(config: RunConfig) -> None:
+    """Options that contradict each other, or need something that is not there."""
+    if config.ray_address is not None and config.executor != "ray":
+        raise ConfigError("--ray-address only applies to --executor ray: add --executor ray "
+                          "or drop --ray-address")
+    if config.ray_address is not None and not config.ray_address.strip():
+        raise ConfigError("--ray-address is empty: pass host:port, ray://host:port, auto or "
+                          "local, or leave it out")
+    if config.cache is not None and config.no_cache:
+        raise ConfigError("--cache PATH and --no-cache contradict each other: pass one of them")
+    if config.resample_every_replan and config.sampler != "llm":
+        raise ConfigError("--resample-every-replan only applies to --sampler llm "
+                          f"(got --sampler {config.sampler})")
+    endpoint = endpoint_configured(config)
+    language = config.language or ("llm" if endpoint else "offline")
+    if config.agent == "llmdp" and "llm" in (language, config.sampler) and not endpoint:
+        from llmdp.llm.factory import NO_ENDPOINT
+
+        raise ConfigError(NO_ENDPOINT)  # here, not in worker processes that would just die
+    if config.agent == "react" and (config.language == "offline" or not endpoint):
+        raise ConfigError("--agent react is LLM-only: it has no offline mode; configure an "
+                          "endpoint (OPENAI_BASE_URL / OPENAI_API_KEY, --base-url)")
+
+
+def resolved_fields(config: RunConfig) -> dict[str, Any]:
+    """What an unset field means: the environment's split and step limit, the LLM language
+    when an endpoint is configured (else offline), and a run folder named after the rest."""
+    from llmdp.registry import ENVIRONMENTS
+
+    environment = ENVIRONMENTS.get(config.env)
+    split = config.split or environment.default_split
+    language = config.language or ("llm" if endpoint_configured(config) else "offline")
+    name = (f"react-{config.model or 'model'}" if config.agent == "react"
+            else f"{language}-{config.sampler}-{config.selector}-n{config.n}")
+    if config.resample_every_replan:
+        name += "-every"
+    prefix = "" if config.env == "alfworld" else f"{config.env}-"
+    return {
+        "split": split,
+        "language": language,
+        "out": config.out or f"runs/{prefix}{split}-{name}-s{config.seed}",
+        "label": config.label.strip() if config.label and config.label.strip() else None,
+        "step_limit": config.step_limit or environment.default_step_limit,
+    }
 
 
 def check_resume(config: RunConfig, out: Path) -> None:
@@ -85,3 +252,7 @@ def check_resume(config: RunConfig, out: Path) -> None:
             f"{out} holds a run with another configuration ({detail}): "
             "choose another --out, or repeat the original options to resume it"
         )
+
+
+#: The defaults, resolved (for the environment's name and the like in other subcommands).
+DEFAULTS = RunConfig(out="runs/default")

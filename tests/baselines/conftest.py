@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from llmdp.envs.games import Game, list_games
+from llmdp.envs.alfworld.games import Game, list_games
 from llmdp.llm.client import ChatClient, RetryPolicy
 
 REPO = Path(__file__).parents[2]

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from functools import partial
+
 import pytest
 
-from llmdp.baselines.react import normalise_command, parse_answer
+from llmdp.baselines.react import parse_answer
+from llmdp.envs.alfworld.commands import normalise_command, read_command
 
 MOVE = "move {o} to {r}"
 OLD_PUT = "put {o} in/on {r}"
@@ -27,7 +30,7 @@ OLD_PUT = "put {o} in/on {r}"
     ],
 )
 def test_reads_thoughts_and_actions(text, kind, value):
-    answer = parse_answer(text, MOVE)
+    answer = parse_answer(text, partial(read_command, template=MOVE))
     assert (answer.kind, answer.text) == (kind, value)
 
 
@@ -46,7 +49,7 @@ def test_reads_thoughts_and_actions(text, kind, value):
     ],
 )
 def test_invalid_answers_say_why(text, reason):
-    answer = parse_answer(text, MOVE)
+    answer = parse_answer(text, partial(read_command, template=MOVE))
     assert answer.kind == "invalid"
     assert answer.reason == reason
     assert answer.text == text  # the raw answer is kept for the trace

@@ -3,24 +3,27 @@
 from __future__ import annotations
 
 import re
-from types import SimpleNamespace
+from contextlib import ExitStack
 
 import pytest
 
-from llmdp.agent import Episode
-from llmdp.baselines.examples import THINK_REPLY, load_examples, opening
 from llmdp.baselines.react import (
     ADMISSIBLE_PREFIX,
     DEFAULT_MAX_ANSWER_TOKENS,
     FORMAT_REMINDER,
     SYSTEM_PROMPT,
     ReactAgent,
-    build_react_agent,
+    react_agent,
 )
-from llmdp.envs.alfworld import AlfworldEnv
-from llmdp.envs.games import TASK_PREFIXES
+from llmdp.config import RunConfig
+from llmdp.envs.alfworld import ENVIRONMENT
+from llmdp.envs.alfworld.engine import AlfworldEnv
+from llmdp.envs.alfworld.games import TASK_PREFIXES
+from llmdp.envs.alfworld.react_examples import THINK_REPLY, load_examples, opening
+from llmdp.episode import Episode
 from llmdp.errors import ConfigError
 from llmdp.llm.usage import count_message_tokens
+from llmdp.parts import Parts
 from tests.support.openai_server import Reply
 
 TASK_TYPES = sorted(set(TASK_PREFIXES.values()))
@@ -44,7 +47,7 @@ def test_walkthrough_with_thoughts_wins(task_type, games, client, openai_server)
         for command in walkthrough:
             openai_server.push(f"> think: Next I need to {command}.",
                                f"> {chat_spelling(command, task_type)}")
-        episode = ReactAgent(client).run(env, None)
+        episode = ReactAgent(client, ENVIRONMENT).run(env, None)
 
     assert isinstance(episode, Episode)
     assert episode.success and episode.error is None
@@ -53,7 +56,7 @@ def test_walkthrough_with_thoughts_wins(task_type, games, client, openai_server)
     assert episode.prompt_tokens == openai_server.reported_prompt_tokens
     assert episode.completion_tokens == openai_server.reported_completion_tokens
 
-    head, *steps = episode.trace
+    head, *steps = episode.trace_dicts()
     assert head["kind"] == "episode" and head["task"] and head["scene"]
     assert head["think_steps"] == len(walkthrough) and head["invalid_answers"] == 0
     assert [s["kind"] for s in steps] == ["step"] * len(walkthrough)
@@ -91,11 +94,11 @@ def test_walkthrough_with_thoughts_wins(task_type, games, client, openai_server)
 def test_step_limit_loses(games, client, openai_server):
     openai_server.handler = lambda messages: "> look"
     with AlfworldEnv(games["put"], step_limit=3) as env:
-        episode = ReactAgent(client).run(env, None)
+        episode = ReactAgent(client, ENVIRONMENT).run(env, None)
     assert not episode.success
     assert episode.steps == 3
     assert episode.error == "step limit (3) reached"
-    assert [s["action"] for s in episode.trace[1:]] == ["look"] * 3
+    assert [s["action"] for s in episode.trace_dicts()[1:]] == ["look"] * 3
     assert len(openai_server.chat_requests) == 3
 
 
@@ -110,19 +113,19 @@ def test_apologies_are_counted_and_stop_the_episode(games, client, openai_server
         "My apologies. Let me try again.",
     )
     with AlfworldEnv(games["put"]) as env:
-        episode = ReactAgent(client, max_invalid=3).run(env, None)
+        episode = ReactAgent(client, ENVIRONMENT, max_invalid=3).run(env, None)
 
     assert not episode.success
     assert episode.steps == 2
     assert "apologised" in episode.error and "3 answers in a row" in episode.error
     assert "4 in the episode" in episode.error
-    head = episode.trace[0]
+    head = episode.trace_dicts()[0]
     assert head["invalid_answers"] == 4 and head["apologies"] == 4 and head["think_steps"] == 1
-    steps = [r for r in episode.trace if r["kind"] == "step"]
+    steps = [r for r in episode.trace_dicts() if r["kind"] == "step"]
     assert [s["action"] for s in steps] == ["go to cabinet 1", "go to drawer 1"]
     assert steps[1]["invalid"] == ["Sorry, that was wrong."]
     assert [c["purpose"] for c in steps[1]["llm_calls"]] == ["invalid", "act"]
-    pending = episode.trace[-1]  # what the model said after its last action
+    pending = episode.trace_dicts()[-1]  # what the model said after its last action
     assert pending["kind"] == "pending"
     assert pending["thought"] == "I should look elsewhere."
     assert len(pending["invalid"]) == 3
@@ -139,7 +142,7 @@ def test_apologies_are_counted_and_stop_the_episode(games, client, openai_server
 def test_off_format_answers_stop_with_their_reason(games, client, openai_server):
     openai_server.handler = lambda messages: "The keychain is probably on the dresser."
     with AlfworldEnv(games["put"]) as env:
-        episode = ReactAgent(client, max_invalid=2).run(env, None)
+        episode = ReactAgent(client, ENVIRONMENT, max_invalid=2).run(env, None)
     assert episode.steps == 0 and not episode.success
     assert "answered off the action format" in episode.error
     assert len(openai_server.chat_requests) == 2
@@ -148,19 +151,19 @@ def test_off_format_answers_stop_with_their_reason(games, client, openai_server)
 def test_endless_thinking_stops(games, client, openai_server):
     openai_server.handler = lambda messages: "> think: Hmm."
     with AlfworldEnv(games["examine"]) as env:
-        episode = ReactAgent(client, max_thoughts=4).run(env, None)
+        episode = ReactAgent(client, ENVIRONMENT, max_thoughts=4).run(env, None)
     assert episode.steps == 0
     assert "thought 4 times in a row without acting" in episode.error
-    assert episode.trace[0]["think_steps"] == 4
+    assert episode.trace_dicts()[0]["think_steps"] == 4
 
 
 def test_context_overflow_stops_with_a_reason(games, client, openai_server):
     openai_server.handler = lambda messages: "> look"
     with AlfworldEnv(games["heat"]) as env:
         start = env.reset()
-        agent = ReactAgent(client)
+        agent = ReactAgent(client, ENVIRONMENT)
         opening_tokens = count_message_tokens(
-            agent.prompt("heat", start.scene, start.task, start.admissible))
+            agent.prompt("heat", start))
         # Room for the first answer only: after one action and its observation, no more.
         agent.max_context_tokens = opening_tokens + DEFAULT_MAX_ANSWER_TOKENS
         episode = agent.run(env, None)
@@ -175,7 +178,7 @@ def test_server_context_refusal_is_an_overflow(games, client, openai_server):
     openai_server.push("> look", Reply.error(
         400, "This model's maximum context length is 4097 tokens. However, you requested 5000."))
     with AlfworldEnv(games["cool"]) as env:
-        episode = ReactAgent(client).run(env, None)
+        episode = ReactAgent(client, ENVIRONMENT).run(env, None)
     assert episode.steps == 1
     assert episode.error.startswith("context overflow (refused by the server)")
     assert episode.prompt_tokens == openai_server.reported_prompt_tokens  # the first call's
@@ -184,15 +187,16 @@ def test_server_context_refusal_is_an_overflow(games, client, openai_server):
 def test_show_admissible_appends_the_games_commands(games, client, openai_server):
     openai_server.push("> look", "> inventory")
     with AlfworldEnv(games["clean"], step_limit=2) as env:
-        episode = ReactAgent(client, show_admissible=True).run(env, None)
+        episode = ReactAgent(client, ENVIRONMENT, show_admissible=True).run(env, None)
     assert episode.steps == 2
     first, second = (r.messages for r in openai_server.chat_requests)
     assert first[0]["content"].startswith(SYSTEM_PROMPT + "\n")
     start = first[-1]["content"]
-    assert start.startswith(opening(episode.trace[0]["scene"], episode.trace[0]["task"]))
+    head = episode.trace_dicts()[0]
+    assert start.startswith(opening(head["scene"], head["task"]))
     assert f"\n{ADMISSIBLE_PREFIX}go to " in start
     observation = second[-1]["content"]
-    look = episode.trace[1]["observation"]
+    look = episode.trace_dicts()[1]["observation"]
     assert observation.startswith(look + "\n" + ADMISSIBLE_PREFIX)
     assert "look" in observation.split(ADMISSIBLE_PREFIX, 1)[1].split(", ")
     # The trace keeps the game's observation alone; the examples are shown as they are.
@@ -200,14 +204,19 @@ def test_show_admissible_appends_the_games_commands(games, client, openai_server
     assert not any(ADMISSIBLE_PREFIX in m["content"] for m in first[1:-1])
 
 
+def built(config: RunConfig) -> ReactAgent:
+    with ExitStack() as stack:
+        return stack.enter_context(react_agent(Parts(config, ENVIRONMENT)))
+
+
 def test_factory_builds_from_the_run_config(openai_server, monkeypatch):
-    config = SimpleNamespace(model="scripted", base_url=openai_server.url, no_cache=True,
-                             react_show_admissible=True, react_max_context=8000)
-    agent = build_react_agent(config, console=None)
+    config = RunConfig(agent="react", model="scripted", base_url=openai_server.url,
+                       no_cache=True, react_show_admissible=True, react_max_context=8000)
+    agent = built(config)
     assert agent.show_admissible and agent.max_context_tokens == 8000
     assert agent.client.model == "scripted"
-    plain = build_react_agent(SimpleNamespace(model="scripted", base_url=openai_server.url,
-                                              no_cache=True))
+    plain = built(RunConfig(agent="react", model="scripted", base_url=openai_server.url,
+                            no_cache=True))
     assert not plain.show_admissible  # off by default
 
 
@@ -215,7 +224,7 @@ def test_factory_without_an_endpoint_says_what_to_set(monkeypatch):
     monkeypatch.delenv("OPENAI_API_KEY", raising=False)
     monkeypatch.delenv("OPENAI_BASE_URL", raising=False)
     with pytest.raises(ConfigError, match="--agent react needs an LLM endpoint"):
-        build_react_agent(SimpleNamespace(model=None, base_url=None), console=None)
+        built(RunConfig(agent="react"))
 
 
 def test_a_rerun_is_answered_from_the_cache(games, client, openai_server, tmp_path):
@@ -227,9 +236,10 @@ def test_a_rerun_is_answered_from_the_cache(games, client, openai_server, tmp_pa
     episodes = []
     for _ in range(2):
         with AlfworldEnv(games["puttwo"], step_limit=2) as env:
-            episodes.append(ReactAgent(cached).run(env, None))
+            episodes.append(ReactAgent(cached, ENVIRONMENT).run(env, None))
     first, again = episodes
     assert first.llm_tokens > 0 and again.llm_tokens == 0
-    assert [s["action"] for s in again.trace[1:]] == [s["action"] for s in first.trace[1:]]
-    assert all(c["cached"] for s in again.trace[1:] for c in s["llm_calls"])
+    actions = [[s["action"] for s in e.trace_dicts()[1:]] for e in (first, again)]
+    assert actions[0] == actions[1]
+    assert all(c["cached"] for s in again.trace_dicts()[1:] for c in s["llm_calls"])
     assert len(openai_server.chat_requests) == 2

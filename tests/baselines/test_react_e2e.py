@@ -12,7 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from llmdp.envs.games import list_games
+from llmdp.envs.alfworld.games import list_games
 from tests.support.scripted_eval import run
 from tests.support.scripted_react import WalkthroughReactModel, load_intros
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from llmdp.cli import main as llmdp
-from llmdp.envs.alfworld import AlfworldEnv
+from llmdp.envs.alfworld.engine import AlfworldEnv
 
 ARGS = ["eval", "--split", "valid_train", "--limit", "3", "--workers", "1", "--no-progress"]
 

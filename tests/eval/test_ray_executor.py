@@ -15,8 +15,8 @@ import pytest
 
 from llmdp.cli import main as llmdp
 from llmdp.config import RunConfig
-from llmdp.envs.games import list_games
-from llmdp.eval.ray_executor import locate, run_ray
+from llmdp.envs.alfworld.games import list_games
+from llmdp.eval.executors.ray import locate, run_ray
 
 SPLIT = ["--split", "valid_train"]
 RAY_DAEMONS = ("raylet", "gcs_server")
@@ -166,5 +166,5 @@ def test_ray_options_are_checked_before_anything_runs(tmp_path: Path, capsys,
 def test_a_node_finds_games_under_its_own_data_folder(tmp_path: Path) -> None:
     game = list_games("valid_train")[0]
     elsewhere = type(game)(game.name, tmp_path / "driver-only" / "game.tw-pddl", game.task_type)
-    assert locate(elsewhere).path == game.path  # via this node's $ALFWORLD_DATA
-    assert locate(game) == game
+    assert locate(elsewhere, "alfworld").path == game.path  # via this node's $ALFWORLD_DATA
+    assert locate(game, "alfworld") == game

@@ -10,15 +10,16 @@ import sys
 from pathlib import Path
 
 import pytest
-from tests.eval.conftest import LLMDP_RUNS, PAYLOAD, REACT_RUN, hostile_run
 
+from llmdp.cli import report as report_cli
 from llmdp.eval import report
 from llmdp.eval.tables import ReportError, summarize
+from tests.eval.conftest import LLMDP_RUNS, PAYLOAD, REACT_RUN, hostile_run
 
 
 def parse(*argv: str) -> argparse.Namespace:
     parser = argparse.ArgumentParser()
-    report.add_arguments(parser)
+    report_cli.add_arguments(parser)
     return parser.parse_args(list(argv))
 
 
@@ -26,7 +27,7 @@ def test_each_format_to_stdout(capsys) -> None:
     runs = [str(p) for p in (*LLMDP_RUNS, REACT_RUN)]
     for fmt, marker in (("markdown", "| Model | clean |"), ("csv", "label,seeds,runs,"),
                         ("latex", r"\begin{tabular}"), ("rich", "Average accuracy")):
-        assert report.main(parse(*runs, "--format", fmt)) == 0
+        assert report_cli.main(parse(*runs, "--format", fmt)) == 0
         out = capsys.readouterr().out
         assert marker in out and "0.83" in out, fmt
 
@@ -35,24 +36,20 @@ def test_out_file_format_follows_its_suffix(tmp_path: Path, capsys) -> None:
     for name, marker in (("t.md", "### Average accuracy"), ("t.csv", "label,seeds"),
                          ("t.tex", r"\toprule"), ("t.txt", "┃ Model")):
         out = tmp_path / "sub" / name
-        assert report.main(parse(str(LLMDP_RUNS[0]), "--out", str(out))) == 0
+        assert report_cli.main(parse(str(LLMDP_RUNS[0]), "--out", str(out))) == 0
         assert marker in out.read_text(encoding="utf-8"), name
         assert f"wrote {out}" in capsys.readouterr().out
     forced = tmp_path / "t.md"
-    report.main(parse(str(LLMDP_RUNS[0]), "--out", str(forced), "--format", "csv"))
+    report_cli.main(parse(str(LLMDP_RUNS[0]), "--out", str(forced), "--format", "csv"))
     assert forced.read_text().startswith("label,")
 
 
 def test_missing_run_folder_is_a_report_error(tmp_path: Path) -> None:
     with pytest.raises(ReportError, match="does not exist"):
-        report.main(parse(str(tmp_path / "missing")))
+        report_cli.main(parse(str(tmp_path / "missing")))
 
 
 def test_cli_gives_one_error_line(tmp_path: Path) -> None:
-    from llmdp import cli
-
-    if "report" not in cli.COMMANDS:
-        pytest.skip("`llmdp report` is not wired into llmdp.cli yet")
     result = subprocess.run([sys.executable, "-m", "llmdp.cli", "report", str(tmp_path)],
                             capture_output=True, text=True, timeout=60)
     assert result.returncode == 2 and "Traceback" not in result.stderr
@@ -62,7 +59,7 @@ def test_cli_gives_one_error_line(tmp_path: Path) -> None:
 
 def test_html_needs_nothing_from_the_network(tmp_path: Path) -> None:
     out = tmp_path / "report.html"
-    assert report.main(parse(*(str(p) for p in (*LLMDP_RUNS, REACT_RUN)), "--html", str(out),
+    assert report_cli.main(parse(*(str(p) for p in (*LLMDP_RUNS, REACT_RUN)), "--html", str(out),
                              "--out", str(tmp_path / "t.md"))) == 0
     text = out.read_text(encoding="utf-8")
     csp = re.search(r'http-equiv="Content-Security-Policy" content="([^"]+)"', text).group(1)

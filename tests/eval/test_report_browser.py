@@ -12,6 +12,10 @@ from urllib.parse import urlencode
 
 import pytest
 from PIL import Image
+
+from llmdp.eval import report
+from llmdp.eval.report import PALETTE
+from llmdp.eval.tables import summarize
 from tests.eval.conftest import (
     CHROMIUM_FLAGS,
     LLMDP_RUNS,
@@ -20,10 +24,6 @@ from tests.eval.conftest import (
     chromium_or_skip,
     hostile_run,
 )
-
-from llmdp.eval import report
-from llmdp.eval.report import PALETTE
-from llmdp.eval.tables import summarize
 
 HEAT = "valid_train/pick_heat_then_place_in_recep-Apple-None-Fridge-6/trial_T20190908_153841_522662"
 STATE = """({

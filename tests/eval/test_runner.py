@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from llmdp.cli import main as llmdp
-from llmdp.envs.games import list_games
+from llmdp.envs.alfworld.games import list_games
 
 SPLIT = ["--split", "valid_train"]
 

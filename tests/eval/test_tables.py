@@ -22,19 +22,19 @@ from pathlib import Path
 
 import pytest
 from rich.console import Console
-from tests.eval.conftest import LLMDP_RUNS, REACT_RUN
 
 from llmdp.errors import LLMDPError
+from llmdp.eval.figures import config_label
 from llmdp.eval.records import EpisodeResult, read_results
 from llmdp.eval.tables import (
     ReportError,
-    config_label,
     fmt_tokens,
     latex_escape,
     print_table,
     render,
     summarize,
 )
+from tests.eval.conftest import LLMDP_RUNS, REACT_RUN
 
 LLMDP = "LLM-DP (gpt-3.5-turbo-0613, random, n=3)"
 REACT = "ReAct (gpt-3.5-turbo-0613)"

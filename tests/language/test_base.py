@@ -1,4 +1,4 @@
-"""The language registry and the answer record."""
+"""The language modules as the registry builds them, and the answer record."""
 
 from __future__ import annotations
 
@@ -8,25 +8,25 @@ import io
 import pytest
 from rich.console import Console
 
-from llmdp.errors import ConfigError
-from llmdp.language.base import LANGUAGE, GoalAnswer, build_language
+from llmdp.config import RunConfig
+from llmdp.envs.alfworld import ENVIRONMENT
+from llmdp.language.base import GoalAnswer, LanguageModel
 from llmdp.language.offline import OfflineLanguage
+from llmdp.parts import Parts
+from llmdp.registry import LANGUAGES
 
 
 def test_registry_names_the_modules() -> None:
-    assert set(LANGUAGE) == {"offline", "llm"}
+    assert LANGUAGES.names() == ["offline", "llm"]
 
 
 def test_building_offline_says_it_stands_in_for_the_llm() -> None:
     out = io.StringIO()
-    language = build_language("offline", None, Console(file=out, width=200))
-    assert isinstance(language, OfflineLanguage)
+    parts = Parts(RunConfig(), ENVIRONMENT, Console(file=out, width=200))
+    language = LANGUAGES.get("offline").build(parts)
+    assert isinstance(language, OfflineLanguage) and isinstance(language, LanguageModel)
     assert "stand-in for the LLM" in out.getvalue()
-
-
-def test_unknown_name_lists_the_choices() -> None:
-    with pytest.raises(ConfigError, match="offline, llm"):
-        build_language("gpt9")
+    assert language.goal("put a mug in cabinet.").tokens == 0
 
 
 def test_goal_answer_is_frozen_and_counts_tokens() -> None:

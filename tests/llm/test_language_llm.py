@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import pytest
 
+from llmdp.envs.alfworld import ENVIRONMENT
+from llmdp.envs.alfworld.goals import FEW_SHOT, TASK_PREFIX
 from llmdp.errors import GoalError, LLMError
 from llmdp.language.llm import (
-    FEW_SHOT,
     LLMLanguage,
     domain_predicates,
     extract_goal,
@@ -15,7 +16,10 @@ from llmdp.language.llm import (
 )
 from llmdp.llm.cache import CachedChatClient, ResponseCache
 from llmdp.llm.client import ChatClient, RetryPolicy
+from tests.support.alfred import DOMAIN, parse_goal
 from tests.support.openai_server import Reply, count_tokens, prompt_tokens
+
+PROMPT = ENVIRONMENT.goal_prompt()
 
 TASK = "put a clean plate in microwave."
 GOOD = (
@@ -44,9 +48,9 @@ def standin_validator(text: str) -> None:
         raise GoalError("isReceptacle expects a receptacle, but ?m is a mug (an item)")
 
 
-def real_validator():
-    goal = pytest.importorskip("llmdp.pddl.goal", reason="the PDDL goal validator is not in yet")
-    return goal.parse_goal
+def language(client, **kw) -> LLMLanguage:
+    """`--language llm` on ALFWorld's prompt and domain."""
+    return LLMLanguage(client, PROMPT, DOMAIN, **kw)
 
 
 @pytest.fixture
@@ -57,22 +61,25 @@ def client(openai_server) -> ChatClient:
 
 
 def test_prompt_follows_the_paper_design():
-    messages = goal_messages(TASK)
+    messages = goal_messages(TASK, PROMPT, DOMAIN)
     assert [m["role"] for m in messages] == ["system"] + ["user", "assistant"] * 3 + ["user"]
     system = messages[0]["content"]
     assert "(inReceptacle ?o - item ?r - receptacle)" in system and "(isClean" in system
     assert "handEmpty" not in system  # internal to the planner side, never in goals
     assert messages[-1]["content"] == "Your task is to: put a clean plate in microwave."
     assert [m["content"] for m in messages[1:-1:2]] == [q for q, _ in FEW_SHOT]
-    assert domain_predicates().startswith("(:predicates") and domain_predicates().endswith(")")
+    block = domain_predicates(DOMAIN)
+    assert block.startswith("(:predicates") and block.endswith(")")
+    assert system.endswith(f"(define (domain alfred)\n{block})")
 
 
 def test_task_line_normalises_the_sentence():
     assert (
-        task_line("Your task is to:  put a mug in cabinet.")
+        task_line("Your task is to:  put a mug in cabinet.", TASK_PREFIX)
         == "Your task is to: put a mug in cabinet."
     )
-    assert task_line(" put\na mug in cabinet. ") == "Your task is to: put a mug in cabinet."
+    assert task_line(" put\na mug in cabinet. ", TASK_PREFIX) == \
+        "Your task is to: put a mug in cabinet."
 
 
 @pytest.mark.parametrize(
@@ -94,7 +101,7 @@ def test_extract_goal_keeps_an_unbalanced_rest_for_the_validator():
 
 def test_a_correct_goal_in_one_call(openai_server, client):
     openai_server.push(GOOD)
-    answer = LLMLanguage(client, validate=standin_validator).goal(TASK)
+    answer = language(client, validate=standin_validator).goal(TASK)
     assert answer.goal_text == GOOD
     (request,) = openai_server.chat_requests
     assert answer.prompt_tokens == prompt_tokens(request.messages)
@@ -104,8 +111,8 @@ def test_a_correct_goal_in_one_call(openai_server, client):
 
 def test_an_invalid_goal_is_sent_back_once_with_the_reason(openai_server, client):
     openai_server.push(PAPER_FAILURE, HOT_MUG)
-    language = LLMLanguage(client, validate=standin_validator)
-    answer = language.goal("heat some mug and put it in coffeemachine.")
+    writer = language(client, validate=standin_validator)
+    answer = writer.goal("heat some mug and put it in coffeemachine.")
     assert answer.goal_text == HOT_MUG
     first, second = openai_server.chat_requests
     assert second.messages[: len(first.messages)] == first.messages
@@ -113,13 +120,13 @@ def test_an_invalid_goal_is_sent_back_once_with_the_reason(openai_server, client
     assert "isReceptacle expects a receptacle" in second.messages[-1]["content"]
     assert answer.prompt_tokens == prompt_tokens(first.messages) + prompt_tokens(second.messages)
     assert answer.completion_tokens == count_tokens(PAPER_FAILURE) + count_tokens(HOT_MUG)
-    assert len(language.last_completions) == 2
+    assert len(writer.last_completions) == 2
 
 
 def test_invalid_twice_is_a_goal_error_with_the_reason(openai_server, client):
     openai_server.push("Sure! The robot should heat the mug.", PAPER_FAILURE)
     with pytest.raises(GoalError) as caught:
-        LLMLanguage(client, validate=standin_validator).goal(
+        language(client, validate=standin_validator).goal(
             "heat some mug and put it in coffeemachine."
         )
     message = str(caught.value)
@@ -132,33 +139,31 @@ def test_invalid_twice_is_a_goal_error_with_the_reason(openai_server, client):
 def test_endpoint_failure_is_an_llm_error_not_a_goal_error(openai_server, client):
     openai_server.handler = lambda messages: Reply.error(503, "overloaded")
     with pytest.raises(LLMError, match="HTTP 503"):
-        LLMLanguage(client, validate=standin_validator).goal(TASK)
+        language(client, validate=standin_validator).goal(TASK)
 
 
 def test_the_same_task_again_is_served_by_the_cache(openai_server, client, tmp_path):
     openai_server.push(GOOD)
-    language = LLMLanguage(
+    writer = language(
         CachedChatClient(client, ResponseCache(tmp_path / "c.sqlite")), validate=standin_validator
     )
-    language.goal(TASK)
-    again = language.goal(TASK)
+    writer.goal(TASK)
+    again = writer.goal(TASK)
     assert again.goal_text == GOOD and again.prompt_tokens == again.completion_tokens == 0
     assert len(openai_server.chat_requests) == 1
 
 
-# -- with the real validator (skipped until llmdp.pddl.goal exists) --------------------------
+# -- with the real validator ----------------------------------------------------------------
 
 
 def test_few_shot_answers_pass_the_real_validator():
-    parse_goal = real_validator()
     for _, answer in FEW_SHOT:
         parse_goal(answer)
 
 
 def test_the_real_validator_drives_the_correction(openai_server, client):
-    parse_goal = real_validator()
     openai_server.push(PAPER_FAILURE, HOT_MUG)
-    answer = LLMLanguage(client, validate=parse_goal).goal(
+    answer = language(client, validate=parse_goal).goal(
         "heat some mug and put it in coffeemachine."
     )
     assert answer.goal_text == HOT_MUG
@@ -167,33 +172,37 @@ def test_the_real_validator_drives_the_correction(openai_server, client):
 
 
 def test_the_default_validator_is_the_real_one(openai_server, client):
-    real_validator()
+    openai_server.push(PAPER_FAILURE, PAPER_FAILURE)
+    with pytest.raises(GoalError, match="isReceptacle"):
+        language(client).goal(TASK)
     openai_server.push(GOOD)
-    assert LLMLanguage(client).goal(TASK).goal_text == GOOD
+    assert language(client).goal(TASK).goal_text == GOOD
 
 
 def test_build_llm_language_from_config_and_env(openai_server, tmp_path, monkeypatch):
-    from types import SimpleNamespace
-
     from rich.console import Console
 
+    from llmdp.config import RunConfig
     from llmdp.errors import ConfigError
-    from llmdp.language.llm import build_llm_language
+    from llmdp.parts import Parts
+
+    def build(config: RunConfig, console=None) -> LLMLanguage:
+        return LLMLanguage.build(Parts(config, ENVIRONMENT, console))
 
     monkeypatch.delenv("OPENAI_BASE_URL", raising=False)
     monkeypatch.delenv("OPENAI_API_KEY", raising=False)
-    config = SimpleNamespace(model="scripted", base_url=None, cache=str(tmp_path / "c.sqlite"))
+    config = RunConfig(model="scripted", cache=str(tmp_path / "c.sqlite"))
     with pytest.raises(ConfigError, match="OPENAI_BASE_URL"):
-        build_llm_language(config)
+        build(config)
     monkeypatch.setenv("OPENAI_BASE_URL", openai_server.url)
     monkeypatch.setenv("OPENAI_API_KEY", "sk-test-SECRET123")
     console = Console(record=True, width=200)
-    language = build_llm_language(config, console)
+    writer = build(config, console)
     shown = console.export_text()
     assert openai_server.url in shown and str(tmp_path / "c.sqlite") in shown
     assert "SECRET123" not in shown
     openai_server.push(GOOD)
-    assert language.goal(TASK).goal_text == GOOD
-    assert language.goal(TASK).prompt_tokens == 0  # cached by default at temperature 0
-    no_cache = build_llm_language(SimpleNamespace(model="scripted", base_url=None, no_cache=True))
+    assert writer.goal(TASK).goal_text == GOOD
+    assert writer.goal(TASK).prompt_tokens == 0  # cached by default at temperature 0
+    no_cache = build(RunConfig(model="scripted", no_cache=True))
     assert not hasattr(no_cache.client, "cache")

@@ -12,11 +12,13 @@ from pathlib import Path
 
 import pytest
 
-from llmdp.agent_factory import build_agent
+from llmdp.build import build_agent
 from llmdp.cli import main as llmdp
 from llmdp.config import RunConfig
-from llmdp.envs.games import Game, list_games
-from llmdp.eval.runner import run_episode_safely
+from llmdp.envs.alfworld import ENVIRONMENT
+from llmdp.envs.alfworld.games import Game, list_games
+from llmdp.episode import trace_lines
+from llmdp.eval.episodes import play_episode
 from tests.support.scripted_model import KnowingModel
 
 
@@ -37,8 +39,9 @@ def one_game_per_type() -> list[Game]:
     return list(first.values())
 
 
-def _calls(trace: list[dict]) -> list[dict]:
-    return [call for record in trace for call in record.get("llm_calls", ())]
+def _calls(trace) -> list[dict]:
+    records = [json.loads(line) for line in trace_lines(trace)]
+    return [call for record in records for call in record.get("llm_calls", ())]
 
 
 def test_an_episode_of_each_task_type(openai_server, one_game_per_type, no_endpoint_env,
@@ -48,9 +51,9 @@ def test_an_episode_of_each_task_type(openai_server, one_game_per_type, no_endpo
                        model="scripted", base_url=openai_server.url,
                        cache=str(tmp_path / "cache.sqlite"), llm_retries=0)
     tokens = 0
-    with build_agent(config) as play:
+    with build_agent(config) as agent:
         for game in one_game_per_type:
-            result, trace = run_episode_safely(play, game, config)
+            result, trace = play_episode(agent, ENVIRONMENT, game, config)
             assert result.success, (game.name, result.error)
             calls = _calls(trace)
             assert [c["purpose"] for c in calls].count("goal") == 1

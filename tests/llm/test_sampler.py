@@ -7,11 +7,11 @@ import random
 
 import pytest
 
+from llmdp.envs.alfworld.world import WorldState
 from llmdp.llm.cache import CachedChatClient, ResponseCache
 from llmdp.llm.client import ChatClient, RetryPolicy
-from llmdp.sampling import SAMPLERS
-from llmdp.sampling_llm import NOTHING_KNOWN, LLMSampler, known_facts
-from llmdp.world.state import WorldState
+from llmdp.registry import SAMPLERS
+from llmdp.sampling.llm import NOTHING_KNOWN, LLMSampler, known_facts
 from tests.support.openai_server import count_tokens, prompt_tokens
 
 ROOM = ("cabinet 1", "cabinet 2", "cabinet 3", "countertop 1", "drawer 1", "drawer 2",
@@ -23,6 +23,11 @@ RANKING = ["fridge_1", "drawer_2", "cabinet_3", "shelf_1", "countertop_1", "cabi
 def client(openai_server) -> ChatClient:
     return ChatClient("scripted", openai_server.url, "sk-test", retry=RetryPolicy(0),
                       sleep=lambda _: None)
+
+
+def drained(sampler: LLMSampler) -> list[dict]:
+    """The sampler's LLM calls as their trace records."""
+    return [call.to_dict() for call in sampler.drain_calls()]
 
 
 def world_needing(**needs: int) -> WorldState:
@@ -49,7 +54,7 @@ def test_one_ranking_per_object_is_reused_as_candidates_are_ruled_out(openai_ser
     sampler = LLMSampler(client)
     world = start(sampler, mug=1)
     assert sample(sampler, world) == [{"mug_h1": r} for r in RANKING[:3]]
-    (call,) = sampler.drain_calls()
+    (call,) = drained(sampler)
     (request,) = openai_server.chat_requests
     assert call["purpose"] == "belief" and call["object"] == "mug"
     assert call["prompt_tokens"] == prompt_tokens(request.messages)
@@ -66,7 +71,7 @@ def test_one_ranking_per_object_is_reused_as_candidates_are_ruled_out(openai_ser
     worlds = sample(sampler, world)  # ranking used up: the other candidates, at random
     assert {w["mug_h1"] for w in worlds} <= {"cabinet_2", "drawer_1", "sinkbasin_1"}
     assert len(worlds) == 3
-    assert sampler.drain_calls() == [] and len(openai_server.chat_requests) == 1
+    assert drained(sampler) == [] and len(openai_server.chat_requests) == 1
 
 
 def test_copies_of_a_class_share_one_question_and_classes_combine(openai_server, client):
@@ -79,7 +84,7 @@ def test_copies_of_a_class_share_one_question_and_classes_combine(openai_server,
     assert worlds == [
         {"desklamp_h1": lamps[i], "pen_h1": RANKING[i], "pen_h2": RANKING[i]} for i in range(3)
     ]
-    assert sorted(c["object"] for c in sampler.drain_calls()) == ["desklamp", "pen"]
+    assert sorted(c["object"] for c in drained(sampler)) == ["desklamp", "pen"]
     assert len(openai_server.chat_requests) == 2
 
 
@@ -88,7 +93,7 @@ def test_hallucinated_values_are_replaced_and_counted(openai_server, client):
     sampler = LLMSampler(client, ranking_size=4)
     world = start(sampler, mug=1)
     worlds = sample(sampler, world)
-    (call,) = sampler.drain_calls()
+    (call,) = drained(sampler)
     assert call["hallucinated"] == 2 and len(set(call["values"])) == 4
     assert call["values"][1] == "fridge_1" and call["values"][3] == "drawer_2"
     assert all(w["mug_h1"] in world.beliefs()["mug_h1"] for w in worlds)
@@ -99,10 +104,10 @@ def test_resample_every_replan_asks_each_time_with_what_is_known(openai_server, 
     sampler = LLMSampler(client, resample_every_replan=True)
     world = start(sampler, mug=1, pen=2)
     sample(sampler, world)
-    assert len(sampler.drain_calls()) == 2  # mug, pen (its two copies share the question)
+    assert len(drained(sampler)) == 2  # mug, pen (its two copies share the question)
     assert world.observe("You arrive at cabinet 3. On the cabinet 3, you see a pen 1.")
     sample(sampler, world)
-    calls = sampler.drain_calls()
+    calls = drained(sampler)
     assert [c["object"] for c in calls] == ["mug", "pen"]
     requests = openai_server.chat_requests
     assert len(requests) == 4
@@ -117,9 +122,9 @@ def test_a_new_episode_asks_again_and_a_repeat_comes_from_the_cache(openai_serve
     openai_server.handler = lambda messages: json.dumps(RANKING)
     sampler = LLMSampler(CachedChatClient(client, ResponseCache(tmp_path / "c.sqlite")))
     first = sample(sampler, start(sampler, mug=1))
-    assert [c["cached"] for c in sampler.drain_calls()] == [False]
+    assert [c["cached"] for c in drained(sampler)] == [False]
     again = sample(sampler, start(sampler, mug=1))
-    (call,) = sampler.drain_calls()
+    (call,) = drained(sampler)
     assert again == first and call["cached"] and call["prompt_tokens"] == 0
     assert len(openai_server.chat_requests) == 1
 
@@ -154,9 +159,9 @@ def test_walking_back_and_forth_without_learning_moves_on(openai_server, client)
 
 
 def test_nothing_to_place_and_the_registry(openai_server, client):
-    sampler = SAMPLERS["llm"](client)
+    sampler = SAMPLERS.get("llm")(client)
     assert isinstance(sampler, LLMSampler) and sampler.name == "llm"
     world = start(sampler)
     assert sampler.sample(world.beliefs(), 3, random.Random(0)) == [{}]
-    assert sampler.drain_calls() == [] and openai_server.chat_requests == []
+    assert drained(sampler) == [] and openai_server.chat_requests == []
     assert known_facts(None) == NOTHING_KNOWN

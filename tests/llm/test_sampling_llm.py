@@ -8,7 +8,7 @@ import pytest
 
 from llmdp.llm.cache import CachedChatClient, ResponseCache
 from llmdp.llm.client import ChatClient, RetryPolicy
-from llmdp.sampling_llm import choose_values, parse_list, rank_candidates
+from llmdp.sampling.llm import choose_values, parse_list, rank_candidates
 from tests.support.openai_server import count_tokens, prompt_tokens
 
 FACTS = "(isReceptacle cabinet_1)\n(isReceptacle countertop_1)\n(atReceptacleLocation drawer_2)"

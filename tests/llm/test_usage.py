@@ -1,8 +1,8 @@
-"""Offline cl100k_base counts and the per-episode tally of LLM calls."""
+"""Offline cl100k_base counts, and an episode's tally of its LLM calls."""
 
 from __future__ import annotations
 
-from llmdp.llm.usage import UsageTally, count_message_tokens, count_tokens
+from llmdp.llm.usage import count_message_tokens, count_tokens
 
 
 def test_counts_are_cl100k_base():
@@ -21,18 +21,15 @@ def test_message_counts_cover_string_and_list_contents():
     assert count_message_tokens(messages) == 4
 
 
-def test_tally_sums_and_splits():
-    tally = UsageTally()
-    tally.add("goal", 500, 40)
-    tally.add("belief mug_1", 300, 12)
-    tally.add("belief mug_1", 0, 0, cached=True)
-    summary = tally.as_dict()
-    assert summary == {
-        "llm_calls": 3,
-        "llm_cached_calls": 1,
-        "llm_prompt_tokens": 800,
-        "llm_completion_tokens": 52,
-        "llm_tokens": 852,
-        "llm_estimated": False,
-    }
-    assert tally.calls[0].tokens == 540
+def test_an_episode_counts_its_calls_as_the_trace_records_them():
+    from llmdp.episode import Episode, LLMCall
+
+    episode = Episode()
+    calls = [LLMCall("goal", 500, 40), LLMCall("belief", 300, 12, cached=False,
+                                                detail={"object": "mug"}),
+             LLMCall("belief", 0, 0, cached=True)]
+    episode.count(calls)
+    assert (episode.prompt_tokens, episode.completion_tokens, episode.llm_tokens) == (800, 52, 852)
+    assert calls[0].to_dict() == {"purpose": "goal", "prompt_tokens": 500,
+                                  "completion_tokens": 40}
+    assert calls[1].to_dict()["object"] == "mug" and calls[2].to_dict()["cached"] is True

@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.support.data import missing
+
 REPO = Path(__file__).resolve().parents[2]
 
 
@@ -15,5 +17,5 @@ def alfworld_data() -> Path:
     """$ALFWORLD_DATA, else ../shared/alfworld from the repository root."""
     path = Path(os.environ.get("ALFWORLD_DATA", REPO.parent / "shared" / "alfworld"))
     if not (path / "json_2.1.1" / "train").is_dir():
-        pytest.skip(f"no ALFWorld train games under {path}; set ALFWORLD_DATA")
+        missing(f"no ALFWorld train games under {path}; set ALFWORLD_DATA")
     return path

@@ -6,9 +6,10 @@ from __future__ import annotations
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from llmdp.envs.alfworld import vocabulary
 from llmdp.errors import GoalError
-from llmdp.pddl import vocabulary
-from llmdp.pddl.goal import Goal, parse_goal
+from llmdp.pddl.goal import Goal
+from tests.support.alfred import parse_goal
 
 ITEMS = sorted(vocabulary.item_types())
 RECEPTACLES = sorted(vocabulary.receptacle_types())

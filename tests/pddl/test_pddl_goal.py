@@ -5,8 +5,9 @@ from __future__ import annotations
 import pytest
 
 from llmdp.errors import GoalError
-from llmdp.pddl.goal import Goal, parse_goal
+from llmdp.pddl.goal import Goal
 from llmdp.pddl.model import And, Atom, Equals, Exists, Not
+from tests.support.alfred import parse_goal
 
 # The paper's three few-shot goals and the valid generated ones (appendix, Tables 4 and 5).
 PAPER_GOALS = {

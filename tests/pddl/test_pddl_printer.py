@@ -16,10 +16,11 @@ from tarski.io import FstripsReader
 from tarski.syntax import Atom as TAtom
 from tarski.syntax import CompoundFormula, QuantifiedFormula
 
-from llmdp.pddl.domain import PREDICATES, canonical_predicate, derived_facts, domain_text
+from llmdp.envs.alfworld.domain import PREDICATES, derived_facts, domain_text
+from llmdp.envs.alfworld.planning import DOMAIN
 from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not, Problem
-from llmdp.pddl.printer import formula_text, problem_text
-from llmdp.pddl.reader import parse_problem, read_problem
+from llmdp.pddl.printer import formula_text
+from tests.support.alfred import parse_problem, problem_text, read_problem
 
 REPO = Path(__file__).resolve().parents[2]
 SAVED = sorted((REPO / "benchmarks" / "planner_problems").glob("*.pddl"))
@@ -42,7 +43,7 @@ def _from_tarski(f) -> Formula:
         terms = tuple(t.symbol for t in f.subterms)
         if f.predicate.symbol == "=" or str(f.predicate.symbol) == "=":
             return Equals(*terms)
-        return Atom(canonical_predicate(f.predicate.name), terms)
+        return Atom(DOMAIN.canonical_predicate(f.predicate.name), terms)
     raise TypeError(f)
 
 
@@ -81,7 +82,7 @@ def _tarski_problem(problem: Problem) -> Problem:
     reader.parse_instance_string(problem_text(problem))
     parsed = reader.problem
     objects = tuple(sorted((c.symbol, c.sort.name) for c in parsed.language.constants()))
-    init = frozenset(Atom(canonical_predicate(a.predicate.name),
+    init = frozenset(Atom(DOMAIN.canonical_predicate(a.predicate.name),
                           tuple(t.symbol for t in a.subterms)) for a in parsed.init.as_atoms())
     return Problem(parsed.name, objects, init, _from_tarski(parsed.goal))
 
@@ -122,7 +123,7 @@ def _pddl_goal(goal: Formula, objects: tuple[tuple[str, str], ...]) -> Formula:
 # ----- random problems -----
 
 def _compatible(scope: dict[str, str], expected: str) -> list[str]:
-    from llmdp.pddl.domain import is_subtype
+    from llmdp.envs.alfworld.domain import is_subtype
 
     names = [v for v, t in scope.items() if is_subtype(t, expected)]
     return names + [o for o, t in OBJECTS if is_subtype(t, expected)]
@@ -165,7 +166,7 @@ def problems(draw) -> Problem:
 def _ground_args(types: tuple[str, ...]) -> list[tuple[str, ...]]:
     from itertools import product
 
-    from llmdp.pddl.domain import is_subtype
+    from llmdp.envs.alfworld.domain import is_subtype
 
     pools = [[o for o, t in OBJECTS if is_subtype(t, expected)] for expected in types]
     return list(product(*pools))

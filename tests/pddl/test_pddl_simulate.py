@@ -8,11 +8,10 @@ from pathlib import Path
 import pytest
 
 from llmdp.bench.scenes import full_problem, load_scene, train_games
+from llmdp.envs.alfworld.domain import type_facts
 from llmdp.errors import PlannerError
-from llmdp.pddl.domain import type_facts
-from llmdp.pddl.goal import parse_goal
 from llmdp.pddl.model import Action, Atom, Problem
-from llmdp.pddl.simulate import applicable, apply, satisfied, validate_plan
+from tests.support.alfred import applicable, apply, parse_goal, satisfied, validate_plan
 
 OBJECTS = {"countertop_1": "countertop", "fridge_1": "fridge", "microwave_1": "microwave",
            "drawer_1": "drawer", "sinkbasin_1": "sinkbasin", "sidetable_1": "sidetable",

@@ -5,10 +5,10 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
-from planner_cases import SAVED_DIR
 
 from llmdp.pddl.model import Problem
-from llmdp.pddl.reader import read_problem
+from tests.planners.planner_cases import SAVED_DIR
+from tests.support.alfred import read_problem
 
 
 @pytest.fixture(scope="session")
@@ -22,5 +22,5 @@ def saved_problems() -> list[tuple[str, Problem]]:
 def pool() -> Iterator[object]:
     from llmdp.planners.pool import PlannerPool
 
-    with PlannerPool(workers=2) as p:
+    with PlannerPool(workers=2, domain="alfred") as p:
         yield p

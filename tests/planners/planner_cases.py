@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from llmdp.pddl.domain import type_facts
-from llmdp.pddl.goal import parse_goal
+from llmdp.envs.alfworld.domain import type_facts
 from llmdp.pddl.model import Atom, Problem
+from tests.support.alfred import parse_goal
 
 REPO = Path(__file__).resolve().parents[2]
 SAVED_DIR = REPO / "benchmarks" / "planner_problems"

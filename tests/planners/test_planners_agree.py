@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
-from llmdp.pddl.simulate import validate_plan
 from llmdp.planners.base import PlanStatus
 from llmdp.planners.pool import PlannerPool
+from tests.support.alfred import validate_plan
 
 
 def test_both_paths_agree_on_solvability_and_give_valid_plans(saved_problems, pool) -> None:
     problems = [p for _, p in saved_problems]
     default = pool.solve_all(problems, timeout=60.0)
-    with PlannerPool(workers=2, planner="bfsf-pddl") as reference_pool:
+    with PlannerPool(workers=2, planner="bfsf-pddl", domain="alfred") as reference_pool:
         reference = reference_pool.solve_all(problems, timeout=120.0)
     statuses = {}
     for (stem, problem), mine, theirs in zip(saved_problems, default, reference, strict=True):
@@ -29,7 +29,7 @@ def test_both_paths_agree_on_solvability_and_give_valid_plans(saved_problems, po
 
 
 def test_saved_set_covers_the_six_task_types_from_train_games(saved_problems) -> None:
-    from planner_cases import SAVED_DIR
+    from tests.planners.planner_cases import SAVED_DIR
 
     kinds = {stem.split("-")[0] for stem, _ in saved_problems}
     assert {"put", "clean", "heat", "cool", "puttwo", "examine"} <= kinds

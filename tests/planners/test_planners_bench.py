@@ -7,10 +7,10 @@ import shutil
 from pathlib import Path
 
 import pytest
-from planner_cases import SAVED_DIR
 
 from llmdp.bench.planner import main
 from llmdp.errors import ConfigError
+from tests.planners.planner_cases import SAVED_DIR
 
 LINE = re.compile(r"^planner median_ms=[\d.]+ p95_ms=[\d.]+ cli_median_ms=[\d.]+ speedup=\d+$")
 

@@ -3,21 +3,21 @@
 from __future__ import annotations
 
 import pytest
-from planner_cases import TASKS, room_problem
 
+from llmdp.envs.alfworld.domain import ACTION_NAMES
 from llmdp.errors import ConfigError
-from llmdp.pddl.domain import ACTION_NAMES
 from llmdp.pddl.model import Atom
-from llmdp.pddl.simulate import validate_plan
 from llmdp.planners import PLANNERS, Planner, get_planner
 from llmdp.planners.base import PlanStatus
+from tests.planners.planner_cases import TASKS, room_problem
+from tests.support.alfred import DOMAIN, validate_plan
 
 PATHS = ["bfsf", "bfsf-pddl"]
 
 
 @pytest.fixture(scope="module", params=PATHS)
 def planner(request) -> Planner:
-    return get_planner(request.param)
+    return get_planner(request.param, DOMAIN)
 
 
 @pytest.mark.parametrize("task", sorted(TASKS))
@@ -82,13 +82,13 @@ def test_in_process_solving_keeps_the_cpp_output_away(capfd, planner: Planner) -
 
 def test_the_registry() -> None:
     assert {"bfsf", "bfsf-pddl"} <= set(PLANNERS)
-    assert isinstance(get_planner("bfsf"), Planner)
+    assert isinstance(get_planner("bfsf", DOMAIN), Planner)
     with pytest.raises(ConfigError, match="bfsf-pddl"):
-        get_planner("fast-downward")
+        get_planner("fast-downward", DOMAIN)
 
 
 def test_errors_become_a_status_not_an_exception() -> None:
     broken = room_problem(TASKS["put"])
     broken = type(broken)(broken.name, broken.objects, broken.init, "not a formula")
-    result = get_planner("bfsf").solve(broken, 5.0)
+    result = get_planner("bfsf", DOMAIN).solve(broken, 5.0)
     assert result.status is PlanStatus.ERROR and "formula" in result.message

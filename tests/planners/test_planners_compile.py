@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from llmdp.pddl.goal import parse_goal
 from llmdp.pddl.model import Atom, Equals
-from llmdp.planners.compile import Disjunct, Literal, goal_disjuncts
+from llmdp.planners.compile import Disjunct, Literal
+from tests.support.alfred import goal_disjuncts, parse_goal
 
 OBJECTS = {"mug_1": "mug", "mug_2": "mug", "cabinet_1": "cabinet"}
 

@@ -7,15 +7,14 @@ import signal
 import threading
 
 import pytest
-from planner_cases import TASKS, room_problem
 
 from llmdp.errors import ConfigError
-from llmdp.pddl.goal import parse_goal
 from llmdp.pddl.model import Problem
-from llmdp.pddl.simulate import validate_plan
 from llmdp.planners import Planner
 from llmdp.planners.base import PlanStatus
 from llmdp.planners.pool import PlannerPool
+from tests.planners.planner_cases import TASKS, room_problem
+from tests.support.alfred import parse_goal, validate_plan
 
 
 def endless(saved_problems) -> Problem:
@@ -65,10 +64,10 @@ def test_a_worker_killed_mid_solve_is_replaced_and_reported(pool, saved_problems
 
 def test_closed_pools_and_bad_arguments() -> None:
     with pytest.raises(ConfigError, match="unknown planner"):
-        PlannerPool(1, planner="nope")
+        PlannerPool(1, planner="nope", domain="alfred")
     with pytest.raises(ConfigError, match="at least one worker"):
-        PlannerPool(0)
-    pool = PlannerPool(1)
+        PlannerPool(0, domain="alfred")
+    pool = PlannerPool(1, domain="alfred")
     (pid,) = pool.worker_pids()
     pool.close()
     pool.close()
@@ -79,10 +78,10 @@ def test_closed_pools_and_bad_arguments() -> None:
 
 
 def test_a_search_past_the_memory_cap_ends_as_an_error(saved_problems) -> None:
-    with PlannerPool(1, memory_mb=120) as small:
+    with PlannerPool(1, memory_mb=120, domain="alfred") as small:
         result = small.solve(endless(saved_problems), timeout=60.0)
         # bad_alloc either reaches Python (the worker reports it) or aborts the worker
         assert result.status is PlanStatus.ERROR and "memory cap" in result.message
         assert small.solve(room_problem(TASKS["put"]), 30.0).solved
     with pytest.raises(ConfigError, match="memory_mb"):
-        PlannerPool(1, memory_mb=-1)
+        PlannerPool(1, memory_mb=-1, domain="alfred")

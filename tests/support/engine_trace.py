@@ -14,8 +14,9 @@ import json
 import sys
 from collections import Counter
 
-from llmdp.envs.alfworld import AlfworldEnv
-from llmdp.envs.games import list_games
+from llmdp.envs.alfworld.engine import AlfworldEnv
+from llmdp.envs.alfworld.games import list_games
+from llmdp.envs.alfworld.observe import parse_scene
 
 PROBES = ("look", "inventory", "take moon 1 from sky 1")
 
@@ -23,7 +24,8 @@ PROBES = ("look", "inventory", "take moon 1 from sky 1")
 def trace_game(env: AlfworldEnv) -> list:
     start = env.reset()
     rows: list = [[start.text, list(start.admissible), False]]
-    probe_examine = f"examine {start.receptacles[0]}" if start.receptacles else "look"
+    receptacles = parse_scene(start.info["scene"])
+    probe_examine = f"examine {receptacles[0]}" if receptacles else "look"
     for i, command in enumerate(env.walkthrough):
         for probe in (*PROBES, probe_examine) if i == 1 else ():
             step = env.step(probe)

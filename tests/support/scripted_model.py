@@ -20,7 +20,7 @@ import threading
 from collections import Counter
 from typing import Any
 
-from llmdp.language.offline import translate
+from llmdp.envs.alfworld.goals import translate
 
 TASK = re.compile(r"^\s*Your task is to:\s*(.+)$", re.IGNORECASE | re.DOTALL)
 OPTIONS = re.compile(r"^Options for \?x:\s*(.+)$", re.MULTILINE)

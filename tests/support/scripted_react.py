@@ -34,8 +34,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from llmdp.envs.alfworld import AlfworldEnv, scene_receptacles, split_intro
-from llmdp.envs.games import Game, list_games
+from llmdp.envs.alfworld.engine import AlfworldEnv
+from llmdp.envs.alfworld.games import Game, list_games
+from llmdp.envs.alfworld.observe import parse_scene, split_intro
 
 TASK_MARK = "Your task is to:"
 NOTHING = "Nothing happens."
@@ -227,7 +228,7 @@ class WalkthroughReactModel:
         if draw < self.apology_p:
             return self._count("apology", APOLOGY)
         if draw < self.apology_p + self.wrong_p:
-            places = [r for r in scene_receptacles(scene) if f"go to {r}" != planned]
+            places = [r for r in parse_scene(scene) if f"go to {r}" != planned]
             if places:
                 return self._count("wrong", f"> go to {rng.choice(places)}")
         return self._count("act", f"> {planned}")

@@ -2,6 +2,6 @@
 
 from __future__ import annotations
 
-from llmdp.baselines.react import ReactAgent, build_react_agent
+from llmdp.baselines.react import ReactAgent, react_agent
 
-__all__ = ["ReactAgent", "build_react_agent"]
+__all__ = ["ReactAgent", "react_agent"]

@@ -1,36 +1,33 @@
-"""The ReAct baseline (the paper's appendix): a chat model acting in ALFWorld from two examples.
+"""The ReAct baseline (the paper's appendix): a chat model acting in a text game from examples.
 
-The chat: the paper's short system message, the two worked examples of the episode's task
-type as user/assistant turns, then the episode. The model answers "> think: ..." (answered
-"OK.", no game step) or "> action" (sent to the game as written, after light normalising and
-the paper's put-spelling fix). `steps` counts actions only. The episode stops when the game is
-won or hits its step limit, when the model keeps answering off the action format (apologies,
-chatter) or keeps thinking without acting, or when the conversation would overflow the
-context; each stop has its reason in `error`.
+The chat: the paper's short system message, the environment's worked examples of the episode's
+task type as user/assistant turns (ALFWorld: two per type), then the episode. The model answers
+"> think: ..." (answered "OK.", no game step) or "> action" (sent to the game after the
+environment's light normalising, e.g. ALFWorld's put-spelling fix). `steps` counts actions
+only. The episode stops when the game is won or lost or hits its step limit, when the model
+keeps answering off the action format (apologies, chatter) or keeps thinking without acting, or
+when the conversation would overflow the context; each stop has its reason in `error`.
 """
 
 from __future__ import annotations
 
 import random
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Protocol
 
-from llmdp.agent import Episode
-from llmdp.baselines.examples import (
-    THINK_PREFIX,
-    THINK_REPLY,
-    Example,
-    example_messages,
-    load_examples,
-    opening,
-    task_type_of_task,
-)
-from llmdp.envs.alfworld import AlfworldEnv
+from llmdp.baselines.react_format import THINK_PREFIX, THINK_REPLY
+from llmdp.config import RunConfig
+from llmdp.envs.contract import Environment, GameEnv, Reset
+from llmdp.episode import Episode, EpisodeStart, LLMCall, Pending, ReactStep
 from llmdp.errors import ConfigError, DataError, LLMError
 from llmdp.llm.client import ChatModel, Completion
 from llmdp.llm.usage import count_message_tokens
+
+if TYPE_CHECKING:
+    from llmdp.parts import Parts
 
 # The paper's Table (sys-react): a chat model's conversational habits steered away.
 SYSTEM_PROMPT = (
@@ -47,25 +44,13 @@ FORMAT_REMINDER = (
     "or with > think: followed by a short thought."
 )
 
-DEFAULT_MAX_CONTEXT_TOKENS = 16_384
+DEFAULT_MAX_CONTEXT_TOKENS = RunConfig.react_max_context  # `--react-max-context`
 # Off-format answers in a row before the episode is given up; only an action breaks a streak
 # (a model that apologises, thinks, then apologises again is still stuck).
 DEFAULT_MAX_INVALID = 3
 DEFAULT_MAX_THOUGHTS = 5  # thoughts in a row without an action before it is given up
 DEFAULT_MAX_ANSWER_TOKENS = 150  # a thought in the examples is under 60 tokens
 
-# First words of ALFWorld's commands; an answer starting otherwise is off the action format.
-VERBS = frozenset({
-    "go", "open", "close", "take", "move", "put", "clean", "heat", "cool", "slice", "use",
-    "examine", "look", "inventory", "help", "toggle",
-})
-_NAME = r"[a-z]+ \d+"
-# The paper's fix: chat models write "put X in R" or "on R" where the game wants its own
-# spelling ("put X in/on R" then, "move X to R" in this data): rewrite any of them to it.
-_PUT = re.compile(
-    rf"^(?:put|move|place) ({_NAME}) (?:in/on|in|on|into|onto|inside|to|in to|on to|on top of) "
-    rf"(?:the )?({_NAME})$"
-)
 _THINK = re.compile(r"think\b\s*:?\s*(.*)$", re.IGNORECASE | re.DOTALL)
 _APOLOGY = re.compile(r"\b(?:sorry|apologi[sz]e|apologies|my mistake)\b", re.IGNORECASE)
 _CONTEXT_ERROR = re.compile(
@@ -84,16 +69,18 @@ class Answer:
     reason: str | None = None  # for "invalid": "empty", "apology" or "off-format"
 
 
-def normalise_command(text: str, put_template: str = "move {o} to {r}") -> str:
-    """Lower case, single spaces, no quotes or final period, and the game's put spelling."""
-    command = " ".join(text.strip().strip("`'\"").split()).lower().rstrip(".").strip()
-    match = _PUT.match(command)
-    if match:
-        return put_template.format(o=match.group(1), r=match.group(2))
-    return command
+class WorkedExample(Protocol):
+    """One solved episode of an environment's ReAct examples."""
+
+    game: str
+
+    def messages(self) -> list[dict[str, str]]: ...
 
 
-def parse_answer(text: str, put_template: str = "move {o} to {r}") -> Answer:
+ReadCommand = Callable[[str], "str | None"]
+
+
+def parse_answer(text: str, read_command: ReadCommand) -> Answer:
     """Read "> think: ..." or "> command" (the ">" optional) from the model's first answer line."""
     lines = [line.strip() for line in text.strip().splitlines() if line.strip()]
     if not lines:
@@ -104,9 +91,8 @@ def parse_answer(text: str, put_template: str = "move {o} to {r}") -> Answer:
     if think:
         thought = think.group(1).strip()
         return Answer("think", thought) if thought else Answer("invalid", text, "empty")
-    command = normalise_command(line, put_template)
-    words = command.split()
-    if words and words[0] in VERBS and (words[0] != "go" or words[1:2] == ["to"]):
+    command = read_command(line)
+    if command is not None:
         return Answer("act", command)
     return Answer("invalid", text, "apology" if _APOLOGY.search(text) else "off-format")
 
@@ -122,7 +108,8 @@ class ReactAgent:
     def __init__(
         self,
         client: ChatModel,
-        examples: Mapping[str, Sequence[Example]] | None = None,
+        environment: Environment,
+        examples: Mapping[str, Sequence[WorkedExample]] | None = None,
         show_admissible: bool = False,
         max_context_tokens: int = DEFAULT_MAX_CONTEXT_TOKENS,
         max_invalid: int = DEFAULT_MAX_INVALID,
@@ -132,7 +119,8 @@ class ReactAgent:
         if max_invalid < 1 or max_thoughts < 1:
             raise ConfigError("ReAct's max_invalid and max_thoughts must be at least 1")
         self.client = client
-        self.examples = dict(examples) if examples is not None else load_examples()
+        self.environment = environment
+        self.examples = dict(examples if examples is not None else environment.react_examples())
         self.show_admissible = show_admissible
         self.max_context_tokens = max_context_tokens
         self.max_invalid = max_invalid
@@ -143,8 +131,8 @@ class ReactAgent:
         """The paper's system message (plus one line when admissible commands are shown)."""
         return f"{SYSTEM_PROMPT}\n{ADMISSIBLE_NOTE}" if self.show_admissible else SYSTEM_PROMPT
 
-    def examples_for(self, task_type: str) -> Sequence[Example]:
-        """The two worked examples of this task type."""
+    def examples_for(self, task_type: str) -> Sequence[WorkedExample]:
+        """The worked examples of this task type."""
         try:
             return self.examples[task_type]
         except KeyError:
@@ -153,19 +141,18 @@ class ReactAgent:
                 "`python scripts/build_react_examples.py`"
             ) from None
 
-    def prompt(self, task_type: str, scene: str, task: str,
-               admissible: Sequence[str] = ()) -> list[dict[str, str]]:
-        """System message, the two examples of `task_type`, then the episode's opening."""
+    def prompt(self, task_type: str, reset: Reset) -> list[dict[str, str]]:
+        """System message, the examples of `task_type`, then the episode's opening."""
         messages = [{"role": "system", "content": self.system_prompt()}]
         for example in self.examples_for(task_type):
-            messages.extend(example_messages(example))
-        first = opening(scene, task)
+            messages.extend(example.messages())
+        first = self.environment.react_opening(reset)
         if self.show_admissible:
-            first = with_admissible(first, admissible)
+            first = with_admissible(first, reset.admissible)
         messages.append({"role": "user", "content": first})
         return messages
 
-    def run(self, env: AlfworldEnv, rng: random.Random | None = None) -> Episode:
+    def run(self, env: GameEnv, rng: random.Random | None = None) -> Episode:
         """Play one episode to its end; the reason for any stop short of winning is in `error`."""
         return _Episode(self, env).play()
 
@@ -173,7 +160,7 @@ class ReactAgent:
 class _Episode:
     """The state of one ReAct episode: the conversation, its token count and the trace."""
 
-    def __init__(self, agent: ReactAgent, env: AlfworldEnv) -> None:
+    def __init__(self, agent: ReactAgent, env: GameEnv) -> None:
         self.agent = agent
         self.env = env
         self.episode = Episode()
@@ -181,21 +168,21 @@ class _Episode:
         self.context_tokens = 0
         self.thoughts: list[str] = []  # since the last action
         self.invalid: list[str] = []  # since the last action
-        self.calls: list[dict[str, Any]] = []  # since the last action
+        self.calls: list[LLMCall] = []  # since the last action
         self.invalid_streak = 0
         self.thought_streak = 0
         self.totals = {"think_steps": 0, "invalid_answers": 0, "apologies": 0}
+        self.start: Reset | None = None
 
     def play(self) -> Episode:
-        start = self.env.reset()
-        game = getattr(self.env, "game", None)
-        task_type = getattr(game, "task_type", None) or task_type_of_task(start.task)
+        start = self.start = self.env.reset()
+        task_type = self.env.game.task_type or self.agent.environment.task_type_of(start.task)
         examples = self.agent.examples_for(task_type)
-        self.episode.trace.append({
-            "kind": "episode", "task": start.task, "scene": start.scene,
-            "react_examples": [e.game for e in examples],
-        })
-        self._extend(self.agent.prompt(task_type, start.scene, start.task, start.admissible))
+        self.episode.trace.append(EpisodeStart(
+            task=start.task, scene=start.info.get("scene"),
+            extra={"react_examples": [e.game for e in examples]},
+        ))
+        self._extend(self.agent.prompt(task_type, start))
         try:
             self._loop()
         finally:
@@ -217,7 +204,7 @@ class _Episode:
             completion = self._ask()
             if completion is None:
                 return
-            answer = parse_answer(completion.text, self.env.put_template)
+            answer = parse_answer(completion.text, self._read_command)
             self._count(completion, answer)
             if answer.kind == "think":
                 if self._think(answer):
@@ -227,6 +214,10 @@ class _Episode:
                     return
             elif self._act(answer, completion.text):
                 return
+
+    def _read_command(self, text: str) -> str | None:
+        assert self.start is not None
+        return self.agent.environment.read_command(text, self.start)
 
     def _ask(self) -> Completion | None:
         try:
@@ -243,15 +234,9 @@ class _Episode:
     def _count(self, completion: Completion, answer: Answer) -> None:
         self.episode.prompt_tokens += completion.prompt_tokens
         self.episode.completion_tokens += completion.completion_tokens
-        call: dict[str, Any] = {
-            "purpose": answer.kind,
-            "prompt_tokens": completion.prompt_tokens,
-            "completion_tokens": completion.completion_tokens,
-            "cached": completion.cached,
-        }
-        if completion.estimated:
-            call["estimated"] = True
-        self.calls.append(call)
+        detail = {"estimated": True} if completion.estimated else {}
+        self.calls.append(LLMCall(answer.kind, completion.prompt_tokens,
+                                  completion.completion_tokens, completion.cached, detail))
 
     def _think(self, answer: Answer) -> bool:
         self.thoughts.append(answer.text)
@@ -288,24 +273,20 @@ class _Episode:
     def _act(self, answer: Answer, raw: str) -> bool:
         step = self.env.step(answer.text)
         self.episode.steps = step.steps
-        record: dict[str, Any] = {
-            "kind": "step", "step": step.steps, "action": answer.text,
-            "observation": step.observation,
-            "thought": "\n".join(self.thoughts) or None,
-            "llm_calls": self.calls,
-        }
-        if self.invalid:
-            record["invalid"] = self.invalid
-        if raw.strip() != f"> {answer.text}":
-            record["answer"] = raw
-        self.episode.trace.append(record)
+        self.episode.trace.append(ReactStep(
+            step=step.steps, action=answer.text, observation=step.observation,
+            thought="\n".join(self.thoughts) or None, llm_calls=self.calls,
+            invalid=self.invalid or None,
+            answer=raw if raw.strip() != f"> {answer.text}" else None,
+        ))
         self.thoughts, self.invalid, self.calls = [], [], []
         self.invalid_streak = self.thought_streak = 0
         if step.won:
             self.episode.success = True
             return True
         if step.done:
-            self.episode.error = f"step limit ({self.env.step_limit}) reached"
+            self.episode.error = (f"step limit ({self.env.step_limit}) reached" if step.truncated
+                                  else f"lost: {step.observation.strip()[:200]}")
             return True
         observation = step.observation
         if self.agent.show_admissible:
@@ -321,21 +302,24 @@ class _Episode:
 
     def _close(self) -> None:
         """The episode's counts go in its first trace record; calls after the last action last."""
-        self.episode.trace[0].update(self.totals)
+        start = self.episode.trace[0]
+        assert isinstance(start, EpisodeStart)
+        start.extra.update(self.totals)
         if self.calls:
-            pending: dict[str, Any] = {"kind": "pending", "llm_calls": self.calls,
-                                       "thought": "\n".join(self.thoughts) or None}
-            if self.invalid:
-                pending["invalid"] = self.invalid
-            self.episode.trace.append(pending)
+            self.episode.trace.append(Pending(llm_calls=self.calls,
+                                              thought="\n".join(self.thoughts) or None,
+                                              invalid=self.invalid or None))
 
 
-def build_react_agent(config: Any, console: Any = None) -> ReactAgent:
-    """`--agent react`: the configured endpoint behind the cache, and the package's examples."""
-    from llmdp.llm.factory import NO_ENDPOINT, build_chat, describe
+@contextmanager
+def react_agent(parts: Parts) -> Iterator[ReactAgent]:
+    """`--agent react`: the configured endpoint behind the cache, and the environment's
+    examples; ConfigError when no endpoint is set (ReAct has no offline mode)."""
+    from llmdp.llm.factory import NO_ENDPOINT
 
     try:
-        chat = build_chat(config)
+        chat = parts.chat("agent: ReAct" + (", admissible commands shown"
+                                             if parts.config.react_show_admissible else ""))
     except ConfigError as exc:
         if str(exc) != NO_ENDPOINT:
             raise
@@ -344,14 +328,8 @@ def build_react_agent(config: Any, console: Any = None) -> ReactAgent:
             "OPENAI_BASE_URL / --base-url for a local OpenAI-compatible server (e.g. "
             "http://localhost:8000/v1 for vLLM); ReAct has no offline mode (use --agent llmdp)"
         ) from None
-    agent = ReactAgent(
-        chat,
-        load_examples(),
-        show_admissible=bool(getattr(config, "react_show_admissible", False)),
-        max_context_tokens=int(
-            getattr(config, "react_max_context", None) or DEFAULT_MAX_CONTEXT_TOKENS),
+    yield ReactAgent(
+        chat, parts.environment,
+        show_admissible=parts.config.react_show_admissible,
+        max_context_tokens=parts.config.react_max_context,
     )
-    if console is not None:
-        shown = ", admissible commands shown" if agent.show_admissible else ""
-        console.print(f"agent: ReAct{shown}; {describe(chat)}", style="dim")
-    return agent

@@ -25,6 +25,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from llmdp.envs.alfworld.planning import DOMAIN
 from llmdp.errors import ConfigError
 from llmdp.pddl.model import Problem
 from llmdp.pddl.reader import read_problem
@@ -79,7 +80,7 @@ def load_problems(folder: Path) -> list[tuple[str, Problem]]:
     if not files:
         raise ConfigError(f"no .pddl problems in {folder}; run from the repository root or pass "
                           f"--problems (regenerate them with python -m llmdp.bench.scenes)")
-    return [(f.stem, read_problem(f)) for f in files]
+    return [(f.stem, read_problem(f, DOMAIN)) for f in files]
 
 
 def _lapkt_cli() -> list[str]:
@@ -91,7 +92,7 @@ def _lapkt_cli() -> list[str]:
 
 def time_cli(problem: Problem, workdir: Path) -> float:
     """Wall seconds of one cold ``lapkt_cmd.py BFS_f_Planner`` process on ``problem``."""
-    texts = compiled_pddl(problem)
+    texts = compiled_pddl(problem, DOMAIN)
     if texts is None:
         return math.nan
     domain, instance = workdir / "domain.pddl", workdir / "problem.pddl"
@@ -119,13 +120,13 @@ def run(problems_dir: Path = DEFAULT_PROBLEMS, *, repeats: int = 5, workers: int
     paths = {name: PathTimes(name) for name in ("bfsf", "pool", "bfsf-pddl", "cli")}
     invalid: list[str] = []
     statuses: dict[str, int] = {}
-    direct = get_planner("bfsf")
-    reference = get_planner("bfsf-pddl") if pddl else None
+    direct = get_planner("bfsf", DOMAIN)
+    reference = get_planner("bfsf-pddl", DOMAIN) if pddl else None
     for stem, problem in problems:
         result, wall = _best_of(direct, problem, repeats)
         paths["bfsf"].times.append(wall)
         statuses[result.status.value] = statuses.get(result.status.value, 0) + 1
-        if result.solved and not validate_plan(problem, result.plan):
+        if result.solved and not validate_plan(problem, result.plan, DOMAIN):
             invalid.append(f"{stem}: the bfsf plan does not validate")
         if reference is not None:
             ref = reference.solve(problem, 60.0)
@@ -133,9 +134,9 @@ def run(problems_dir: Path = DEFAULT_PROBLEMS, *, repeats: int = 5, workers: int
             if ref.status != result.status:
                 invalid.append(f"{stem}: bfsf says {result.status.value}, bfsf-pddl says "
                                f"{ref.status.value}")
-            if ref.solved and not validate_plan(problem, ref.plan):
+            if ref.solved and not validate_plan(problem, ref.plan, DOMAIN):
                 invalid.append(f"{stem}: the bfsf-pddl plan does not validate")
-    with PlannerPool(workers) as pool:
+    with PlannerPool(workers, domain=DOMAIN.name) as pool:
         batch = [p for _, p in problems]
         pool.solve_all(batch[:workers])  # warm every worker once
         for _ in range(repeats):

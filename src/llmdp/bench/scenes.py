@@ -20,9 +20,10 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from llmdp.envs.games import TASK_PREFIXES
+from llmdp.envs.alfworld.domain import type_facts
+from llmdp.envs.alfworld.games import TASK_PREFIXES
+from llmdp.envs.alfworld.planning import DOMAIN
 from llmdp.errors import DataError
-from llmdp.pddl.domain import type_facts
 from llmdp.pddl.goal import parse_goal
 from llmdp.pddl.model import Atom, Problem
 from llmdp.pddl.printer import problem_text
@@ -113,7 +114,7 @@ def full_problem(scene: Scene, name: str = "full") -> Problem:
     init = {a for a in init if a.predicate != "openable"}  # the game says which ones open
     init |= {Atom("openable", (r,)) for r in scene.openable}
     init |= {Atom("inReceptacle", (o, r)) for o, rs in scene.location.items() for r in rs}
-    goal = parse_goal(paper_goal(scene.task_type, scene.target, scene.place))
+    goal = parse_goal(paper_goal(scene.task_type, scene.target, scene.place), DOMAIN)
     return Problem(name, tuple(sorted(objects.items())), frozenset(init), goal.formula)
 
 
@@ -166,7 +167,7 @@ def agent_view(scene: Scene, rng: random.Random, seen_fraction: float, *, name: 
     elif seen:
         init.add(Atom("atReceptacleLocation", (rng.choice(sorted(seen)),)))
     init |= {Atom("inReceptacle", (o, r)) for o, r in location.items()}
-    goal = parse_goal(paper_goal(scene.task_type, scene.target, scene.place))
+    goal = parse_goal(paper_goal(scene.task_type, scene.target, scene.place), DOMAIN)
     return Problem(name, tuple(sorted(objects.items())), frozenset(init), goal.formula)
 
 
@@ -234,7 +235,7 @@ def _special_problems(data_dir: Path, by_type: dict[str, list[Path]],
                 Problem("unsolvable-one-of-two", objects, init, one.goal)))
     small = {"countertop_1": "countertop", "fridge_1": "fridge", "microwave_1": "microwave",
              "cabinet_1": "cabinet", "sinkbasin_1": "sinkbasin"}
-    hot_cold = parse_goal("(:goal (exists (?t - apple) (and (isHot ?t) (isCool ?t))))")
+    hot_cold = parse_goal("(:goal (exists (?t - apple) (and (isHot ?t) (isCool ?t))))", DOMAIN)
     objects = tuple(sorted({**small, "apple_1": "apple"}.items()))
     init = type_facts(objects) | {Atom("inReceptacle", ("apple_1", "countertop_1"))}
     out.append(("unsolvable-hot-and-cold", "hand-made kitchen: heating undoes cooling and back",
@@ -248,7 +249,7 @@ def write_problems(out_dir: Path, problems: list[tuple[str, str, Problem]]) -> N
     for old in out_dir.glob("*.pddl"):
         old.unlink()
     for stem, note, problem in problems:
-        (out_dir / f"{stem}.pddl").write_text(f"; {note}\n{problem_text(problem)}")
+        (out_dir / f"{stem}.pddl").write_text(f"; {note}\n{problem_text(problem, DOMAIN)}")
 
 
 def main(argv: list[str] | None = None) -> int:

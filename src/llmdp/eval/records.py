@@ -13,14 +13,12 @@ from collections.abc import Iterable, Iterator
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
-TASK_TYPES = ("clean", "cool", "examine", "heat", "put", "puttwo")  # the paper's column order
-
 
 @dataclass
 class EpisodeResult:
     """What one episode ended with: the fields of the paper's tables and what explains them."""
 
-    game: str  # path of the game folder relative to the data folder's json_2.1.1
+    game: str  # the game's name in its environment (ALFWorld: its folder under json_2.1.1)
     task_type: str
     success: bool
     steps: int  # actions sent to the environment (ReAct's thoughts not counted)

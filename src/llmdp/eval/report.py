@@ -1,4 +1,4 @@
-"""`llmdp report RUN [RUN ...]`: the paper's tables for runs, and a self-contained HTML report.
+"""The self-contained HTML report of `llmdp report --html`: tables, plots and an episode viewer.
 
 The HTML file needs no network: styles, script, plots (matplotlib rendered to inline SVG) and
 every trace are inside it. Trace text comes from games and LLMs, so it is treated as untrusted:
@@ -9,27 +9,22 @@ script run but the report's own (by hash) and nothing load from anywhere.
 
 from __future__ import annotations
 
-import argparse
 import base64
 import hashlib
 import html
 import io
 import json
-import os
 import re
-import sys
 import textwrap
 from collections.abc import Sequence
 from importlib import resources
 from pathlib import Path
 from urllib.parse import urlencode
 
-from rich.console import Console
-
+from llmdp.episode import read_trace
 from llmdp.eval.records import EpisodeResult
+from llmdp.eval.run_folder import TRACES, RunFolder
 from llmdp.eval.tables import (
-    COLUMNS,
-    FORMATS,
     ReportError,
     Row,
     RunFigures,
@@ -37,101 +32,24 @@ from llmdp.eval.tables import (
     TableSpec,
     fmt_tokens,
     paper_tables,
-    print_summary,
-    render,
-    summarize,
 )
+from llmdp.files import write_text_atomically
 
 # matplotlib's tab10: distinct, colour-blind friendly enough, and what people expect.
 PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
            "#7f7f7f", "#bcbd22", "#17becf")
-SUFFIX_FORMATS = {".md": "markdown", ".markdown": "markdown", ".csv": "csv", ".tex": "latex",
-                  ".txt": "rich"}
-TRACES_DIR = "traces"
-
-
-# ---------------------------------------------------------------- command line
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("runs", nargs="+", type=Path, metavar="RUN",
-                        help="run folders written by `llmdp eval --out`; runs that differ only "
-                        "by seed are averaged into one row")
-    parser.add_argument("--format", choices=FORMATS, default=None,
-                        help="table format (default: from --out's suffix, else rich)")
-    parser.add_argument("--out", type=Path, default=None, metavar="FILE",
-                        help="write the tables to FILE instead of printing them")
-    parser.add_argument("--html", type=Path, default=None, metavar="FILE",
-                        help="also write a self-contained HTML report (tables, plots, "
-                        "episode viewer) to FILE, e.g. runs/NAME/report.html")
-
-
-def main(args: argparse.Namespace) -> int:
-    """Print or write the tables, and the HTML report when asked."""
-    summary = summarize(args.runs)
-    console = Console()
-    fmt = args.format or _format_of(args.out)
-    if args.out is not None:
-        _write_text(args.out, render(summary, fmt))
-        console.print(f"wrote {args.out} ({fmt})", highlight=False, markup=False)
-    elif fmt == "rich":
-        print_summary(summary, console)
-    else:
-        sys.stdout.write(render(summary, fmt))
-    if args.html is not None:
-        write_html(summary, args.html)
-        console.print(f"wrote {args.html}", highlight=False, markup=False)
-    return 0
-
-
-def _format_of(out: Path | None) -> str:
-    """The format a file name asks for (report.md -> markdown), rich otherwise."""
-    return SUFFIX_FORMATS.get(out.suffix.lower(), "rich") if out is not None else "rich"
-
-
-def _write_text(path: Path, text: str) -> None:
-    """Write atomically, so a reader never sees half a report."""
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f".{path.name}.tmp")
-        tmp.write_text(text, encoding="utf-8")
-        os.replace(tmp, path)
-    except OSError as exc:
-        raise ReportError(f"cannot write {path} ({exc.strerror}): choose another file") from None
 
 
 # ---------------------------------------------------------------- traces
 
 
-def read_trace(path: Path) -> dict | None:
-    """A trace file as {"episode": {...}, "steps": [...], "end": {...}}; bad lines are skipped."""
-    try:
-        raw = path.read_text(encoding="utf-8", errors="replace")
-    except OSError:
-        return None
-    trace: dict = {"episode": None, "steps": [], "end": None}
-    for line in raw.splitlines():
-        try:
-            record = json.loads(line)
-        except json.JSONDecodeError:
-            continue  # a line cut short by a crash
-        if not isinstance(record, dict):
-            continue
-        kind = record.get("kind")
-        if kind == "step":
-            trace["steps"].append(record)
-        elif kind in ("episode", "end"):
-            trace[kind] = record
-    return trace
-
-
 def trace_file(run_path: Path, game: str) -> Path:
-    """Where the runner writes a game's trace (TRACES.md: "/" in the game path becomes "__")."""
-    return run_path / TRACES_DIR / (game.replace("/", "__") + ".jsonl")
+    """Where the runner writes a game's trace (docs/traces.md)."""
+    return RunFolder(run_path).trace(game)
 
 
 def _run_traces(run_path: Path | None, results: Sequence[EpisodeResult]) -> dict[str, dict]:
-    if run_path is None or not (run_path / TRACES_DIR).is_dir():
+    if run_path is None or not (run_path / TRACES).is_dir():
         return {}
     traces: dict[str, dict] = {}
     for result in results:
@@ -176,18 +94,19 @@ def _new_axes(figsize=(7.0, 3.2)):
     return fig, ax
 
 
-def _grouped_bars(rows: Sequence[Row], metric: str, title: str, ylabel: str, ylim=None) -> str:
+def _grouped_bars(rows: Sequence[Row], columns: Sequence[str], metric: str, title: str,
+                  ylabel: str, ylim=None) -> str:
     fig, ax = _new_axes()
     width = 0.8 / max(len(rows), 1)
     for i, row in enumerate(rows):
-        stats = [getattr(row, metric)[c] for c in COLUMNS]
-        xs = [x + (i - (len(rows) - 1) / 2) * width for x in range(len(COLUMNS))]
+        stats = [getattr(row, metric)[c] for c in columns]
+        xs = [x + (i - (len(rows) - 1) / 2) * width for x in range(len(columns))]
         means = [s.mean if s.mean is not None else float("nan") for s in stats]
         sds = [s.sd or 0.0 for s in stats]
         ax.bar(xs, means, width * 0.95, color=PALETTE[i % len(PALETTE)],
                yerr=sds if any(sds) else None,
                error_kw={"ecolor": "#333333", "elinewidth": 1, "capsize": 2})
-    ax.set_xticks(range(len(COLUMNS)), COLUMNS)
+    ax.set_xticks(range(len(columns)), columns)
     ax.set_title(title, fontsize=11)
     ax.set_ylabel(ylabel)
     if ylim:
@@ -242,9 +161,10 @@ def plots(summary: Summary) -> list[tuple[str, str]]:
     rows = summary.rows
     return [
         ("Success rate per task type (mean ± sd over seeds).",
-         _grouped_bars(rows, "success", "Success rate", "success", (0, 1.05))),
+         _grouped_bars(rows, summary.columns, "success", "Success rate", "success", (0, 1.05))),
         ("Average steps of won episodes per task type (mean ± sd over seeds).",
-         _grouped_bars(rows, "steps", "Episode length (won episodes)", "steps")),
+         _grouped_bars(rows, summary.columns, "steps", "Episode length (won episodes)",
+                       "steps")),
         ("How many steps the won episodes took.", _steps_distribution(rows)),
         ("LLM tokens (prompt + completion) per episode, and per run in brackets.", _tokens(rows)),
     ]
@@ -392,5 +312,5 @@ def build_html(summary: Summary) -> str:
 
 def write_html(summary: Summary, path: Path) -> Path:
     """Write the HTML report; returns the path."""
-    _write_text(Path(path), build_html(summary))
+    write_text_atomically(Path(path), build_html(summary))
     return Path(path)

@@ -1,5 +1,5 @@
-"""Task sentence -> PDDL goal: the contract, the registry, and its implementations."""
+"""Task -> goal, the first stage of Algorithm 1: the contract and its two implementations."""
 
-from llmdp.language.base import LANGUAGE, GoalAnswer, LanguageModel, build_language
+from llmdp.language.base import GoalAnswer, GoalPrompt, LanguageModel
 
-__all__ = ["LANGUAGE", "GoalAnswer", "LanguageModel", "build_language"]
+__all__ = ["GoalAnswer", "GoalPrompt", "LanguageModel"]

@@ -1,18 +1,14 @@
-"""The language module's contract: a task sentence in, a PDDL goal out; and the name registry.
+"""The language module's contract: a task sentence in, a PDDL goal out (`llmdp.registry.LANGUAGES`).
 
-Implementations: ``offline`` (rule-based, no network, `llmdp.language.offline`) and ``llm`` (an
-OpenAI-compatible chat model with the paper's prompt, `llmdp.language.llm`). Each registry entry
-is a factory ``(config, console=None) -> LanguageModel``, imported only when asked for, so a
-missing optional part fails only when chosen.
+Implementations: ``offline`` (the environment's own rules, no network, `language.offline`) and
+``llm`` (an OpenAI-compatible chat model with the paper's prompt design, `language.llm`). Each
+is built from the run's parts with ``cls.build(parts)`` (`llmdp.parts.Parts`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Protocol, runtime_checkable
-
-from llmdp.errors import ConfigError
+from typing import Protocol, runtime_checkable
 
 
 @dataclass(frozen=True)
@@ -22,6 +18,7 @@ class GoalAnswer:
     goal_text: str
     prompt_tokens: int = 0
     completion_tokens: int = 0
+    cached: bool = False
 
     @property
     def tokens(self) -> int:
@@ -29,42 +26,25 @@ class GoalAnswer:
         return self.prompt_tokens + self.completion_tokens
 
 
+@dataclass(frozen=True)
+class GoalPrompt:
+    """What an environment gives the LLM goal writer: instructions and worked examples.
+
+    The system message is the instructions, then the domain's predicates; ``few_shot`` are
+    (task, goal) turns; tasks are phrased ``task_prefix + sentence``.
+    """
+
+    instructions: str
+    few_shot: tuple[tuple[str, str], ...]
+    task_prefix: str = ""
+
+
 @runtime_checkable
 class LanguageModel(Protocol):
-    """Turns ALFWorld task sentences into PDDL goals for our domain."""
+    """Turns an environment's task sentences into PDDL goals for its domain."""
 
     name: str
 
     def goal(self, task: str) -> GoalAnswer:
-        """The ``(:goal ...)`` text for a task sentence (with or without "Your task is to:")."""
+        """The ``(:goal ...)`` text for a task sentence."""
         ...
-
-
-LanguageFactory = Callable[..., LanguageModel]
-
-
-def _offline(config: Any = None, console: Any = None) -> LanguageModel:
-    from llmdp.language.offline import build_offline_language
-
-    return build_offline_language(config, console)
-
-
-def _llm(config: Any = None, console: Any = None) -> LanguageModel:
-    from llmdp.language.llm import build_llm_language
-
-    return build_llm_language(config, console)
-
-
-#: Name -> factory, for ``--language`` (its choices come from these keys).
-LANGUAGE: dict[str, LanguageFactory] = {"offline": _offline, "llm": _llm}
-
-
-def build_language(name: str, config: Any = None, console: Any = None) -> LanguageModel:
-    """The language module registered under ``name``; ConfigError naming the choices if none."""
-    try:
-        factory = LANGUAGE[name]
-    except KeyError:
-        raise ConfigError(
-            f"unknown language module {name!r}; choose --language from: {', '.join(LANGUAGE)}"
-        ) from None
-    return factory(config, console)

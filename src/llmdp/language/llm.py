@@ -1,7 +1,8 @@
 """Goal generation by an LLM with the paper's prompt design, checked by the PDDL goal validator.
 
-The prompt: the domain's predicates as the system message, three fixed few-shot examples as
-user/assistant turns, then the task. An answer the validator rejects is sent back once with
+The prompt: the domain's predicates as the system message, the environment's fixed few-shot
+examples as user/assistant turns (`GoalPrompt`; ALFWorld's three are in `envs.alfworld.goals`),
+then the task. An answer the validator rejects is sent back once with
 the validator's message; a second invalid answer is a GoalError that carries the reason.
 """
 
@@ -9,39 +10,15 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable
-from functools import cache
-from importlib import resources
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from llmdp.errors import GoalError
-from llmdp.language.base import GoalAnswer
+from llmdp.language.base import GoalAnswer, GoalPrompt
 from llmdp.llm.client import ChatModel, Completion
+from llmdp.pddl.domain import PlanningDomain
 
-TASK_PREFIX = "Your task is to: "
-
-INSTRUCTIONS = (
-    "You turn household tasks into PDDL goals for the domain below. Variables are typed by "
-    "object class (mug, countertop, desklamp, ...). Reply with the (:goal ...) expression only."
-)
-
-# Three fixed examples (ours, not the paper's): a changed object put somewhere, a look under a
-# light, and two objects of one class; together they show exists, and, not and =. One line
-# each: indentation costs tokens in every prompt and in every answer that imitates it.
-FEW_SHOT: tuple[tuple[str, str], ...] = (
-    (
-        "Your task is to: put a cool tomato in countertop.",
-        "(:goal (exists (?o - tomato ?r - countertop) (and (inReceptacle ?o ?r) (isCool ?o))))",
-    ),
-    (
-        "Your task is to: look at bowl under the desklamp.",
-        "(:goal (exists (?o - bowl ?l - desklamp) (and (examined ?o ?l) (holds ?o))))",
-    ),
-    (
-        "Your task is to: find two pen and put them in drawer.",
-        "(:goal (exists (?o1 - pen ?o2 - pen ?r - drawer)"
-        " (and (inReceptacle ?o1 ?r) (inReceptacle ?o2 ?r) (not (= ?o1 ?o2)))))",
-    ),
-)
+if TYPE_CHECKING:
+    from llmdp.parts import Parts
 
 REPAIR = (
     "That goal is invalid: {reason}\n"
@@ -49,59 +26,57 @@ REPAIR = (
 )
 
 
-@cache
-def domain_predicates() -> str:
-    """The ``(:predicates ...)`` block of the package's domain file, minus internal predicates.
+def domain_predicates(domain: PlanningDomain) -> str:
+    """The ``(:predicates ...)`` block of the domain's PDDL, minus internal predicates.
 
-    Internal predicates (``handEmpty``) are derived on the planner side and never belong in a
-    goal. If the file has no such block, it is rebuilt from ``llmdp.pddl.domain.PREDICATES``.
+    Internal predicates (ALFWorld's ``handEmpty``) are derived on the planner side and never
+    belong in a goal. If the text has no such block, it is rebuilt from the domain's table.
     """
-    text = resources.files("llmdp.pddl").joinpath("domain.pddl").read_text()
+    text = domain.pddl_text()
     start = text.find("(:predicates")
     end = _matching_paren(text, start) if start >= 0 else -1
     if end < 0:
-        return _predicates_from_table()
+        return _predicates_from_table(domain)
     lines = [line.strip() for line in text[start : end + 1].splitlines()]
-    body = [f"  {line}" for line in lines[1:-1] if line and "; internal" not in line]
+    internal = {f"({name}" for name in domain.internal_predicates}
+    body = [f"  {line}" for line in lines[1:-1]
+            if line and line.split(" ", 1)[0].split(")", 1)[0] not in internal]
     return "\n".join(["(:predicates", *body, ")"])
 
 
-def _predicates_from_table() -> str:
-    from llmdp.pddl.domain import PREDICATES
-
-    names = {"item": "?o", "receptacle": "?r"}
+def _predicates_from_table(domain: PlanningDomain) -> str:
     lines = []
-    for predicate, types in PREDICATES.items():
-        variables = [names.get(t, "?x") for t in types]
-        if len(set(variables)) < len(variables):  # examined ?o ?l: two items
-            variables = [f"{v}{i + 1}" for i, v in enumerate(variables)]
+    for predicate, types in domain.predicates.items():
+        variables = domain.param_names(predicate)
         args = " ".join(f"{v} - {t}" for v, t in zip(variables, types, strict=True))
         lines.append(f"  ({predicate} {args})" if args else f"  ({predicate})")
     return "\n".join(["(:predicates", *lines, ")"])
 
 
-def system_prompt(predicates: str | None = None) -> str:
+def system_prompt(prompt: GoalPrompt, domain: PlanningDomain, predicates: str | None = None) -> str:
     """The system message: what to do, then the domain's predicates."""
-    block = predicates if predicates is not None else domain_predicates()
-    return f"{INSTRUCTIONS}\n\n(define (domain alfred)\n{block})"
+    block = predicates if predicates is not None else domain_predicates(domain)
+    return f"{prompt.instructions}\n\n(define (domain {domain.name})\n{block})"
 
 
-def goal_messages(task: str, predicates: str | None = None) -> list[dict[str, str]]:
-    """System message, three few-shot turns, and the task as the last user message."""
-    messages = [{"role": "system", "content": system_prompt(predicates)}]
-    for question, answer in FEW_SHOT:
+def goal_messages(task: str, prompt: GoalPrompt, domain: PlanningDomain,
+                  predicates: str | None = None) -> list[dict[str, str]]:
+    """System message, the few-shot turns, and the task as the last user message."""
+    messages = [{"role": "system", "content": system_prompt(prompt, domain, predicates)}]
+    for question, answer in prompt.few_shot:
         messages.append({"role": "user", "content": question})
         messages.append({"role": "assistant", "content": answer})
-    messages.append({"role": "user", "content": task_line(task)})
+    messages.append({"role": "user", "content": task_line(task, prompt.task_prefix)})
     return messages
 
 
-def task_line(task: str) -> str:
-    """The task as the few-shot turns phrase it: ``Your task is to: <sentence>``."""
+def task_line(task: str, prefix: str = "") -> str:
+    """The task as the few-shot turns phrase it: ``<prefix><sentence>``."""
     sentence = " ".join(task.split())
-    if sentence.lower().startswith(TASK_PREFIX.strip().lower()):
-        sentence = sentence[len(TASK_PREFIX.strip()) :].strip()
-    return TASK_PREFIX + sentence
+    head = prefix.strip().lower()
+    if head and sentence.lower().startswith(head):
+        sentence = sentence[len(head) :].strip()
+    return prefix + sentence
 
 
 def extract_goal(answer: str) -> str:
@@ -132,12 +107,6 @@ def _matching_paren(text: str, start: int) -> int:
     return -1
 
 
-def _default_validator() -> Callable[[str], Any]:
-    from llmdp.pddl.goal import parse_goal
-
-    return parse_goal
-
-
 class LLMLanguage:
     """`LanguageModel` on an OpenAI-compatible chat model (``--language llm``)."""
 
@@ -146,20 +115,36 @@ class LLMLanguage:
     def __init__(
         self,
         client: ChatModel,
+        prompt: GoalPrompt,
+        domain: PlanningDomain,
         *,
         validate: Callable[[str], Any] | None = None,
         predicates: str | None = None,
         max_tokens: int = 200,
     ) -> None:
         self.client = client
-        self.validate = validate or _default_validator()
+        self.prompt = prompt
+        self.domain = domain
+        self.validate = validate or self._parse
         self.predicates = predicates
         self.max_tokens = max_tokens
         self.last_completions: tuple[Completion, ...] = ()
 
+    @classmethod
+    def build(cls, parts: Parts) -> LLMLanguage:
+        """``--language llm``: the configured endpoint behind the cache; ConfigError if none."""
+        chat = parts.chat("language: LLM")
+        environment = parts.environment
+        return cls(chat, environment.goal_prompt(), environment.domain)
+
+    def _parse(self, text: str) -> Any:
+        from llmdp.pddl.goal import parse_goal
+
+        return parse_goal(text, self.domain)
+
     def goal(self, task: str) -> GoalAnswer:
         """A validated PDDL goal for ``task``; one corrected retry, then GoalError."""
-        messages = goal_messages(task, self.predicates)
+        messages = goal_messages(task, self.prompt, self.domain, self.predicates)
         first = self.client.complete(messages, max_tokens=self.max_tokens)
         completions = [first]
         self.last_completions = tuple(completions)
@@ -181,7 +166,8 @@ class LLMLanguage:
             except GoalError as again:
                 raise GoalError(
                     f"the LLM ({self.client.model}) gave no valid goal for "
-                    f"{task_line(task)!r}, even after one correction: {_one_line(again)} "
+                    f"{task_line(task, self.prompt.task_prefix)!r}, even after one correction: "
+                    f"{_one_line(again)} "
                     f"(answer: {_one_line(goal_text)[:160]!r}). Fix: use a stronger --model, "
                     "or --language offline"
                 ) from None
@@ -194,13 +180,3 @@ class LLMLanguage:
 
 def _one_line(value: object) -> str:
     return " ".join(str(value).split())
-
-
-def build_llm_language(config: Any, console: Any = None) -> LLMLanguage:
-    """``--language llm``: the configured endpoint behind the cache; ConfigError if none is set."""
-    from llmdp.llm.factory import build_chat, describe
-
-    chat = build_chat(config)
-    if console is not None:
-        console.print(f"language: LLM, {describe(chat)}", style="dim")
-    return LLMLanguage(chat)

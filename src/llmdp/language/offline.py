@@ -1,148 +1,37 @@
-"""A rule-based stand-in for the LLM: ALFWorld task sentences -> the paper's PDDL goals.
+"""``--language offline``: the environment's rule-based goals, a stand-in for the LLM.
 
-It reads the six task types in every phrasing the ALFWorld data uses (all of them are spelled by
-each game's ``grammar``; tests/language checks every sentence of train, valid_train and
-valid_unseen), and writes the goal shapes of the paper's few-shot examples:
-
-    put a clean plate in microwave.  (exists (?t - plate ?r - microwave)
-                                       (and (inReceptacle ?t ?r) (isClean ?t)))
-    examine the alarmclock with the desklamp.  (exists (?t - alarmclock ?l - desklamp)
-                                                 (and (examined ?t ?l) (holds ?t)))
-    put two cellphone in bed.  (exists (?t1 - cellphone ?t2 - cellphone ?r - bed)
-                                 (and (inReceptacle ?t1 ?r) (inReceptacle ?t2 ?r)
-                                      (not (= ?t1 ?t2))))
-
-A sentence outside these shapes, or naming a class outside the vocabulary, raises
-`TaskParseError`, which suggests the LLM module (``--language llm``).
+Each environment knows its own task phrasings (ALFWorld's six task types,
+`envs.alfworld.goals`); this module only wraps them in the language contract at 0 tokens.
 """
 
 from __future__ import annotations
 
-import difflib
-import re
-from typing import Any
+from typing import TYPE_CHECKING
 
-from llmdp.errors import TaskParseError
 from llmdp.language.base import GoalAnswer
-from llmdp.pddl import vocabulary
 
-_PREFIX = re.compile(r"^\s*your task is to\s*:\s*", re.IGNORECASE)
-_DET = r"(?:(?:a|an|some|the)\s+)?"
-_IN = r"(?:in|on|into|onto|in/on|inside)"
-# Adjectives and verbs of the changed-object tasks -> the domain's state predicate.
-_STATE = {
-    "clean": "isClean",
-    "cleaned": "isClean",
-    "hot": "isHot",
-    "heated": "isHot",
-    "heat": "isHot",
-    "warm": "isHot",
-    "cool": "isCool",
-    "cooled": "isCool",
-    "cold": "isCool",
-    "chilled": "isCool",
-}
-_VERB_STATE = {"clean": "isClean", "heat": "isHot", "cool": "isCool", "chill": "isCool"}
-_ADJ = "|".join(k for k in _STATE if k != "heat")
-_VERB = "|".join(_VERB_STATE)
-_X = r"([a-z][a-z ]*?)"  # a class phrase; spaces are joined ("alarm clock" -> alarmclock)
-
-_PATTERNS: tuple[tuple[str, re.Pattern[str]], ...] = tuple(
-    (kind, re.compile(pattern))
-    for kind, pattern in (
-        ("two", rf"(?:put|place) two {_X} {_IN} {_DET}{_X}"),
-        ("two", rf"find two {_X} and (?:put|place) them {_IN} {_DET}{_X}"),
-        ("state", rf"(?:put|place) {_DET}({_ADJ}) {_X} {_IN} {_DET}{_X}"),
-        ("verb", rf"({_VERB}) {_DET}{_X} and (?:then )?(?:put|place) it {_IN} {_DET}{_X}"),
-        ("examine", rf"examine {_DET}{_X} (?:with|under|using|by) {_DET}{_X}"),
-        ("examine", rf"look at {_DET}{_X} (?:under|with|using|by) {_DET}{_X}"),
-        ("put", rf"(?:put|place|move) {_DET}{_X} {_IN} {_DET}{_X}"),
-    )
-)
+if TYPE_CHECKING:
+    from llmdp.envs.contract import Environment
+    from llmdp.parts import Parts
 
 STAND_IN_NOTE = "offline rule-based goal translator (a stand-in for the LLM; 0 LLM tokens)"
 
 
-def _refuse(task: str, why: str) -> TaskParseError:
-    return TaskParseError(
-        f"the offline translator cannot read the task {task!r}: {why}. It knows ALFWorld's six "
-        "task phrasings (put/clean/heat/cool/examine/put two); use --language llm for other "
-        "sentences"
-    )
-
-
-def _normalise(task: str) -> str:
-    text = _PREFIX.sub("", task.strip().lower())
-    # Trailing punctuation and quotes (the paper's own example ends in '",').
-    text = re.sub(r"[.,;:!?\"'\s]+$", "", text)
-    return " ".join(text.replace(",", " ").split())
-
-
-def _class(phrase: str, allowed: frozenset[str], role: str, task: str) -> str:
-    """The vocabulary class a phrase names ("alarm clock", "mugs" -> alarmclock, mug)."""
-    joined = phrase.replace(" ", "")
-    for candidate in (
-        joined,
-        joined[:-1] if joined.endswith("s") else "",
-        joined[:-2] if joined.endswith("es") else "",
-    ):
-        if candidate and candidate in allowed:
-            return candidate
-    close = difflib.get_close_matches(joined, sorted(allowed), n=2, cutoff=0.75)
-    hint = f" (did you mean {' or '.join(close)}?)" if close else ""
-    raise _refuse(task, f"{phrase!r} is not a known {role} class{hint}")
-
-
-def translate(task: str) -> str:
-    """The ``(:goal ...)`` text for one ALFWorld task sentence; TaskParseError if unreadable."""
-    if not isinstance(task, str) or not task.strip():
-        raise _refuse(str(task), "the sentence is empty")
-    text = _normalise(task)
-    items = vocabulary.item_types()
-    places = vocabulary.receptacle_types()
-    for kind, pattern in _PATTERNS:
-        m = pattern.fullmatch(text)
-        if not m:
-            continue
-        if kind == "examine":
-            obj = _class(m.group(1), items, "object", task)
-            light = _class(m.group(2), vocabulary.light_types(), "light", task)
-            return f"(:goal (exists (?t - {obj} ?l - {light}) (and (examined ?t ?l) (holds ?t))))"
-        if kind == "two":
-            obj = _class(m.group(1), items, "object", task)
-            place = _class(m.group(2), places, "receptacle", task)
-            return (
-                f"(:goal (exists (?t1 - {obj} ?t2 - {obj} ?r - {place}) "
-                "(and (inReceptacle ?t1 ?r) (inReceptacle ?t2 ?r) (not (= ?t1 ?t2)))))"
-            )
-        if kind in ("state", "verb"):
-            word, obj_phrase, place_phrase = m.groups()
-            state = (_STATE if kind == "state" else _VERB_STATE)[word]
-            obj = _class(obj_phrase, items, "object", task)
-            place = _class(place_phrase, places, "receptacle", task)
-            return (
-                f"(:goal (exists (?t - {obj} ?r - {place}) "
-                f"(and (inReceptacle ?t ?r) ({state} ?t))))"
-            )
-        obj = _class(m.group(1), items, "object", task)
-        place = _class(m.group(2), places, "receptacle", task)
-        return f"(:goal (exists (?t - {obj} ?r - {place}) (inReceptacle ?t ?r)))"
-    raise _refuse(task, "it matches none of the known phrasings")
-
-
 class OfflineLanguage:
-    """`LanguageModel` without a network (``--language offline``): rules, not an LLM."""
+    """`LanguageModel` without a network: the environment's rules, not an LLM."""
 
     name = "offline"
     description = STAND_IN_NOTE
 
+    def __init__(self, environment: Environment) -> None:
+        self.environment = environment
+
+    @classmethod
+    def build(cls, parts: Parts) -> OfflineLanguage:
+        """From a run's parts; says on the console that it stands in for the LLM."""
+        parts.say(f"language: {STAND_IN_NOTE}")
+        return cls(parts.environment)
+
     def goal(self, task: str) -> GoalAnswer:
         """The goal for ``task`` at no token cost; TaskParseError suggests ``--language llm``."""
-        return GoalAnswer(goal_text=translate(task), prompt_tokens=0, completion_tokens=0)
-
-
-def build_offline_language(config: Any = None, console: Any = None) -> OfflineLanguage:
-    """``--language offline``; says on the console that it stands in for the LLM."""
-    if console is not None:
-        console.print(f"language: {STAND_IN_NOTE}", style="dim")
-    return OfflineLanguage()
+        return GoalAnswer(goal_text=self.environment.offline_goal(task))

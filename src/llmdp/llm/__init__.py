@@ -1,4 +1,4 @@
-"""The LLM side: an OpenAI-compatible chat client, a SQLite response cache, token accounting."""
+"""The LLM side: an OpenAI-compatible chat client, a SQLite response cache, token counting."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from llmdp.llm.client import (
     RetryPolicy,
     from_env,
 )
-from llmdp.llm.usage import UsageTally, count_message_tokens, count_tokens
+from llmdp.llm.usage import count_message_tokens, count_tokens
 
 __all__ = [
     "DEFAULT_MODEL",
@@ -21,7 +21,6 @@ __all__ = [
     "Completion",
     "ResponseCache",
     "RetryPolicy",
-    "UsageTally",
     "count_message_tokens",
     "count_tokens",
     "default_cache_path",

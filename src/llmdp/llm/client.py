@@ -21,6 +21,7 @@ from llmdp.errors import LLMError
 from llmdp.llm.usage import count_message_tokens, count_tokens
 
 DEFAULT_MODEL = "gpt-4o-mini"
+DEFAULT_TIMEOUT_S = 60.0  # seconds for one answer (`--llm-timeout`)
 OPENAI_BASE_URL = "https://api.openai.com/v1"
 # Local servers (vLLM, Ollama, llama.cpp) accept any bearer token; the SDK insists on one.
 PLACEHOLDER_KEY = "no-key"
@@ -128,7 +129,7 @@ class ChatClient:
         base_url: str | None = None,
         api_key: str | None = None,
         *,
-        timeout_s: float = 60.0,
+        timeout_s: float = DEFAULT_TIMEOUT_S,
         temperature: float = 0.0,
         retry: RetryPolicy | None = None,
         sleep: Callable[[float], None] = time.sleep,

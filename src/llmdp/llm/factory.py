@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from llmdp.errors import ConfigError
 from llmdp.llm.cache import ResponseCache, with_cache
 from llmdp.llm.client import ChatModel, RetryPolicy, from_env
+
+if TYPE_CHECKING:
+    from llmdp.config import RunConfig
 
 NO_ENDPOINT = (
     "--language llm / --sampler llm need an LLM endpoint: set OPENAI_API_KEY (OpenAI), or "
@@ -16,25 +19,17 @@ NO_ENDPOINT = (
 )
 
 
-def build_chat(config: Any) -> ChatModel:
-    """The configured chat model behind the response cache (unless --no-cache).
-
-    Reads ``model`` and ``base_url`` from the config, and, where the config has them,
-    ``cache`` (a path), ``no_cache``, ``llm_timeout`` and ``llm_retries``.
-    """
-    options: dict[str, Any] = {}
-    timeout = getattr(config, "llm_timeout", None)
-    if timeout is not None:
-        options["timeout_s"] = float(timeout)
-    retries = getattr(config, "llm_retries", None)
-    if retries is not None:
-        options["retry"] = RetryPolicy(max_retries=int(retries))
-    client = from_env(getattr(config, "model", None), getattr(config, "base_url", None), **options)
+def build_chat(config: RunConfig) -> ChatModel:
+    """The configured chat model (model, endpoint, timeout, retries) behind the response
+    cache (unless --no-cache)."""
+    options: dict[str, Any] = {"timeout_s": float(config.llm_timeout),
+                               "retry": RetryPolicy(max_retries=int(config.llm_retries))}
+    client = from_env(config.model, config.base_url, **options)
     if client is None:
         raise ConfigError(NO_ENDPOINT)
-    if getattr(config, "no_cache", False):
+    if config.no_cache:
         return client
-    return with_cache(client, ResponseCache(getattr(config, "cache", None)))
+    return with_cache(client, ResponseCache(config.cache))
 
 
 def describe(chat: ChatModel) -> str:

@@ -1,10 +1,9 @@
-"""Token accounting: offline cl100k_base counts and a per-episode tally of LLM calls."""
+"""Token accounting: offline cl100k_base counts (an episode's calls are `episode.LLMCall`)."""
 
 from __future__ import annotations
 
 import warnings
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
 
@@ -44,71 +43,3 @@ def count_message_tokens(messages: Iterable[Mapping[str, Any]]) -> int:
     left out so the estimate is a reproducible lower bound.
     """
     return sum(count_tokens(message_text(m)) for m in messages)
-
-
-@dataclass(frozen=True)
-class CallRecord:
-    """One LLM call as it goes into an episode's trace (never a key, a header or a URL)."""
-
-    purpose: str
-    prompt_tokens: int
-    completion_tokens: int
-    cached: bool
-    estimated: bool = False
-
-    @property
-    def tokens(self) -> int:
-        """Prompt plus completion tokens (0 for a cache hit)."""
-        return self.prompt_tokens + self.completion_tokens
-
-
-@dataclass
-class UsageTally:
-    """The LLM calls of one episode: `llm_tokens` and its prompt/completion split."""
-
-    calls: list[CallRecord] = field(default_factory=list)
-
-    def add(
-        self,
-        purpose: str,
-        prompt_tokens: int,
-        completion_tokens: int,
-        *,
-        cached: bool = False,
-        estimated: bool = False,
-    ) -> CallRecord:
-        """Record one call and return its record."""
-        record = CallRecord(purpose, prompt_tokens, completion_tokens, cached, estimated)
-        self.calls.append(record)
-        return record
-
-    @property
-    def prompt_tokens(self) -> int:
-        """Prompt tokens over all calls."""
-        return sum(c.prompt_tokens for c in self.calls)
-
-    @property
-    def completion_tokens(self) -> int:
-        """Completion tokens over all calls."""
-        return sum(c.completion_tokens for c in self.calls)
-
-    @property
-    def total_tokens(self) -> int:
-        """The episode's `llm_tokens`."""
-        return self.prompt_tokens + self.completion_tokens
-
-    @property
-    def cached_calls(self) -> int:
-        """Calls answered from the response cache."""
-        return sum(c.cached for c in self.calls)
-
-    def as_dict(self) -> dict[str, Any]:
-        """Summary for a result record or trace (JSON-ready)."""
-        return {
-            "llm_calls": len(self.calls),
-            "llm_cached_calls": self.cached_calls,
-            "llm_prompt_tokens": self.prompt_tokens,
-            "llm_completion_tokens": self.completion_tokens,
-            "llm_tokens": self.total_tokens,
-            "llm_estimated": any(c.estimated for c in self.calls),
-        }

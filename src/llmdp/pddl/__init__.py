@@ -1,1 +1,1 @@
-"""PDDL values, printers, the ALFWorld domain, the goal parser and a plan simulator."""
+"""PDDL for any domain: immutable values, printers, a reader, the goal validator, a simulator."""

@@ -1,171 +1,117 @@
-"""The ALFWorld planning domain: its predicates, actions, type hierarchy and PDDL text.
+"""What the PDDL layer knows of one planning domain: its vocabulary, types and semantics.
 
-The domain file ``domain.pddl`` in this package is the source of truth for the actions; this
-module names its parts for the goal validator, the simulator and the planners, and rebuilds its
-``:types`` section for problems that mention classes outside the vocabulary.
+`PlanningDomain` is the contract between an environment package (which owns its domain:
+``envs/alfworld/domain.py`` for ALFWorld) and the generic parts that read, print, validate,
+simulate and plan: the goal validator, the printers, the simulator and the planners. Only the
+hooks marked "domain-specific" differ between domains; the rest is shared here.
 """
 
 from __future__ import annotations
 
-import re
-import textwrap
-from collections.abc import Iterable
-from functools import cache
-from importlib import resources
+from collections.abc import Iterable, Mapping
+from functools import cached_property
 
-from llmdp.pddl import vocabulary
-from llmdp.pddl.model import Atom
+from llmdp.pddl.model import Action, Atom, Problem
 
-DOMAIN_NAME = "alfred"
-
-#: The paper's predicates (appendix, Table 3) with our argument types; the LLM prompt shows these.
-PREDICATES: dict[str, tuple[str, ...]] = {
-    "atReceptacleLocation": ("receptacle",),
-    "inReceptacle": ("item", "receptacle"),
-    "openable": ("receptacle",),
-    "opened": ("receptacle",),
-    "isReceptacle": ("receptacle",),
-    "isLight": ("item",),
-    "examined": ("item", "item"),
-    "holds": ("item",),
-    "isClean": ("item",),
-    "isHot": ("item",),
-    "isCool": ("item",),
-    "isSink": ("receptacle",),
-    "isMicrowave": ("receptacle",),
-    "isFridge": ("receptacle",),
-}
-
-#: Predicates the planners derive (see `derived_facts`); goals and callers never use them.
-INTERNAL_PREDICATES: dict[str, tuple[str, ...]] = {"handEmpty": ()}
-
-#: Intrinsic properties that no action changes.
-STATIC_PREDICATES: frozenset[str] = frozenset(
-    {"openable", "isReceptacle", "isLight", "isSink", "isMicrowave", "isFridge"}
-)
-
-#: Action names exactly as plans spell them, with their parameter types.
-ACTION_PARAMETERS: dict[str, tuple[str, ...]] = {
-    "GotoReceptacle": ("receptacle",),
-    "OpenReceptacle": ("receptacle",),
-    "CloseReceptacle": ("receptacle",),
-    "PickupObjectFromReceptacle": ("item", "receptacle"),
-    "PutObject": ("item", "receptacle"),
-    "CleanObject": ("item", "receptacle"),
-    "HeatObject": ("item", "receptacle"),
-    "CoolObject": ("item", "receptacle"),
-    "examineObjectInLight": ("item", "item", "receptacle"),
-}
-ACTION_NAMES: tuple[str, ...] = tuple(ACTION_PARAMETERS)
-
-ROOT_TYPES: tuple[str, ...] = ("object", "item", "receptacle")
-
-_PREDICATE_BY_LOWER = {name.lower(): name for name in (*PREDICATES, *INTERNAL_PREDICATES)}
-_ACTION_BY_LOWER = {name.lower(): name for name in ACTION_NAMES}
+State = frozenset[Atom]
 
 
-def canonical_predicate(name: str) -> str | None:
-    """The domain's spelling of a predicate name given in any case, or None if unknown."""
-    return _PREDICATE_BY_LOWER.get(name.lower())
+class PlanningDomain:
+    """A PDDL domain: subclass it and fill in the class attributes and the hooks below."""
 
+    #: The domain's PDDL name, as in ``(define (domain NAME))`` and ``(:domain NAME)``.
+    name: str = ""
+    #: Public predicates with argument types: the goal vocabulary (shown to the LLM).
+    predicates: Mapping[str, tuple[str, ...]] = {}
+    #: Predicates the domain derives itself (see `derived_facts`); goals never use them.
+    internal_predicates: Mapping[str, tuple[str, ...]] = {}
+    #: Intrinsic properties that no action changes.
+    static_predicates: frozenset[str] = frozenset()
+    #: Action names as plans spell them, with their parameter types.
+    action_parameters: Mapping[str, tuple[str, ...]] = {}
+    #: Types above every class (``object`` first).
+    root_types: tuple[str, ...] = ("object",)
+    #: How goal errors name examples of the domain's classes.
+    type_examples: str = "a type of the domain"
 
-def canonical_action(name: str) -> str | None:
-    """The domain's spelling of an action name given in any case, or None if unknown."""
-    return _ACTION_BY_LOWER.get(name.lower())
+    # ----- shared -----
 
+    @cached_property
+    def _predicate_by_lower(self) -> dict[str, str]:
+        return {n.lower(): n for n in (*self.predicates, *self.internal_predicates)}
 
-def is_receptacle_class(cls: str) -> bool:
-    """Whether a class is a fixed receptacle; any class outside the vocabulary counts as an item."""
-    return cls == "receptacle" or cls in vocabulary.receptacle_types()
+    @cached_property
+    def _action_by_lower(self) -> dict[str, str]:
+        return {n.lower(): n for n in self.action_parameters}
 
+    @property
+    def action_names(self) -> tuple[str, ...]:
+        """Action names exactly as plans spell them."""
+        return tuple(self.action_parameters)
 
-def parent_type(cls: str) -> str:
-    """``receptacle`` or ``item`` for a class, ``object`` for the two, nothing above ``object``."""
-    if cls == "object":
-        return ""
-    if cls in ("item", "receptacle"):
-        return "object"
-    return "receptacle" if is_receptacle_class(cls) else "item"
+    def canonical_predicate(self, name: str) -> str | None:
+        """The domain's spelling of a predicate name given in any case, or None if unknown."""
+        return self._predicate_by_lower.get(name.lower())
 
+    def canonical_action(self, name: str) -> str | None:
+        """The domain's spelling of an action name given in any case, or None if unknown."""
+        return self._action_by_lower.get(name.lower())
 
-def is_subtype(cls: str, ancestor: str) -> bool:
-    """Whether objects of ``cls`` may fill a slot typed ``ancestor`` (reflexive)."""
-    while cls:
-        if cls == ancestor:
-            return True
-        cls = parent_type(cls)
-    return False
+    def is_subtype(self, cls: str, ancestor: str) -> bool:
+        """Whether objects of ``cls`` may fill a slot typed ``ancestor`` (reflexive)."""
+        while cls:
+            if cls == ancestor:
+                return True
+            cls = self.parent_type(cls)
+        return False
 
+    def public_facts(self, state: Iterable[Atom]) -> State:
+        """``state`` without the internal facts, as callers keep it."""
+        return frozenset(a for a in state if a.predicate not in self.internal_predicates)
 
-def known_types(extra: Iterable[str] = ()) -> frozenset[str]:
-    """Every type name a goal may use: the roots, the vocabulary classes and ``extra``."""
-    return frozenset(
-        (*ROOT_TYPES, *vocabulary.receptacle_types(), *vocabulary.item_types(), *extra)
-    )
+    def param_names(self, predicate: str) -> tuple[str, ...]:
+        """Variable names that spell a predicate's signature in error messages."""
+        return tuple(f"?{t[0]}{i + 1}" for i, t in enumerate(self.predicates[predicate]))
 
+    # ----- domain-specific -----
 
-def derived_facts(init: Iterable[Atom]) -> frozenset[Atom]:
-    """``init`` with the internal facts recomputed: ``(handEmpty)`` iff nothing is held."""
-    public = frozenset(a for a in init if a.predicate not in INTERNAL_PREDICATES)
-    if any(a.predicate == "holds" for a in public):
-        return public
-    return public | {Atom("handEmpty")}
+    def parent_type(self, cls: str) -> str:
+        """The parent of a type ('' above the root); any unknown class falls under a root."""
+        raise NotImplementedError
 
+    def known_types(self, extra: Iterable[str] = ()) -> frozenset[str]:
+        """Every type name a goal may use: the roots, the domain's classes and ``extra``."""
+        raise NotImplementedError
 
-def public_facts(state: Iterable[Atom]) -> frozenset[Atom]:
-    """``state`` without the internal facts, as callers keep it."""
-    return frozenset(a for a in state if a.predicate not in INTERNAL_PREDICATES)
+    def constant_type(self, name: str, known: frozenset[str]) -> str | None:
+        """The class of a constant a goal names directly (None: unknown object)."""
+        return None
 
+    def is_findable(self, cls: str) -> bool:
+        """Whether goal variables of this class stand for things the agent may have to find."""
+        return True
 
-def type_facts(objects: Iterable[tuple[str, str]]) -> frozenset[Atom]:
-    """The intrinsic facts the vocabulary implies for typed objects (isReceptacle, openable, ...).
+    def derived_facts(self, init: Iterable[Atom]) -> State:
+        """``init`` with the internal facts recomputed (none unless the domain has some)."""
+        return self.public_facts(init)
 
-    A convenience for problem builders: the fridge is a fridge and opens, a desklamp is a light.
-    """
-    openable = vocabulary.openable_types()
-    lights = vocabulary.light_types()
-    facts: set[Atom] = set()
-    for name, cls in objects:
-        if is_receptacle_class(cls):
-            facts.add(Atom("isReceptacle", (name,)))
-            if cls in openable:
-                facts.add(Atom("openable", (name,)))
-            if cls == "sinkbasin":
-                facts.add(Atom("isSink", (name,)))
-            elif cls == "microwave":
-                facts.add(Atom("isMicrowave", (name,)))
-            elif cls == "fridge":
-                facts.add(Atom("isFridge", (name,)))
-        elif cls in lights:
-            facts.add(Atom("isLight", (name,)))
-    return frozenset(facts)
+    def successor(self, state: State, action: Action, types: Mapping[str, str]) -> State | None:
+        """The public state after ``action`` from a public state, or None if it does not apply."""
+        raise NotImplementedError
 
+    def pddl_text(self, types: Iterable[str] = ()) -> str:
+        """The domain as PDDL text whose ``:types`` cover the given classes too."""
+        raise NotImplementedError
 
-@cache
-def _domain_file_text() -> str:
-    return resources.files("llmdp.pddl").joinpath("domain.pddl").read_text()
+    def ground(self, problem: Problem) -> object:
+        """The domain's own fast grounding (``planners.ground.GroundTask``), or raise
+        `NotImplementedError` when the domain has none (then only the PDDL path plans)."""
+        raise NotImplementedError
 
+    def warm_up_problem(self) -> Problem | None:
+        """A tiny problem the default planner can solve, to warm planner workers up (None: skip)."""
+        return None
 
-def _wrap(names: Iterable[str], parent: str) -> str:
-    body = " ".join((*sorted(set(names)), "-", parent))
-    return textwrap.fill(body, width=94, initial_indent="    ", subsequent_indent="    ")
-
-
-def types_section(types: Iterable[str] = ()) -> str:
-    """The ``(:types ...)`` block: the roots, the vocabulary classes and any extra classes."""
-    extra = set(types) - set(ROOT_TYPES)
-    receptacles = vocabulary.receptacle_types() | {t for t in extra if is_receptacle_class(t)}
-    items = vocabulary.item_types() | {t for t in extra if not is_receptacle_class(t)}
-    lines = ["  (:types", "    receptacle item - object", _wrap(receptacles, "receptacle"),
-             _wrap(items, "item"), "  )"]
-    return "\n".join(lines)
-
-
-_TYPES_BLOCK = re.compile(r"^  \(:types\n(?:(?!  \)$).*\n)*  \)$", re.MULTILINE)
-
-
-def domain_text(types: Iterable[str] = ()) -> str:
-    """The domain as PDDL text whose ``:types`` cover the vocabulary plus the given classes."""
-    text, count = _TYPES_BLOCK.subn(lambda _: types_section(types), _domain_file_text(), count=1)
-    assert count == 1, "domain.pddl lost its (:types ...) block"
-    return text
+    def type_hint(self, predicate: str, expected: str, name: str, type_: str) -> str | None:
+        """A domain's advice for a goal argument of the wrong type (None: the generic one)."""
+        return None

@@ -1,4 +1,4 @@
-"""Parse and validate PDDL goals (from the LLM or the offline translator) against our domain.
+"""Parse and validate PDDL goals (from the LLM or the offline translator) against a domain.
 
 Goals may use ``exists`` with typed variables, ``and``, ``not``, ``=`` and the domain's
 predicates, nothing else; every error names what is wrong and how to write it instead.
@@ -10,12 +10,10 @@ import difflib
 import re
 from collections import Counter
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from llmdp.errors import GoalError
-from llmdp.pddl import vocabulary
-from llmdp.pddl.domain import PREDICATES, canonical_predicate, is_receptacle_class, is_subtype
-from llmdp.pddl.domain import known_types as _known_types
+from llmdp.pddl.domain import PlanningDomain
 from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not
 from llmdp.pddl.printer import goal_text
 from llmdp.pddl.sexpr import Node, SExprError, SList, Sym, read_all, strip_comments, text_of
@@ -35,22 +33,23 @@ _EXAMPLE = "(:goal (exists (?t - plate ?r - microwave) (and (inReceptacle ?t ?r)
 
 @dataclass(frozen=True)
 class Goal:
-    """A validated goal: its formula and its canonical ``(:goal ...)`` text."""
+    """A validated goal: its formula, its canonical ``(:goal ...)`` text and its domain."""
 
     formula: Formula
     text: str
+    domain: PlanningDomain = field(compare=False, repr=False)
 
     def required_items(self) -> dict[str, int]:
-        """How many items of each class the goal needs (its existential item variables)."""
+        """How many things of each class the goal needs found (its findable variables)."""
         counts: Counter[str] = Counter()
         for type_, _ in _positive_terms(self.formula):
-            if not is_receptacle_class(type_):
+            if self.domain.is_findable(type_):
                 counts[type_] += 1
         return dict(counts)
 
     def receptacle_types(self) -> set[str]:
-        """The receptacle classes the goal's existential variables range over."""
-        return {t for t, _ in _positive_terms(self.formula) if is_receptacle_class(t)}
+        """The classes of the goal's other existential variables (places, in ALFWorld)."""
+        return {t for t, _ in _positive_terms(self.formula) if not self.domain.is_findable(t)}
 
 
 def _positive_terms(f: Formula, positive: bool = True) -> list[tuple[str, str]]:
@@ -63,12 +62,6 @@ def _positive_terms(f: Formula, positive: bool = True) -> list[tuple[str, str]]:
     if isinstance(f, Not):
         return _positive_terms(f.arg, not positive)
     return []
-
-
-_PARAM_NAMES = {
-    p: ("?o", "?l") if p == "examined" else tuple("?o" if t == "item" else "?r" for t in sig)
-    for p, sig in PREDICATES.items()
-}
 
 
 def _a(noun: str) -> str:
@@ -85,14 +78,14 @@ def _suggest(word: str, options: Iterable[str]) -> str:
     return f" (did you mean {' or '.join(close)}?)" if close else ""
 
 
-def _looks_like_formula(node: SList) -> bool:
+def _looks_like_formula(node: SList, domain: PlanningDomain) -> bool:
     head = node.head()
-    if head in _FORMULA_HEADS or canonical_predicate(head):
+    if head in _FORMULA_HEADS or domain.canonical_predicate(head):
         return True
     return any(isinstance(i, Sym) and i.text.startswith("?") for i in node.items[1:])
 
 
-def extract_goal_form(text: str) -> Node:
+def extract_goal_form(text: str, domain: PlanningDomain) -> Node:
     """The one goal formula in ``text``: inside ``(:goal ...)`` or bare, prose and fences around."""
     cleaned = strip_comments(_FENCE.sub(lambda m: " " * len(m.group()), text))
     try:
@@ -109,7 +102,7 @@ def extract_goal_form(text: str) -> Node:
                 f"answer with exactly one (:goal ...) such as {_EXAMPLE}"
             )
     goals = [n for n in lists if n.head() == ":goal"]
-    formulas = [n for n in lists if n.head() != ":goal" and _looks_like_formula(n)]
+    formulas = [n for n in lists if n.head() != ":goal" and _looks_like_formula(n, domain)]
     if len(goals) + len(formulas) > 1:
         raise GoalError(
             f"found {len(goals) + len(formulas)} top-level goal forms; answer with exactly one "
@@ -133,15 +126,12 @@ def extract_goal_form(text: str) -> Node:
 TypeOf = Callable[[str], "str | None"]
 
 
-def _constant_class(name: str, types: frozenset[str]) -> str | None:
-    cls = vocabulary.class_of(name)
-    return cls if cls in types else None
-
-
 class _FormulaParser:
     """Recursive descent over the s-expression, with a scope of typed variables."""
 
-    def __init__(self, types: frozenset[str], constant_type: TypeOf) -> None:
+    def __init__(self, domain: PlanningDomain, types: frozenset[str],
+                 constant_type: TypeOf) -> None:
+        self.domain = domain
         self.types = types
         self.constant_type = constant_type
 
@@ -215,8 +205,7 @@ class _FormulaParser:
                 if type_ not in self.types:
                     raise GoalError(
                         f"unknown type `{type_}` for {' '.join(pending)}"
-                        f"{_suggest(type_, self.types)}; use an ALFWorld class such as mug, "
-                        f"countertop or desklamp (or item / receptacle)"
+                        f"{_suggest(type_, self.types)}; use {self.domain.type_examples}"
                     )
                 out.extend((v, type_) for v in pending)
                 pending = []
@@ -254,54 +243,49 @@ class _FormulaParser:
 
     def atom(self, first: Sym, args: tuple[Node, ...], node: SList,
              scope: Mapping[str, str]) -> Atom:
-        predicate = canonical_predicate(first.text)
-        if predicate is None or predicate not in PREDICATES:
+        predicates = self.domain.predicates
+        predicate = self.domain.canonical_predicate(first.text)
+        if predicate is None or predicate not in predicates:
             raise GoalError(
-                f"unknown predicate `{first.text}`{_suggest(first.text, PREDICATES)}; "
-                f"use one of: {', '.join(PREDICATES)}"
+                f"unknown predicate `{first.text}`{_suggest(first.text, predicates)}; "
+                f"use one of: {', '.join(predicates)}"
             )
-        signature = PREDICATES[predicate]
+        signature = predicates[predicate]
         if len(args) != len(signature):
-            params = " ".join(f"{v} - {t}" for v, t in zip(_PARAM_NAMES[predicate], signature,
-                                                              strict=True))
+            names = self.domain.param_names(predicate)
+            params = " ".join(f"{v} - {t}" for v, t in zip(names, signature, strict=True))
             raise GoalError(f"wrong arity: {predicate} takes {len(signature)} argument"
                             f"{'s' if len(signature) != 1 else ''} ({params}), got {len(args)} in "
                             f"`{_excerpt(node)}`")
         terms = []
         for position, (arg, expected) in enumerate(zip(args, signature, strict=True), start=1):
             name, type_ = self.term(arg, scope, node)
-            if not is_subtype(type_, expected):
+            if not self.domain.is_subtype(type_, expected):
                 raise GoalError(self._type_message(predicate, position, expected, name, type_))
             terms.append(name)
         return Atom(predicate, tuple(terms))
 
-    @staticmethod
-    def _type_message(predicate: str, position: int, expected: str, name: str, type_: str) -> str:
+    def _type_message(self, predicate: str, position: int, expected: str, name: str,
+                      type_: str) -> str:
         head = (f"wrong type: argument {position} of {predicate} must be {_a(expected)}, but "
                 f"{name} is {_a(type_)}")
-        if expected == "receptacle" and type_ not in ("object", "receptacle"):
-            return (f"{head}; receptacles are the fixed places (countertop, fridge, cabinet, "
-                    f"...) and a {type_} is a movable item, so drop `({predicate} {name})` or "
-                    f"use a variable of a receptacle class")
-        if expected == "item" and type_ not in ("object", "item"):
-            return (f"{head}; {type_} is a receptacle (a fixed place), so use a variable of an "
-                    f"item class such as mug here")
-        return f"{head}; declare {name} with a class that is {_a(expected)}"
+        hint = self.domain.type_hint(predicate, expected, name, type_)
+        return f"{head}; {hint or f'declare {name} with a class that is {_a(expected)}'}"
 
 
-def parse_formula(node: Node, *, types: frozenset[str], constant_type: TypeOf,
-                  scope: Mapping[str, str] | None = None) -> Formula:
+def parse_formula(node: Node, domain: PlanningDomain, *, types: frozenset[str],
+                  constant_type: TypeOf, scope: Mapping[str, str] | None = None) -> Formula:
     """Validate one formula node; constants are typed by ``constant_type`` (None = unknown)."""
-    return _FormulaParser(types, constant_type).formula(node, dict(scope or {}))
+    return _FormulaParser(domain, types, constant_type).formula(node, dict(scope or {}))
 
 
-def parse_goal(text: str, *, types: Iterable[str] = ()) -> Goal:
+def parse_goal(text: str, domain: PlanningDomain, *, types: Iterable[str] = ()) -> Goal:
     """Parse an LLM answer or a bare formula into a validated `Goal` (raises `GoalError`).
 
-    ``types`` adds classes beyond the vocabulary; predicate names may be in any case.
+    ``types`` adds classes beyond the domain's; predicate names may be in any case.
     """
-    known = _known_types(types)
-    node = extract_goal_form(text)
-    formula = parse_formula(node, types=known,
-                            constant_type=lambda name: _constant_class(name, known))
-    return Goal(formula, goal_text(formula))
+    known = domain.known_types(types)
+    node = extract_goal_form(text, domain)
+    formula = parse_formula(node, domain, types=known,
+                            constant_type=lambda name: domain.constant_type(name, known))
+    return Goal(formula, goal_text(formula), domain)

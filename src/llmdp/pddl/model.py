@@ -1,9 +1,9 @@
 """Immutable values for planning problems: built by pure functions, printed by `printer`.
 
-Names are PDDL names (lower case, ``alarmclock_1``); variables start with ``?``.
-Types form a two-level hierarchy under PDDL's ``object``: every ALFWorld receptacle class
-(``cabinet``, ``sinkbasin``) is a subtype of ``receptacle``; every movable or light object class
-(``mug``, ``desklamp``) is a subtype of ``item``.
+Names are PDDL names (lower case, ``alarmclock_1``); variables start with ``?``. Types and their
+hierarchy belong to the domain (`llmdp.pddl.domain.PlanningDomain`); in ALFWorld every receptacle
+class (``cabinet``) is a subtype of ``receptacle`` and every movable or light class (``mug``,
+``desklamp``) one of ``item``.
 """
 
 from __future__ import annotations
@@ -65,7 +65,7 @@ class Action:
 
 @dataclass(frozen=True)
 class Problem:
-    """A planning problem over the ALFWorld domain.
+    """A planning problem over one domain.
 
     ``objects`` maps each constant to its type (``("mug_1", "mug")``), sorted by name so that two
     equal problems print identically; ``init`` holds the true ground atoms (closed world).

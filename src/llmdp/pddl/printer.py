@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from itertools import groupby
 
-from llmdp.pddl.domain import DOMAIN_NAME, derived_facts
+from llmdp.pddl.domain import PlanningDomain
 from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not, Problem
 
 
@@ -52,13 +52,13 @@ def _name(name: str) -> str:
     return cleaned if cleaned and cleaned[0].isalpha() else f"p_{cleaned}"
 
 
-def problem_text(problem: Problem) -> str:
-    """The problem file: objects, init (with the derived internal facts) and goal."""
-    init = sorted(derived_facts(problem.init))
+def problem_text(problem: Problem, domain: PlanningDomain) -> str:
+    """The problem file: objects, init (with the domain's derived internal facts) and goal."""
+    init = sorted(domain.derived_facts(problem.init))
     init_lines = "\n".join("    " + atom_text(a) for a in init)
     return (
         f"(define (problem {_name(problem.name)})\n"
-        f"  (:domain {DOMAIN_NAME})\n"
+        f"  (:domain {domain.name})\n"
         f"  (:requirements {_REQUIREMENTS})\n"
         f"  (:objects\n{objects_text(problem.objects)}\n  )\n"
         f"  (:init\n{init_lines}\n  )\n"

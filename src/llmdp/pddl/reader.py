@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from llmdp.errors import DataError
-from llmdp.pddl.domain import INTERNAL_PREDICATES, canonical_predicate, known_types
+from llmdp.pddl.domain import PlanningDomain
 from llmdp.pddl.goal import parse_formula
 from llmdp.pddl.model import Atom, Problem
 from llmdp.pddl.sexpr import SExprError, SList, Sym, read_all, strip_comments, text_of
@@ -35,7 +35,7 @@ def _typed_objects(node: SList) -> list[tuple[str, str]]:
     return out
 
 
-def parse_problem(text: str) -> Problem:
+def parse_problem(text: str, domain: PlanningDomain) -> Problem:
     """Parse one ``(define (problem ...))``; raises `DataError` or `GoalError` when malformed."""
     try:
         nodes = read_all(strip_comments(text))
@@ -60,10 +60,10 @@ def parse_problem(text: str) -> Problem:
                 if not isinstance(fact, SList):
                     raise DataError(f"init facts are atoms in parentheses, found `{text_of(fact)}`")
                 words = _symbols(fact, "an init fact")
-                predicate = canonical_predicate(words[0])
+                predicate = domain.canonical_predicate(words[0])
                 if predicate is None:
                     raise DataError(f"unknown predicate in init fact `{text_of(fact)}`")
-                if predicate not in INTERNAL_PREDICATES:  # derived again when planning
+                if predicate not in domain.internal_predicates:  # derived again when planning
                     init.add(Atom(predicate, tuple(w.lower() for w in words[1:])))
         elif head == ":goal":
             if len(section.items) != 2:
@@ -72,10 +72,11 @@ def parse_problem(text: str) -> Problem:
     if goal_node is None:
         raise DataError("the problem file has no (:goal ...)")
     types = dict(objects)
-    goal = parse_formula(goal_node, types=known_types(types.values()), constant_type=types.get)
+    goal = parse_formula(goal_node, domain, types=domain.known_types(types.values()),
+                         constant_type=types.get)
     return Problem(name=name, objects=tuple(sorted(objects)), init=frozenset(init), goal=goal)
 
 
-def read_problem(path: str | Path) -> Problem:
+def read_problem(path: str | Path, domain: PlanningDomain) -> Problem:
     """`parse_problem` of a file."""
-    return parse_problem(Path(path).read_text())
+    return parse_problem(Path(path).read_text(), domain)

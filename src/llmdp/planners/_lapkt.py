@@ -14,7 +14,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from llmdp.errors import PlannerError
-from llmdp.pddl.domain import canonical_action, derived_facts
+from llmdp.pddl.domain import PlanningDomain
 from llmdp.pddl.model import Action, Problem
 from llmdp.pddl.simulate import satisfied
 from llmdp.planners.base import PlanResult, PlanStatus
@@ -88,7 +88,7 @@ def remove_plan_file(pid: int | None = None) -> None:
         plan_path(pid).unlink(missing_ok=True)
 
 
-def new_bfsf(domain: str = "alfred", problem: str = "problem"):
+def new_bfsf(domain: str, problem: str = "problem"):
     """A fresh BFS_f_Planner that writes its plan to this process's scratch file."""
     planner_mod, _ = import_lapkt()
     bfsf = planner_mod.BFS_f_Planner()
@@ -116,16 +116,16 @@ def run_bfsf(bfsf) -> tuple[list[str], float]:
     return [line for line in lines if line.startswith("(")], elapsed
 
 
-def goal_holds(problem: Problem) -> bool:
+def goal_holds(problem: Problem, domain: PlanningDomain) -> bool:
     """Whether the goal is already true in the initial state (then the plan is empty)."""
-    return satisfied(problem.goal, derived_facts(problem.init), problem.objects)
+    return satisfied(problem.goal, problem.init, problem.objects, domain)
 
 
-def search(bfsf, start: float) -> PlanResult:
+def search(bfsf, start: float, domain: PlanningDomain) -> PlanResult:
     """Run BFS(f) on a loaded task: SOLVED with the plan, or UNSOLVABLE when none exists."""
     ground_s = time.perf_counter() - start
     lines, search_s = run_bfsf(bfsf)
-    plan = parse_plan(lines)
+    plan = parse_plan(lines, domain)
     wall = time.perf_counter() - start
     if not lines:
         return PlanResult(PlanStatus.UNSOLVABLE, (), wall, ground_s, search_s,
@@ -142,7 +142,7 @@ def error_result(error: Exception, start: float) -> PlanResult:
     return PlanResult(PlanStatus.ERROR, (), time.perf_counter() - start, message=message)
 
 
-def solve_in_process(problem: Problem,
+def solve_in_process(problem: Problem, domain: PlanningDomain,
                      load: Callable[[Problem], tuple[object, object] | str]) -> PlanResult:
     """The frame both in-process paths share around their own loading step.
 
@@ -152,7 +152,7 @@ def solve_in_process(problem: Problem,
     """
     start = time.perf_counter()
     try:
-        if goal_holds(problem):
+        if goal_holds(problem, domain):
             return PlanResult(PlanStatus.SOLVED, (), time.perf_counter() - start,
                               message="the goal already holds")
         loaded = load(problem)
@@ -160,19 +160,19 @@ def solve_in_process(problem: Problem,
             elapsed = time.perf_counter() - start
             return PlanResult(PlanStatus.UNSOLVABLE, (), elapsed, elapsed, message=loaded)
         bfsf, _keep = loaded  # _keep: objects the C++ side points into, alive until the end
-        return search(bfsf, start)
+        return search(bfsf, start, domain)
     except Exception as e:  # noqa: BLE001 - every failure becomes a status, never a crash
         return error_result(e, start)
 
 
-def parse_plan(lines: list[str]) -> tuple[Action, ...]:
+def parse_plan(lines: list[str], domain: PlanningDomain) -> tuple[Action, ...]:
     """LAPKT's ``(Name a b)`` lines as domain actions, without the hidden reach-goal steps."""
     plan = []
     for line in lines:
         words = line.strip("()").split()
         if not words or words[0].lower().startswith(GOAL_ACTION):
             continue
-        name = canonical_action(words[0])
+        name = domain.canonical_action(words[0])
         if name is None:
             raise PlannerError(f"the planner returned an unknown action `{line}`")
         plan.append(Action(name, tuple(w.lower() for w in words[1:])))

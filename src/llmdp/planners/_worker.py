@@ -12,14 +12,15 @@ import llmdp.planners.lapkt_direct  # noqa: F401 - preloaded into the forkserver
 from llmdp.planners import get_planner
 from llmdp.planners._lapkt import import_lapkt, remove_plan_file, silence_stdout_for_good
 from llmdp.planners.base import PlanResult, PlanStatus
+from llmdp.registry import DOMAINS
 
 import_lapkt()
 
 
-def main(conn: Connection, planner_name: str) -> None:
+def main(conn: Connection, planner_name: str, domain_name: str) -> None:
     """Serve ``(job, problem, timeout)`` requests until ``None`` or the pipe closes."""
     silence_stdout_for_good()
-    planner = get_planner(planner_name)
+    planner = get_planner(planner_name, DOMAINS.get(domain_name))
     try:
         _serve(conn, planner)
     finally:

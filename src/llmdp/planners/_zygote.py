@@ -3,9 +3,11 @@
 It imports LAPKT once, so each fork starts warm in milliseconds. It is started with
 ``subprocess`` (fork+exec), so it inherits none of the caller's threads, and unlike
 multiprocessing's forkserver it never re-imports the caller's ``__main__``. Requests arrive on
-stdin as ``spawn <planner> <unix socket path> <memory cap in MB>`` lines; each forked worker
-connects to that socket and serves the pool through a `multiprocessing.connection.Connection`.
-The zygote exits when its stdin closes (the pool's process ended).
+stdin as ``spawn <planner> <PDDL domain> <unix socket path> <memory cap in MB>`` lines; each
+forked worker connects to that socket and serves the pool through a
+`multiprocessing.connection.Connection`. The first request for a domain imports it and solves
+one tiny problem before forking, so every later fork starts warm. The zygote exits when its
+stdin closes (the pool's process ended).
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ def _limit_memory(megabytes: int) -> None:
             pass
 
 
-def _run_worker(planner: str, path: str, megabytes: int) -> None:
+def _run_worker(planner: str, domain: str, path: str, megabytes: int) -> None:
     from llmdp.planners import _worker
 
     _die_with_parent()
@@ -51,19 +53,28 @@ def _run_worker(planner: str, path: str, megabytes: int) -> None:
     sock.connect(path)
     conn = Connection(sock.detach())
     conn.send(("hello", os.getpid()))
-    _worker.main(conn, planner)
+    _worker.main(conn, planner, domain)
 
 
-def _warm_up() -> None:
-    """Solve a tiny problem once, so that forks inherit every cache and first-call setup."""
-    from llmdp.pddl.domain import type_facts
-    from llmdp.pddl.model import Atom, Exists, Problem
-    from llmdp.planners.lapkt_direct import BfsfPlanner
+def _warm_up(domain_name: str, warmed: set[str]) -> None:
+    """Import a domain and solve its tiny warm-up problem once, before the first fork for it,
+    so that forks inherit every cache and first-call setup."""
+    if domain_name in warmed:
+        return
+    warmed.add(domain_name)
+    from llmdp.planners import _lapkt
+    from llmdp.registry import DOMAINS
 
-    objects = (("apple_1", "apple"), ("countertop_1", "countertop"), ("fridge_1", "fridge"))
-    init = type_facts(objects) | {Atom("inReceptacle", ("apple_1", "countertop_1"))}
-    goal = Exists((("?t", "apple"), ("?r", "fridge")), Atom("inReceptacle", ("?t", "?r")))
-    BfsfPlanner().solve(Problem("warm-up", objects, init, goal), 5.0)
+    try:
+        domain = DOMAINS.get(domain_name)
+        problem = domain.warm_up_problem()
+        if problem is not None:
+            from llmdp.planners.lapkt_direct import BfsfPlanner
+
+            BfsfPlanner(domain).solve(problem, 5.0)
+    except Exception:  # noqa: BLE001, S110 - only a speed-up; workers report real failures
+        pass
+    _lapkt.remove_plan_file()
 
 
 def main() -> None:
@@ -71,20 +82,17 @@ def main() -> None:
     from llmdp.planners import _lapkt, _worker  # noqa: F401 - the preload every fork inherits
 
     _lapkt.silence_stdout_for_good()
-    try:
-        _warm_up()
-    except Exception:  # noqa: BLE001, S110 - only a speed-up; workers report real failures
-        pass
-    _lapkt.remove_plan_file()
     signal.signal(signal.SIGCHLD, signal.SIG_IGN)  # the kernel reaps finished workers
+    warmed: set[str] = set()
     for raw in sys.stdin.buffer:
         words = raw.decode().split()
-        if len(words) != 4 or words[0] != "spawn" or not words[3].isdigit():
+        if len(words) != 5 or words[0] != "spawn" or not words[4].isdigit():
             continue
+        _warm_up(words[2], warmed)
         if os.fork() == 0:
             code = 0
             try:
-                _run_worker(words[1], words[2], int(words[3]))
+                _run_worker(words[1], words[2], words[3], int(words[4]))
             except BaseException:  # noqa: BLE001 - a worker never returns into this loop
                 code = 1
             finally:

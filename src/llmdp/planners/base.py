@@ -8,6 +8,8 @@ from typing import Protocol, runtime_checkable
 
 from llmdp.pddl.model import Action, Problem
 
+DEFAULT_TIMEOUT_S = 10.0  # seconds per planning problem (`--planner-timeout`)
+
 
 class PlanStatus(enum.Enum):
     """How a planning call ended."""
@@ -41,7 +43,7 @@ class PlanResult:
 
 @runtime_checkable
 class Planner(Protocol):
-    """Anything that solves problems of our domain."""
+    """Anything that solves problems of one domain."""
 
     def solve(self, problem: Problem, timeout: float) -> PlanResult:
         """Plan for ``problem``; give up with TIMEOUT after ``timeout`` seconds where possible."""

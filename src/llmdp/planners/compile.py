@@ -8,11 +8,12 @@ nullary ``goal-reached``. Negated ``exists`` is expanded over the problem's obje
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
-from llmdp.pddl.domain import is_subtype
 from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not
+
+Subtype = Callable[[str, str], bool]
 
 GOAL_ACTION = "reach-goal"
 GOAL_PREDICATE = "goal-reached"
@@ -57,8 +58,9 @@ Conjunction = tuple[list[tuple[str, str]], list[Literal]]  # (variables, literal
 
 
 class _Compiler:
-    def __init__(self, objects: Mapping[str, str]) -> None:
+    def __init__(self, objects: Mapping[str, str], is_subtype: Subtype) -> None:
         self.objects = objects
+        self.is_subtype = is_subtype
         self.used: set[str] = set()
 
     def fresh(self, name: str) -> str:
@@ -91,7 +93,7 @@ class _Compiler:
                 return [(variables + vs, lits)
                         for vs, lits in self.dnf(_substitute(f.body, env), True)]
             # not exists = forall not: one conjunct per binding of the variables
-            domains = [[o for o, t in self.objects.items() if is_subtype(t, type_)]
+            domains = [[o for o, t in self.objects.items() if self.is_subtype(t, type_)]
                        for _, type_ in f.variables]
             names = [n for n, _ in f.variables]
             instances = [_substitute(f.body, dict(zip(names, values, strict=True)))
@@ -124,10 +126,14 @@ def _simplify(literals: list[Literal]) -> list[Literal] | None:
     return out
 
 
-def goal_disjuncts(goal: Formula, objects: Mapping[str, str]) -> list[Disjunct]:
-    """The goal as a list of disjuncts, none contradictory; empty if it can never hold."""
+def goal_disjuncts(goal: Formula, objects: Mapping[str, str],
+                   is_subtype: Subtype) -> list[Disjunct]:
+    """The goal as a list of disjuncts, none contradictory; empty if it can never hold.
+
+    ``is_subtype`` is the domain's type test (`PlanningDomain.is_subtype`).
+    """
     result = []
-    for variables, conjunction in _Compiler(objects).dnf(goal, True):
+    for variables, conjunction in _Compiler(objects, is_subtype).dnf(goal, True):
         literals = _simplify(conjunction)
         if literals is None:
             continue

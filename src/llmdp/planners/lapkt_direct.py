@@ -1,6 +1,7 @@
-"""The default planner ("bfsf"): our grounding fed straight to LAPKT's C++ BFS(f).
+"""The default planner ("bfsf"): the domain's own grounding fed straight to LAPKT's C++ BFS(f).
 
-No PDDL text, no Tarski parse and no clingo: `ground.ground` computes the reachable actions and
+No PDDL text, no Tarski parse and no clingo: the domain's `ground` (ALFWorld's is
+`envs.alfworld.grounding`) computes the reachable actions and
 LAPKT's ``Tarski_Instantiator`` (which only needs strings and small formula objects) builds the
 STRIPS task. Calling the planner's own ``add_action``/``add_precondition`` segfaults in lapkt
 0.2.1, and so does an instantiator action whose precondition object Python has already freed
@@ -9,14 +10,15 @@ STRIPS task. Calling the planner's own ``add_action``/``add_precondition`` segfa
 
 from __future__ import annotations
 
+from llmdp.pddl.domain import PlanningDomain
 from llmdp.pddl.model import Problem
 from llmdp.planners._lapkt import import_lapkt, new_bfsf, solve_in_process
-from llmdp.planners.base import PlanResult
+from llmdp.planners.base import DEFAULT_TIMEOUT_S, PlanResult
 from llmdp.planners.compile import GOAL_PREDICATE
-from llmdp.planners.ground import GroundTask, Unreachable, ground
+from llmdp.planners.ground_task import GroundTask, Unreachable
 
 
-def load_task(task: GroundTask, name: str = "problem") -> tuple[object, list]:
+def load_task(task: GroundTask, domain: str, name: str = "problem") -> tuple[object, list]:
     """A BFS_f_Planner holding ``task``, ready for `run_bfsf`, and the formulas to keep alive."""
     _, ti = import_lapkt()
 
@@ -28,7 +30,7 @@ def load_task(task: GroundTask, name: str = "problem") -> tuple[object, list]:
 
     true = ti.TI_Formula("T", [], [], True)
     keep = [true]  # the instantiator stores raw pointers to precondition formulas
-    bfsf = new_bfsf(problem=name)
+    bfsf = new_bfsf(domain, problem=name)
     inst = ti.Tarski_Instantiator(bfsf)
     inst.add_fluents(task.fluents)
     inst.add_init(task.init)
@@ -59,7 +61,7 @@ def load_task(task: GroundTask, name: str = "problem") -> tuple[object, list]:
 
 
 class BfsfPlanner:
-    """In-process BFS(f) on our own grounding (the fast default).
+    """In-process BFS(f) on the domain's own grounding (the fast default).
 
     The C++ search cannot be interrupted, so ``timeout`` is not enforced here; use
     `llmdp.planners.pool.PlannerPool` for hard timeouts and to keep crashes out of the caller.
@@ -67,14 +69,16 @@ class BfsfPlanner:
 
     name = "bfsf"
 
-    def solve(self, problem: Problem, timeout: float = 10.0) -> PlanResult:
+    def __init__(self, domain: PlanningDomain) -> None:
+        self.domain = domain
+
+    def solve(self, problem: Problem, timeout: float = DEFAULT_TIMEOUT_S) -> PlanResult:
         """Plan for ``problem`` in this process."""
-        return solve_in_process(problem, _load)
+        return solve_in_process(problem, self.domain, self._load)
 
-
-def _load(problem: Problem) -> tuple[object, list] | str:
-    try:
-        task = ground(problem)
-    except Unreachable as e:
-        return str(e)
-    return load_task(task, problem.name or "problem")
+    def _load(self, problem: Problem) -> tuple[object, list] | str:
+        try:
+            task = self.domain.ground(problem)
+        except Unreachable as e:
+            return str(e)
+        return load_task(task, self.domain.name, problem.name or "problem")

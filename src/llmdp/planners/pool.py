@@ -30,9 +30,10 @@ from pathlib import Path
 
 from llmdp.errors import ConfigError, PlannerError
 from llmdp.pddl.model import Problem
-from llmdp.planners import DEFAULT_PLANNER, PLANNERS
+from llmdp.planners import DEFAULT_PLANNER
 from llmdp.planners._lapkt import remove_plan_file
-from llmdp.planners.base import PlanResult, PlanStatus
+from llmdp.planners.base import DEFAULT_TIMEOUT_S, PlanResult, PlanStatus
+from llmdp.registry import DOMAINS, PLANNERS
 
 _START_TIMEOUT = 60.0  # the first worker waits for the zygote to import LAPKT
 DEFAULT_MEMORY_MB = 2048
@@ -46,8 +47,8 @@ class _Zygote:
     _owner = 0
 
     @classmethod
-    def request(cls, planner: str, path: str, memory_mb: int) -> None:
-        line = f"spawn {planner} {path} {memory_mb}\n".encode()
+    def request(cls, planner: str, domain: str, path: str, memory_mb: int) -> None:
+        line = f"spawn {planner} {domain} {path} {memory_mb}\n".encode()
         with cls._lock:
             proc = cls._proc
             if proc is None or cls._owner != os.getpid() or proc.poll() is not None:
@@ -130,15 +131,15 @@ class PlannerPool:
     """
 
     def __init__(self, workers: int = 2, planner: str = DEFAULT_PLANNER, *,
-                 memory_mb: int | None = None) -> None:
+                 domain: str, memory_mb: int | None = None) -> None:
         self._closed = True
         if memory_mb is None:
             memory_mb = int(os.environ.get("LLMDP_PLANNER_MEMORY_MB", DEFAULT_MEMORY_MB))
         if memory_mb < 0:
             raise ConfigError(f"memory_mb must be 0 (no cap) or positive, got {memory_mb}")
         self.memory_mb = memory_mb
-        if planner not in PLANNERS:
-            raise ConfigError(f"unknown planner {planner!r}; choose one of {', '.join(PLANNERS)}")
+        PLANNERS.check(planner)
+        self.domain = DOMAINS.check(domain)
         if workers < 1:
             raise ConfigError(f"a planner pool needs at least one worker, got {workers}")
         self.planner = planner
@@ -158,7 +159,7 @@ class PlannerPool:
 
     def _spawn(self, count: int) -> list[_Worker]:
         for _ in range(count):
-            _Zygote.request(self.planner, self._path, self.memory_mb)
+            _Zygote.request(self.planner, self.domain, self._path, self.memory_mb)
         out = []
         deadline = time.monotonic() + _START_TIMEOUT
         while len(out) < count:
@@ -169,7 +170,7 @@ class PlannerPool:
             if not ready:
                 if not _Zygote.alive():  # it died before forking them: ask a new one
                     for _ in range(count - len(out)):
-                        _Zygote.request(self.planner, self._path, self.memory_mb)
+                        _Zygote.request(self.planner, self.domain, self._path, self.memory_mb)
                 continue
             sock, _ = self._listener.accept()
             conn = Connection(sock.detach())
@@ -191,11 +192,12 @@ class PlannerPool:
         """The workers' process ids (they change when a worker is replaced)."""
         return [w.pid for w in self._workers]
 
-    def solve(self, problem: Problem, timeout: float = 10.0) -> PlanResult:
+    def solve(self, problem: Problem, timeout: float = DEFAULT_TIMEOUT_S) -> PlanResult:
         """One problem (so a pool is a `Planner` too)."""
         return self.solve_all([problem], timeout)[0]
 
-    def solve_all(self, problems: Sequence[Problem], timeout: float = 10.0) -> list[PlanResult]:
+    def solve_all(self, problems: Sequence[Problem],
+                  timeout: float = DEFAULT_TIMEOUT_S) -> list[PlanResult]:
         """Results in the order of ``problems``; ``timeout`` is per problem, from its dispatch."""
         if self._closed:
             raise ConfigError("this PlannerPool is closed; create a new one")

@@ -1,23 +1,9 @@
-"""What the agent knows (W) and believes (B) about the room, and how it reads the game's text."""
+"""W and B: what the agent knows and believes, as the core sees it (`base.WorldModel`).
 
-from llmdp.world.observe import (
-    Kind,
-    Observation,
-    ObservationError,
-    parse_observation,
-    parse_scene,
-    parse_task,
-)
-from llmdp.world.state import BeliefError, WorldState, is_placeholder
+Each environment implements the world model for its game (`envs/alfworld/world.py`); the core
+only relies on the protocol here and on the placeholder convention for unseen objects.
+"""
 
-__all__ = [
-    "BeliefError",
-    "Kind",
-    "Observation",
-    "ObservationError",
-    "WorldState",
-    "is_placeholder",
-    "parse_observation",
-    "parse_scene",
-    "parse_task",
-]
+from llmdp.world.base import PLACEHOLDER_MARK, BeliefError, WorldModel, is_placeholder
+
+__all__ = ["PLACEHOLDER_MARK", "BeliefError", "WorldModel", "is_placeholder"]

@@ -1,0 +1,58 @@
+"""The `llmdp` command: one module per subcommand, named after it (`llmdp.registry.COMMANDS`).
+
+Each module has ``add_arguments(parser)`` and ``main(args) -> exit code``; modules are imported
+when the parser is built, their heavy parts only when a subcommand runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from llmdp.errors import LLMDPError
+from llmdp.registry import COMMANDS
+
+HELP = {
+    "eval": "run the agent on a split and print the paper's table",
+    "report": "the paper's tables and an HTML report for one or more runs",
+    "play": "play one game in the terminal, with the agent's hints",
+    "replay": "play each game's expert walkthrough (smoke test, env speed)",
+    "ablate": "a sampler x selector x n grid on a split, as one table",
+    "prior": "fit the location prior on train games, or show what it believes",
+    "bench": "speed benchmarks: planner paths, or env vs agent and workers",
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="llmdp", description="LLM Dynamic Planner: an LLM and a classical planner playing "
+        "text games (ALFWorld).")
+    from llmdp import __version__
+
+    parser.add_argument("--version", action="version", version=f"llmdp {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    for name in COMMANDS:
+        module = COMMANDS[name]
+        command = sub.add_parser(name, help=HELP[name], description=HELP[name],
+                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+        importlib.import_module(module).add_arguments(command)
+        command.set_defaults(_module=module)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return importlib.import_module(args._module).main(args)
+    except LLMDPError as exc:
+        print(f"llmdp: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("llmdp: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,82 @@
+"""`llmdp replay`: play each game's expert walkthrough, the first smoke test of the stack.
+
+It also measures the environment's own speed (load+reset and step times), the floor under any
+agent's wall time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from dataclasses import dataclass
+
+from rich.console import Console
+from rich.progress import track
+
+from llmdp.config import DEFAULTS, add_run_options
+from llmdp.envs.contract import Environment, Game
+from llmdp.registry import ENVIRONMENTS
+
+
+@dataclass(frozen=True)
+class ReplayResult:
+    """One replayed walkthrough."""
+
+    game: str
+    won: bool
+    steps: int
+    reset_s: float
+    step_s: float
+
+
+def replay_game(environment: Environment, game: Game, fast_engine: bool = True) -> ReplayResult:
+    """Play one game's walkthrough through the environment."""
+    start = time.perf_counter()
+    env = environment.make(game, fast_engine=fast_engine)
+    try:
+        env.reset()
+        reset_s = time.perf_counter() - start
+        won, steps = False, 0
+        start = time.perf_counter()
+        for command in env.walkthrough:
+            step = env.step(command)
+            steps += 1
+            won = step.won
+            if step.done:
+                break
+        return ReplayResult(game.name, won, steps, reset_s, time.perf_counter() - start)
+    finally:
+        env.close()
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    add_run_options(parser, ["env", "split", "data", "limit", "fast_engine"])
+
+
+def main(args: argparse.Namespace) -> int:
+    console = Console()
+    environment = ENVIRONMENTS.get(args.env or DEFAULTS.env)
+    split = args.split or environment.default_split
+    games = environment.list_games(split, args.data)
+    if args.limit is not None:
+        games = games[: args.limit]
+    start = time.perf_counter()
+    results = [
+        replay_game(environment, game, args.fast_engine)
+        for game in track(games, description=f"replay {split}", console=console,
+                          disable=not console.is_terminal)
+    ]
+    wall = time.perf_counter() - start
+    won = sum(r.won for r in results)
+    steps = sum(r.steps for r in results)
+    for result in results:
+        if not result.won:
+            console.print(f"[red]not won[/red] {result.game} after {result.steps} steps")
+    console.print(
+        f"won {won}/{len(results)}  wall {wall:.1f} s  "
+        f"reset {sum(r.reset_s for r in results) / len(results):.3f} s/game  "
+        f"step {1000 * sum(r.step_s for r in results) / max(steps, 1):.1f} ms/step  "
+        f"({steps / len(results):.2f} steps/game)",
+        highlight=False,
+    )
+    return 0 if won == len(results) else 1

@@ -1,0 +1,131 @@
+"""ALFWorld behind the environment contract: `ENVIRONMENT` (``--env alfworld``, the default).
+
+The package holds everything that knows ALFWorld's text: the game files and splits (`games`),
+the TextWorld engine (`engine`, with its memoised internals), the PDDL domain (`domain`,
+`planning`, `simulate`, `grounding`), the observation parser (`observe`), W and B (`world`,
+`world_updates`, `looking`), action <-> command (`commands`, `names`), the offline goals and the
+LLM's prompt (`goals`), the location prior (`priors`) and ReAct's examples (`react_examples`).
+Modules are imported when first needed, so naming the environment costs nothing.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from llmdp.envs.contract import Environment, Game, GameEnv, Reset
+
+if TYPE_CHECKING:
+    from llmdp.language.base import GoalPrompt
+    from llmdp.pddl.domain import PlanningDomain
+    from llmdp.pddl.goal import Goal
+    from llmdp.pddl.model import Action
+    from llmdp.world.base import WorldModel
+
+
+STEP_LIMIT = 50  # the paper's, and ALFWorld's own evaluation's
+
+
+class Alfworld(Environment):
+    """The ALFWorld text engine on the game files of `--data` (else $ALFWORLD_DATA)."""
+
+    name = "alfworld"
+    splits = ("valid_unseen", "valid_seen", "valid_train", "train")
+    default_split = "valid_unseen"
+    task_types = ("clean", "cool", "examine", "heat", "put", "puttwo")
+    default_step_limit = STEP_LIMIT
+
+    @property
+    def domain(self) -> PlanningDomain:
+        from llmdp.envs.alfworld.planning import DOMAIN
+
+        return DOMAIN
+
+    def list_games(self, split: str, data: str | None = None) -> list[Game]:
+        from llmdp.envs.alfworld.games import list_games
+
+        return list_games(split, data)
+
+    def data_folder(self, data: str | None = None) -> Path:
+        from llmdp.envs.alfworld.games import resolve_data_dir
+
+        return resolve_data_dir(data)
+
+    def find_game(self, game: str, data: str | None = None) -> Game:
+        from llmdp.envs.alfworld.games import find_game
+
+        return find_game(game, data)
+
+    def make(self, game: Game, *, step_limit: int | None = None,
+             fast_engine: bool = True) -> GameEnv:
+        from llmdp.envs.alfworld.engine import AlfworldEnv
+
+        return AlfworldEnv(game, step_limit=step_limit or self.default_step_limit,
+                           fast_engine=fast_engine)
+
+    def new_world(self, reset: Reset, goal: Goal) -> WorldModel:
+        from llmdp.envs.alfworld.world import WorldState
+
+        world = WorldState.from_scene(reset.info.get("scene") or reset.text, goal)
+        world.put_template = reset.info.get("put_template") or world.put_template
+        return world
+
+    def to_command(self, action: Action, world: WorldModel, admissible: Sequence[str]) -> str:
+        from llmdp.envs.alfworld.commands import MOVE_TEMPLATE, to_sendable_command
+        from llmdp.envs.alfworld.world import WorldState
+
+        template = world.put_template if isinstance(world, WorldState) else MOVE_TEMPLATE
+        return to_sendable_command(action, template, admissible)
+
+    def to_action(self, command: str, world: WorldModel) -> Action | None:
+        from llmdp.envs.alfworld.commands import to_action
+
+        return to_action(command, world)  # type: ignore[arg-type]
+
+    def spell(self, constant: str) -> str:
+        from llmdp.envs.alfworld.names import to_alfworld
+
+        return to_alfworld(constant)
+
+    def offline_goal(self, task: str) -> str:
+        from llmdp.envs.alfworld.goals import translate
+
+        return translate(task)
+
+    def goal_prompt(self) -> GoalPrompt:
+        from llmdp.envs.alfworld.goals import FEW_SHOT, INSTRUCTIONS, TASK_PREFIX
+        from llmdp.language.base import GoalPrompt
+
+        return GoalPrompt(INSTRUCTIONS, FEW_SHOT, TASK_PREFIX)
+
+    def location_prior(self) -> Any:
+        from llmdp.envs.alfworld.priors import AlfworldPrior, load
+
+        return AlfworldPrior(load())
+
+    def task_type_of(self, task: str) -> str:
+        from llmdp.envs.alfworld.react_examples import task_type_of_task
+
+        return task_type_of_task(task)
+
+    # ----- ReAct -----
+
+    def react_examples(self) -> Mapping[str, Sequence[Any]]:
+        from llmdp.envs.alfworld.react_examples import load_examples
+
+        return load_examples()
+
+    def react_opening(self, reset: Reset) -> str:
+        from llmdp.envs.alfworld.react_examples import opening
+
+        return opening(reset.info.get("scene", ""), reset.task)
+
+    def read_command(self, text: str, reset: Reset) -> str | None:
+        from llmdp.envs.alfworld.commands import MOVE_TEMPLATE, read_command
+
+        return read_command(text, reset.info.get("put_template") or MOVE_TEMPLATE)
+
+
+#: The one instance the registry hands out.
+ENVIRONMENT = Alfworld()

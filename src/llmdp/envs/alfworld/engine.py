@@ -1,0 +1,115 @@
+"""The real ALFWorld text engine (TextWorld + alfworld's wrappers) behind a small contract.
+
+Games load with TextWorld directly (no traj_data.json needed), through alfworld's
+`AlfredDemangler` (readable names such as "cabinet 3") and `AlfredInfos`. Results follow the
+environment contract (`llmdp.envs.contract`): a won game is terminated, the step limit (which
+lives here, not in any agent) truncates, and ``info`` says won and no_effect.
+"""
+
+from __future__ import annotations
+
+import io
+from contextlib import redirect_stdout
+from pathlib import Path
+
+from llmdp.envs.alfworld import STEP_LIMIT, textgen_cache, translate_cache
+from llmdp.envs.alfworld.commands import MOVE_TEMPLATE, put_template
+from llmdp.envs.alfworld.games import Game, find_game, read_game_file
+from llmdp.envs.alfworld.observe import NOTHING_HAPPENS, split_intro
+from llmdp.envs.contract import Reset, Step
+from llmdp.errors import DataError
+
+DEFAULT_STEP_LIMIT = STEP_LIMIT
+
+
+class AlfworldEnv:
+    """One ALFWorld game (a `GameEnv`): `reset()`, then `step(command)` until it is done.
+
+    `Reset.info` holds the scene sentence (``scene``) and `put_template`, the game's own
+    spelling of PutObject ("move {o} to {r}" here, "put {o} in/on {r}" in older data).
+    """
+
+    def __init__(self, game: Game | Path | str, step_limit: int = DEFAULT_STEP_LIMIT,
+                 fast_engine: bool = True) -> None:
+        if not isinstance(game, Game):
+            game = find_game(game)
+        if step_limit < 1:
+            raise ValueError("step_limit must be at least 1")
+        self.game = game
+        self.step_limit = step_limit
+        # memoise TextWorld's PDDL translation (translate_cache) and its text-grammar parsing
+        # (textgen_cache); False runs TextWorld exactly as shipped
+        self.fast_engine = fast_engine
+        self.walkthrough: tuple[str, ...] = tuple(read_game_file(game.path).get("walkthrough", ()))
+        self._env = None
+        self._steps = 0
+        self._done = True
+        self.put_template = MOVE_TEMPLATE
+
+    def _start(self):
+        import textworld
+        from alfworld.agents.environment.alfred_tw_env import AlfredDemangler, AlfredInfos
+
+        if self.fast_engine:
+            translate_cache.install()
+            textgen_cache.install()
+
+        infos = textworld.EnvInfos(won=True, admissible_commands=True, command_templates=True)
+        try:
+            with redirect_stdout(io.StringIO()):
+                return textworld.start(
+                    str(self.game.path), request_infos=infos,
+                    wrappers=[AlfredDemangler(), AlfredInfos],
+                )
+        except Exception as exc:  # TextWorld raises many kinds on a broken game file
+            raise DataError(
+                f"game file {self.game.path} failed to load in TextWorld "
+                f"({type(exc).__name__}: {exc}); restore it from the ALFWorld data"
+            ) from exc
+
+    def reset(self) -> Reset:
+        """Start (or restart) the episode."""
+        if self._env is None:
+            self._env = self._start()
+        with redirect_stdout(io.StringIO()):
+            state = self._env.reset()
+        self._steps = 0
+        self._done = False
+        self.put_template = put_template(state.get("command_templates") or ())
+        text = state["feedback"]
+        scene, task = split_intro(text)
+        return Reset(text, task, tuple(state.get("admissible_commands") or ()),
+                     {"scene": scene, "put_template": self.put_template})
+
+    def step(self, command: str) -> Step:
+        """Send one command; after the step limit the episode is `done` without being won."""
+        if self._env is None or self._done:
+            raise RuntimeError("step() called before reset() or after the episode ended")
+        with redirect_stdout(io.StringIO()):
+            state, _score, done = self._env.step(command)
+        self._steps += 1
+        won = bool(state.get("won"))
+        terminated = bool(done) or won
+        truncated = not terminated and self._steps >= self.step_limit
+        self._done = terminated or truncated
+        observation = state["feedback"].strip()
+        return Step(observation, terminated, truncated,
+                    tuple(state.get("admissible_commands") or ()), self._steps,
+                    {"won": won, "no_effect": observation == NOTHING_HAPPENS})
+
+    @property
+    def steps(self) -> int:
+        return self._steps
+
+    def close(self) -> None:
+        """Release the engine; safe to call twice."""
+        if self._env is not None:
+            self._env.close()
+            self._env = None
+        self._done = True
+
+    def __enter__(self) -> AlfworldEnv:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

@@ -1,0 +1,198 @@
+"""The environment contract: what the agent core, samplers, selectors, runner and report may use.
+
+One package per environment (`envs/alfworld/`, ...) provides an `Environment`: its games and
+splits, its PDDL domain, one playable `GameEnv` per game, its world model (W and B) and the
+translation between plan actions and the game's commands. Nothing outside the package looks
+past this interface; `check_env` is its conformance test (in the spirit of Gymnasium's).
+
+Results are Gymnasium-style: `Step.terminated` (won or lost), `Step.truncated` (the step limit)
+and an ``info`` mapping; ``info["won"]`` and ``info["no_effect"]`` (the command changed
+nothing, ALFWorld's "Nothing happens.") are always present.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Protocol
+
+if TYPE_CHECKING:
+    from llmdp.language.base import GoalPrompt
+    from llmdp.pddl.domain import PlanningDomain
+    from llmdp.pddl.goal import Goal
+    from llmdp.pddl.model import Action
+    from llmdp.world.base import WorldModel
+
+
+@dataclass(frozen=True, order=True)
+class Game:
+    """One game: ``name`` is unique in its environment (e.g. ``split/task/trial``)."""
+
+    name: str
+    path: Path
+    task_type: str
+
+    @property
+    def split(self) -> str:
+        return self.name.split("/", 1)[0]
+
+    @property
+    def slug(self) -> str:
+        """A file-name-safe id (for traces)."""
+        return self.name.replace("/", "__")
+
+
+@dataclass(frozen=True)
+class Reset:
+    """The start of an episode: the first observation and the task sentence it holds."""
+
+    text: str
+    task: str
+    admissible: tuple[str, ...]
+    info: Mapping[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Step:
+    """What one command brought (Gymnasium's ``step`` results, plus the admissible commands)."""
+
+    observation: str
+    terminated: bool  # the game ended: won or lost
+    truncated: bool  # the step limit ended it
+    admissible: tuple[str, ...]
+    steps: int
+    info: Mapping[str, Any] = field(default_factory=dict)
+
+    @property
+    def won(self) -> bool:
+        return bool(self.info.get("won"))
+
+    @property
+    def done(self) -> bool:
+        """The episode is over (terminated or truncated)."""
+        return self.terminated or self.truncated
+
+    @property
+    def no_effect(self) -> bool:
+        """The command did not apply (ALFWorld's "Nothing happens.")."""
+        return bool(self.info.get("no_effect"))
+
+
+class GameEnv(Protocol):
+    """One playable game: `reset()`, then `step(command)` until terminated or truncated."""
+
+    game: Game
+    step_limit: int
+    walkthrough: tuple[str, ...]  # the expert's commands: for replay and tests, never for acting
+
+    def reset(self) -> Reset: ...
+
+    def step(self, command: str) -> Step: ...
+
+    def close(self) -> None: ...
+
+
+class Environment(ABC):
+    """Everything one environment knows, behind one interface (`llmdp.registry.ENVIRONMENTS`)."""
+
+    name: str = ""
+    #: Splits by name, and the one `llmdp eval` plays when none is given.
+    splits: tuple[str, ...] = ()
+    default_split: str = ""
+    #: Task types in the order of the paper's table columns.
+    task_types: tuple[str, ...] = ()
+    default_step_limit: int = 0  # each environment's own (`--step-limit`)
+
+    @property
+    @abstractmethod
+    def domain(self) -> PlanningDomain:
+        """The PDDL domain plans are made in."""
+
+    @abstractmethod
+    def list_games(self, split: str, data: str | None = None) -> list[Game]:
+        """Every game of a split, sorted by name; `DataError` naming the fix if unavailable."""
+
+    @abstractmethod
+    def data_folder(self, data: str | None = None) -> Path:
+        """The resolved data folder (`--data`, else the environment's own default)."""
+
+    @abstractmethod
+    def find_game(self, game: str, data: str | None = None) -> Game:
+        """A game by path, or by its name as results.jsonl records it; `DataError` if neither."""
+
+    @abstractmethod
+    def make(self, game: Game, *, step_limit: int | None = None,
+             fast_engine: bool = True) -> GameEnv:
+        """A playable game (reset it before the first step)."""
+
+    @abstractmethod
+    def new_world(self, reset: Reset, goal: Goal) -> WorldModel:
+        """W and B at the start of an episode."""
+
+    @abstractmethod
+    def to_command(self, action: Action, world: WorldModel, admissible: Sequence[str]) -> str:
+        """The game command for one plan step (the game's spelling quirks live here)."""
+
+    @abstractmethod
+    def to_action(self, command: str, world: WorldModel) -> Action | None:
+        """The plan action a player's command stands for, or None (look, inventory, ...)."""
+
+    @abstractmethod
+    def offline_goal(self, task: str) -> str:
+        """The offline language module's goal text for a task; `TaskParseError` if unreadable."""
+
+    def task_type_of(self, task: str) -> str:
+        """The task type of a task sentence, for a game that does not say."""
+        return self.task_types[0] if self.task_types else ""
+
+    def spell(self, constant: str) -> str:
+        """The game's spelling of a PDDL constant (for reasons shown to people)."""
+        return constant.replace("_", " ")
+
+    # ----- optional parts: an environment without them refuses the options that need them -----
+
+    def goal_prompt(self) -> GoalPrompt:
+        """What the LLM goal writer is shown (``--language llm``)."""
+        raise self._lacks("an LLM goal prompt", "--language offline")
+
+    def location_prior(self) -> Any:
+        """The location prior of ``--sampler prior`` (a `sampling.prior.LocationModel`)."""
+        raise self._lacks("a location prior", "--sampler random")
+
+    def react_examples(self) -> Mapping[str, Sequence[Any]]:
+        """Task type -> ReAct's worked examples (each with ``game`` and ``messages()``)."""
+        raise self._lacks("ReAct examples", "--agent llmdp")
+
+    def react_opening(self, reset: Reset) -> str:
+        """The first user message of a ReAct episode."""
+        raise self._lacks("ReAct examples", "--agent llmdp")
+
+    def read_command(self, text: str, reset: Reset) -> str | None:
+        """A model's command in the game's spelling, or None if it is no game command."""
+        raise self._lacks("ReAct examples", "--agent llmdp")
+
+    def _lacks(self, what: str, instead: str) -> Exception:
+        from llmdp.errors import ConfigError
+
+        return ConfigError(f"the {self.name} environment has no {what}: use {instead}")
+
+
+def check_env(env: GameEnv, probe_command: str = "look") -> None:
+    """Raise AssertionError where `env` breaks the contract the agents rely on."""
+    start = env.reset()
+    assert isinstance(start, Reset), "reset() must return a Reset"
+    assert start.text and start.task, "reset() must give the first observation and the task"
+    step = env.step(probe_command)
+    assert isinstance(step, Step) and isinstance(step.observation, str)
+    assert step.steps == 1 and not step.won and not step.done
+    assert "won" in step.info and "no_effect" in step.info, "info must say won and no_effect"
+    bad = env.step("fly to the moon")
+    assert bad.no_effect, "an inapplicable command must report no_effect"
+    while not bad.done:
+        bad = env.step(probe_command)
+    assert bad.truncated and not bad.terminated, "the step limit must truncate the episode"
+    assert bad.steps == env.step_limit and not bad.won, "the step limit must end the episode"
+    again = env.reset()
+    assert again.task == start.task, "reset() must restart the same game"

@@ -1,0 +1,244 @@
+"""Typed episode records: what an agent reports of one episode, and the trace format on disk.
+
+An agent returns an `Episode` (the figures of the result line) whose ``trace`` is a list of
+records: one `EpisodeStart`, a `StepRecord` (LLM-DP) or `ReactStep` (ReAct) per step, maybe a
+`Pending` (LLM calls after the last action), and the runner's `EpisodeEnd`. Each record is one
+JSON line of ``runs/NAME/traces/<game>.jsonl``; docs/traces.md documents every field.
+``TRACE_VERSION`` is written in the episode record; `read_trace` reads this version and the
+unversioned traces written before it (the same fields), and skips what it cannot read.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any, ClassVar
+
+TRACE_VERSION = 2
+
+
+@dataclass
+class Record:
+    """One trace line: ``kind`` plus the fields set; None fields are left out unless listed
+    in ``always`` (they are written as null, as readers expect them)."""
+
+    kind: ClassVar[str] = ""
+    always: ClassVar[frozenset[str]] = frozenset()
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"kind": self.kind}
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name == "extra":
+                out.update(value)
+            elif value is not None or f.name in self.always:
+                out[f.name] = _plain(value)
+        return out
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, Record | LLMCall):
+        return value.to_dict()
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _plain(v) for k, v in value.items()}
+    return value
+
+
+@dataclass
+class LLMCall:
+    """One LLM call (never a key, a header or a URL): why, its tokens, whether it was cached;
+    ``detail`` holds what the caller adds (a belief query's object, options and answer)."""
+
+    purpose: str
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    cached: bool | None = None
+    detail: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def tokens(self) -> int:
+        return self.prompt_tokens + self.completion_tokens
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"purpose": self.purpose, **self.detail,
+                               "prompt_tokens": self.prompt_tokens,
+                               "completion_tokens": self.completion_tokens}
+        if self.cached is not None:
+            out["cached"] = self.cached
+        return out
+
+
+@dataclass
+class EpisodeStart(Record):
+    """The first line: the game, the task as the game states it, and the goal."""
+
+    kind: ClassVar[str] = "episode"
+
+    game: str | None = None
+    task_type: str | None = None
+    task: str | None = None
+    scene: str | None = None
+    goal: str | None = None
+    agent: str | None = None
+    seed: int | None = None
+    llm_calls: list[LLMCall] | None = None
+    trace_version: int | None = TRACE_VERSION
+    extra: dict[str, Any] = field(default_factory=dict)  # agent-specific (ReAct's counts)
+
+
+@dataclass
+class PlanRecord:
+    """One sampled world's plan: the planner's status, the plan, its time."""
+
+    status: str
+    length: int
+    plan: list[str]
+    ms: float
+    message: str | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"status": self.status, "length": self.length, "plan": self.plan,
+                               "ms": self.ms}
+        if self.message:
+            out["message"] = self.message
+        return out
+
+
+@dataclass
+class StepRecord(Record):
+    """One LLM-DP step: the replan that led to it (if any) and what it did."""
+
+    kind: ClassVar[str] = "step"
+    always: ClassVar[frozenset[str]] = frozenset({"replanned"})
+
+    step: int = 0
+    replanned: bool = False
+    beliefs: dict[str, int] | None = None  # placeholder -> how many places it may be in
+    worlds: list[dict[str, str]] | None = None  # the sampled worlds
+    plans: list[PlanRecord] | None = None  # one per world, in order
+    chosen: dict[str, Any] | None = None  # {"world": index, "reason": why}
+    fallback: bool | None = None  # the random fallback resampled
+    llm_calls: list[LLMCall] | None = None
+    action: str | None = None  # the command sent
+    pddl_action: str | None = None
+    observation: str | None = None
+
+    def add_calls(self, calls: list[LLMCall]) -> None:
+        if calls:
+            self.llm_calls = [*(self.llm_calls or []), *calls]
+
+    def to_dict(self) -> dict[str, Any]:
+        out = super().to_dict()
+        if self.plans is not None:
+            out["plans"] = [p.to_dict() for p in self.plans]
+        return out
+
+
+@dataclass
+class ReactStep(Record):
+    """One ReAct action, with the thoughts and off-format answers before it."""
+
+    kind: ClassVar[str] = "step"
+    always: ClassVar[frozenset[str]] = frozenset({"thought", "llm_calls"})
+
+    step: int = 0
+    action: str | None = None
+    observation: str | None = None
+    thought: str | None = None
+    llm_calls: list[LLMCall] = field(default_factory=list)
+    invalid: list[str] | None = None
+    answer: str | None = None  # the raw answer when it was not exactly "> action"
+
+
+@dataclass
+class Pending(Record):
+    """LLM calls after the episode's last action (ReAct thinking until a stop)."""
+
+    kind: ClassVar[str] = "pending"
+    always: ClassVar[frozenset[str]] = frozenset({"thought"})
+
+    llm_calls: list[LLMCall] = field(default_factory=list)
+    thought: str | None = None
+    invalid: list[str] | None = None
+
+
+@dataclass
+class EpisodeEnd(Record):
+    """The last line, written by the runner: how the episode ended."""
+
+    kind: ClassVar[str] = "end"
+    always: ClassVar[frozenset[str]] = frozenset({"error"})
+
+    success: bool = False
+    steps: int | None = None
+    error: str | None = None
+    llm_tokens: int | None = None
+    wall_s: float | None = None
+    traceback: str | None = None
+
+
+@dataclass
+class Episode:
+    """What an agent reports of one episode: the result line's figures and the trace."""
+
+    success: bool = False
+    steps: int = 0
+    error: str | None = None
+    goal: str | None = None
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    planner_calls: int = 0
+    planner_s: float = 0.0
+    trace: list[Record] = field(default_factory=list)
+
+    @property
+    def llm_tokens(self) -> int:
+        return self.prompt_tokens + self.completion_tokens
+
+    def trace_dicts(self) -> list[dict[str, Any]]:
+        """The trace as the JSON objects of its file."""
+        return [r.to_dict() for r in self.trace]
+
+    def count(self, calls: list[LLMCall]) -> None:
+        """Add calls' tokens to the episode's."""
+        for call in calls:
+            self.prompt_tokens += call.prompt_tokens
+            self.completion_tokens += call.completion_tokens
+
+
+def failed_trace(game: str, reason: str, traceback: str | None = None) -> list[Record]:
+    """The trace of an episode that died outside the agent (a crash, a lost worker)."""
+    return [EpisodeStart(game=game), EpisodeEnd(success=False, error=reason, traceback=traceback)]
+
+
+def trace_lines(trace: list[Record] | list[dict]) -> list[str]:
+    """The trace as JSON lines (records, or dicts that crossed a process boundary)."""
+    return [json.dumps(r.to_dict() if isinstance(r, Record) else r, sort_keys=True, default=str)
+            for r in trace]
+
+
+def read_trace(path: Path) -> dict | None:
+    """A trace file as {"episode": {...}, "steps": [...], "end": {...}} of plain dicts, for the
+    report; lines cut short or of unknown kinds are skipped. Unversioned (v1) traces have the
+    same fields, so they read the same way."""
+    try:
+        raw = path.read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return None
+    trace: dict = {"episode": None, "steps": [], "end": None}
+    for line in raw.splitlines():
+        try:
+            record = json.loads(line)
+        except json.JSONDecodeError:
+            continue  # a line cut short by a crash
+        if not isinstance(record, dict):
+            continue
+        kind = record.get("kind")
+        if kind == "step":
+            trace["steps"].append(record)
+        elif kind in ("episode", "end"):
+            trace[kind] = record
+    return trace

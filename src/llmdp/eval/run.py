@@ -1,0 +1,100 @@
+"""The resumable run loop: every game of a split once, a result line as each episode ends.
+
+Re-running the same configuration resumes it: finished games (already in results.jsonl) are
+skipped, a line cut short by a crash is repaired, and a different configuration in the same
+folder is refused. `--retry-errors` re-runs only the episodes that ended in an error. Episodes
+are played by the configured executor; the tables are printed at the end and on Ctrl-C.
+"""
+
+from __future__ import annotations
+
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import asdict
+from pathlib import Path
+
+from rich.console import Console
+
+from llmdp.config import RunConfig, check_resume
+from llmdp.envs.contract import Game
+from llmdp.eval.records import EpisodeResult
+from llmdp.eval.run_folder import RunFolder
+from llmdp.registry import ENVIRONMENTS, EXECUTORS
+
+
+def pending_games(games: list[Game], results: list[EpisodeResult]) -> list[Game]:
+    """Games without a result yet (`--retry-errors` drops error results before asking)."""
+    done = {r.game for r in results}
+    return [g for g in games if g.name not in done]
+
+
+@contextmanager
+def ctrl_c_deferred() -> Iterator[None]:
+    """Hold a Ctrl-C until the block ends, so that a result is recorded whole or not at all
+    (on disk and in the table alike); outside the main thread, nothing to hold."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    pending: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: pending.append(signum))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        if pending:
+            raise KeyboardInterrupt
+
+
+def run(config: RunConfig, console: Console | None = None) -> int:
+    """Play the run (resuming it), print the tables; 0 when done, 130 when interrupted."""
+    from llmdp.eval.progress import Progress
+    from llmdp.eval.tables import print_table
+
+    console = console or Console(stderr=False)
+    executor_class = EXECUTORS.get(config.executor)
+    executor_class.check(config)
+    games = ENVIRONMENTS.get(config.env).list_games(config.split, config.data)
+    if config.limit is not None:
+        games = games[: config.limit]
+    folder = RunFolder(Path(config.out))
+    folder.prepare()
+    check_resume(config, folder.path)
+    folder.config.write_text(config.to_json(), encoding="utf-8")
+    dropped = folder.repair()
+    if dropped:
+        console.print(f"repaired {folder.results}: dropped {dropped} truncated line(s)")
+    results = folder.load()
+    if config.retry_errors:
+        kept = [r for r in results if not r.error]
+        if len(kept) != len(results):
+            folder.rewrite(kept)
+            console.print(f"retrying {len(results) - len(kept)} episode(s) that ended in an error")
+        results = kept
+    todo = pending_games(games, results)
+    names = {g.name for g in games}
+    done = [r for r in results if r.game in names]
+    if len(todo) < len(games):
+        console.print(f"resuming {folder.path}: {len(games) - len(todo)} of {len(games)} "
+                      "games done")
+    interrupted = False
+    quiet = None if config.progress else True
+    with Progress(total=len(games), done=done, quiet=quiet, console=console) as bar:
+
+        def on_result(result: EpisodeResult, trace: list[dict]) -> None:
+            with ctrl_c_deferred():
+                folder.record(result, trace)
+                done.append(result)
+                bar.update(result)
+
+        try:
+            executor_class(config, console).run(todo, on_result)
+        except KeyboardInterrupt:
+            interrupted = True
+    print_table(done, console, config=asdict(config), title=f"{folder.path}")
+    console.print(f"results: {folder.results}")
+    if interrupted:
+        console.print("interrupted: re-run the same command to resume", style="yellow")
+        return 130
+    return 0

@@ -1,0 +1,91 @@
+"""`llmdp play`: a person plays a real ALFWorld game through stdin, with hints on request."""
+
+from __future__ import annotations
+
+import argparse
+import io
+import os
+from pathlib import Path
+
+import pytest
+
+from llmdp.cli import play
+from llmdp.errors import DataError, LLMDPError
+
+# put some alarmclock on desk; walkthrough: go to sidetable 1, take alarmclock 3 from
+# sidetable 1, go to desk 1, move alarmclock 3 to desk 1
+GAME = "valid_train/pick_and_place_simple-AlarmClock-None-Desk-307/trial_T20190907_072317_014092"
+WALKTHROUGH = ("go to sidetable 1", "take alarmclock 3 from sidetable 1", "go to desk 1",
+               "move alarmclock 3 to desk 1")
+
+
+@pytest.fixture(scope="module")
+def data_dir() -> Path:
+    from llmdp.envs.alfworld.games import resolve_data_dir
+
+    # $ALFWORLD_DATA, else the shared data beside the repo (as the Makefile sets it)
+    return resolve_data_dir(os.environ.get("ALFWORLD_DATA")
+                            or Path(__file__).resolve().parents[3] / "shared" / "alfworld")
+
+
+def session(data_dir: Path, lines: list[str], *extra: str, suggest=None) -> tuple[int, str]:
+    parser = argparse.ArgumentParser()
+    play.add_arguments(parser)
+    args = parser.parse_args([GAME, "--data", str(data_dir), *extra])
+    out = io.StringIO()
+    code = play.main(args, stdin=io.StringIO("".join(f"{line}\n" for line in lines)),
+                     stdout=out, suggest=suggest)
+    return code, out.getvalue()
+
+
+def test_piped_walkthrough_wins(data_dir: Path) -> None:
+    code, out = session(data_dir, list(WALKTHROUGH))
+    assert code == 0 and out.rstrip().endswith("You won in 4 steps.")
+    assert "Your task is to: put some alarmclock on desk." in out
+    assert "[2] > go to desk 1" in out and "You move the alarmclock 3 to the desk 1." in out
+
+
+def test_help_commands_and_the_agents_hint(data_dir: Path) -> None:
+    code, out = session(data_dir, ["help", "commands", "hint", "fly to the moon", "restart",
+                                   "go to desk 1", "quit"])
+    assert code == 1 and out.rstrip().endswith("left the game without winning")
+    assert "`commands`" in out and "  go to sidetable 1\n" in out
+    assert "hint: go to " in out  # the agent's own suggestion (llmdp.hint)
+    assert "Nothing happens.\n(that command does not apply here" in out
+    assert "[0] > go to desk 1" in out  # restart started the count again
+
+
+def test_hint_asks_the_suggester_with_the_history(data_dir: Path) -> None:
+    seen: list[play.PlayState] = []
+
+    def suggest(state: play.PlayState) -> str:
+        seen.append(state)
+        return WALKTHROUGH[state.steps]
+
+    code, out = session(data_dir, ["hint", WALKTHROUGH[0], "hint"], suggest=suggest)
+    assert code == 1  # input ended before winning
+    assert "hint: go to sidetable 1" in out and "hint: take alarmclock 3 from sidetable 1" in out
+    assert seen[0].steps == 0 and seen[0].reset.task == "put some alarmclock on desk."
+    assert seen[1].history[0][0] == "go to sidetable 1"
+    assert "take alarmclock 3 from sidetable 1" in seen[1].admissible
+
+    def failing(state: play.PlayState) -> str:
+        raise LLMDPError("no LLM endpoint configured")
+
+    _, out = session(data_dir, ["hint"], suggest=failing)
+    assert "hint: not available (no LLM endpoint configured)" in out
+
+
+def test_step_limit_ends_the_episode(data_dir: Path) -> None:
+    code, out = session(data_dir, ["look", "inventory", "look"], "--step-limit", "2")
+    assert code == 1 and "over after 2 steps without winning (step limit 2)" in out
+
+
+def test_unknown_game_names_the_fix(data_dir: Path) -> None:
+    from llmdp.envs.alfworld import ENVIRONMENT
+
+    with pytest.raises(DataError, match="neither a path nor a game under"):
+        ENVIRONMENT.find_game("valid_train/no-such-game", str(data_dir))
+    assert ENVIRONMENT.find_game(GAME, str(data_dir)).path.is_file()
+    code, out = session(data_dir, [], "--step-limit", "2")  # a game by name plays
+    assert code == 1 and "Playing valid_train/" in out
