@@ -107,6 +107,11 @@ class LLMDPAgent:
                 episode.error = _end_reason(step, env)
                 return
             new_facts = world.update(action, command, step.observation)
+            task = world.take_pending_task()
+            if task is not None:  # the game revealed the real task (e.g. a recipe read)
+                if not self._refine(task, position, episode, record):
+                    return
+                new_facts = True
             if step.no_effect or new_facts:
                 plan = []  # replan on new information or a broken plan
             failures = failures + 1 if step.no_effect else 0
@@ -137,6 +142,30 @@ class LLMDPAgent:
         if not plan:
             return None
         return self.environment.to_command(plan[0], world, position.admissible)
+
+    def _refine(self, task: str, position: Position, episode: Episode,
+                record: StepRecord) -> bool:
+        """The goal of a task the game revealed mid-episode; False (with the reason in
+        ``episode.error``) when the language module gives no valid goal for it."""
+        try:
+            answer = self.language.goal(task)
+        except LLMDPError as exc:
+            episode.error = f"goal: {exc}"
+            return False
+        episode.prompt_tokens += answer.prompt_tokens
+        episode.completion_tokens += answer.completion_tokens
+        episode.goal = record.goal = answer.goal_text
+        if answer.prompt_tokens or answer.completion_tokens:
+            record.add_calls([LLMCall("goal", answer.prompt_tokens, answer.completion_tokens)])
+        try:
+            goal = parse_goal(answer.goal_text, self.environment.domain)
+        except GoalError as exc:
+            episode.error = f"goal: {exc} (goal text: {answer.goal_text!r})"
+            return False
+        position.goal = goal
+        position.world.set_goal(goal)
+        self.sampler.start_episode(position.world, goal)
+        return True
 
     def _goal(self, task: str, episode: Episode) -> Goal:
         answer = self.language.goal(task)

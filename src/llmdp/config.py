@@ -34,8 +34,11 @@ class RunConfig:
 
     out: str = option("", "run folder (default runs/<split>-<language>-<sampler>-...-s<seed>)")
     env: str = option("alfworld", "environment", choices="ENVIRONMENTS")
-    split: str = option("", "split to evaluate on (default: the environment's test split, "
-                        "valid_unseen for ALFWorld)")
+    split: str = option("", "split to evaluate on (default: the environment's test split: "
+                        "valid_unseen for ALFWorld, test for tw-cooking)")
+    settings: str = option("", "the environment's game settings: a preset name or key=value "
+                           "list (tw-cooking: hard, the default, medium, small, or e.g. "
+                           "recipe=2,take=1,go=6,open,cook,cut,drop; ALFWorld has none)")
     data: str | None = option(None, "data folder (ALFWorld: else $ALFWORLD_DATA, else "
                               "ALFWorld's default)")
     agent: str = option("llmdp", "llmdp (the paper's planner agent) or react (the LLM-only "

@@ -122,6 +122,7 @@ class StepRecord(Record):
     chosen: dict[str, Any] | None = None  # {"world": index, "reason": why}
     fallback: bool | None = None  # the random fallback resampled
     llm_calls: list[LLMCall] | None = None
+    goal: str | None = None  # a new goal, when the step revealed the real task (a recipe)
     action: str | None = None  # the command sent
     pddl_action: str | None = None
     observation: str | None = None

@@ -50,14 +50,14 @@ def replay_game(environment: Environment, game: Game, fast_engine: bool = True) 
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    add_run_options(parser, ["env", "split", "data", "limit", "fast_engine"])
+    add_run_options(parser, ["env", "split", "settings", "data", "limit", "fast_engine"])
 
 
 def main(args: argparse.Namespace) -> int:
     console = Console()
     environment = ENVIRONMENTS.get(args.env or DEFAULTS.env)
     split = args.split or environment.default_split
-    games = environment.list_games(split, args.data)
+    games = environment.list_games(split, args.data, args.settings or "")
     if args.limit is not None:
         games = games[: args.limit]
     start = time.perf_counter()

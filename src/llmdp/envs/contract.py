@@ -111,8 +111,9 @@ class Environment(ABC):
         """The PDDL domain plans are made in."""
 
     @abstractmethod
-    def list_games(self, split: str, data: str | None = None) -> list[Game]:
-        """Every game of a split, sorted by name; `DataError` naming the fix if unavailable."""
+    def list_games(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
+        """Every game of a split (for the environment's ``settings``, e.g. tw-cooking's preset),
+        sorted by name; `DataError` naming the fix if unavailable."""
 
     @abstractmethod
     def data_folder(self, data: str | None = None) -> Path:

@@ -55,7 +55,7 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     console = console or Console(stderr=False)
     executor_class = EXECUTORS.get(config.executor)
     executor_class.check(config)
-    games = ENVIRONMENTS.get(config.env).list_games(config.split, config.data)
+    games = ENVIRONMENTS.get(config.env).list_games(config.split, config.data, config.settings)
     if config.limit is not None:
         games = games[: config.limit]
     folder = RunFolder(Path(config.out))

@@ -29,6 +29,8 @@ class PlanningDomain:
     static_predicates: frozenset[str] = frozenset()
     #: Action names as plans spell them, with their parameter types.
     action_parameters: Mapping[str, tuple[str, ...]] = {}
+    #: Constants the domain's actions name (declared in the domain, not in problems).
+    constants: Mapping[str, str] = {}
     #: Types above every class (``object`` first).
     root_types: tuple[str, ...] = ("object",)
     #: How goal errors name examples of the domain's classes.

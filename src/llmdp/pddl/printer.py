@@ -55,12 +55,13 @@ def _name(name: str) -> str:
 def problem_text(problem: Problem, domain: PlanningDomain) -> str:
     """The problem file: objects, init (with the domain's derived internal facts) and goal."""
     init = sorted(domain.derived_facts(problem.init))
+    objects = tuple(o for o in problem.objects if o[0] not in domain.constants)
     init_lines = "\n".join("    " + atom_text(a) for a in init)
     return (
         f"(define (problem {_name(problem.name)})\n"
         f"  (:domain {domain.name})\n"
         f"  (:requirements {_REQUIREMENTS})\n"
-        f"  (:objects\n{objects_text(problem.objects)}\n  )\n"
+        f"  (:objects\n{objects_text(objects)}\n  )\n"
         f"  (:init\n{init_lines}\n  )\n"
         f"  {goal_text(problem.goal)}\n"
         ")\n"

@@ -45,8 +45,25 @@ def compiled_pddl(problem: Problem, domain: PlanningDomain) -> tuple[str, str] |
     text = text[:end] + f"  ({GOAL_PREDICATE})\n  " + text[end:]
     actions = "".join(_reach_goal_action(k, d) for k, d in enumerate(disjuncts))
     text = text.rstrip()[:-1] + "\n" + actions + ")\n"  # before the final ")" of define
-    compiled = Problem(problem.name, problem.objects, problem.init, Atom(GOAL_PREDICATE))
+    # Objects a goal names (tw-cooking's foods) appear in the reach-goal actions, so the
+    # domain must declare them: they move from the problem's objects to the domain's constants.
+    named = {t for d in disjuncts for lit in d.literals for t in lit.terms()
+             if not t.startswith("?") and t in objects and t not in domain.constants}
+    if named:
+        text = _declare_constants(text, {t: objects[t] for t in named})
+    kept = tuple(o for o in problem.objects if o[0] not in named)
+    compiled = Problem(problem.name, kept, problem.init, Atom(GOAL_PREDICATE))
     return text, problem_text(compiled, domain)
+
+
+def _declare_constants(text: str, constants: dict[str, str]) -> str:
+    """The domain text with more ``(:constants ...)``, in its block or a new one."""
+    declared = " ".join(f"{c} - {t}" for c, t in sorted(constants.items()))
+    if "(:constants " in text:
+        return text.replace("(:constants ", f"(:constants {declared} ", 1)
+    match = _PREDICATES_BLOCK.search(text)
+    assert match is not None
+    return text[:match.start()] + f"  (:constants {declared})\n" + text[match.start():]
 
 
 def _tarski_to_lapkt(domain: str, instance: str, name: str, domain_name: str):

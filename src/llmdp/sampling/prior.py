@@ -28,8 +28,10 @@ class LocationModel(Protocol):
         """The class of a placeholder or place name."""
         ...
 
-    def weights(self, item: str, places: Mapping[str, str]) -> dict[str, float]:
-        """Unnormalised per-place weights for an item class, over place -> class."""
+    def weights(self, item: str, places: Mapping[str, str], world: object = None
+                ) -> dict[str, float]:
+        """Unnormalised per-place weights for an item class, over place -> class (the
+        episode's world model, when the prior depends on what is already known)."""
         ...
 
     def goal_factor(self, goal: Goal) -> float:
@@ -56,6 +58,7 @@ class PriorSampler(BeliefSampler):
     def __init__(self, prior: LocationModel) -> None:
         self.prior = prior
         self._goal: tuple[frozenset[str], frozenset[str], float] | None = None
+        self._world: object = None
 
     @classmethod
     def build(cls, parts: Parts) -> PriorSampler:
@@ -64,6 +67,7 @@ class PriorSampler(BeliefSampler):
 
     def start_episode(self, world: object, goal: Goal) -> None:
         """Condition on the task: a target rarely starts where the goal wants it (see priors)."""
+        self._world = world
         required = goal.required_items()
         factor = self.prior.goal_factor(goal)
         self._goal = (frozenset(required), frozenset(goal.receptacle_types()), factor)
@@ -76,7 +80,8 @@ class PriorSampler(BeliefSampler):
             if not cands:
                 continue
             cls = class_of(obj)
-            weights = self.prior.weights(cls, {r: class_of(r) for r in sorted(cands)})
+            weights = self.prior.weights(cls, {r: class_of(r) for r in sorted(cands)},
+                                         self._world)
             if self._goal is not None and cls in self._goal[0]:
                 _, places, factor = self._goal
                 weights = {r: w * factor if class_of(r) in places else w

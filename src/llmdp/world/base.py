@@ -57,6 +57,15 @@ class WorldModel(Protocol):
         """What an observation shows, without any action's effects; True if facts are new."""
         ...
 
+    def take_pending_task(self) -> str | None:
+        """A task the game revealed since the last call (a recipe read in the cookbook), once;
+        None when there is none (ALFWorld states its task at the start)."""
+        ...
+
+    def set_goal(self, goal: object) -> None:
+        """The goal of a revealed task replaces the current one."""
+        ...
+
     # ----- for samplers -----
 
     def class_of(self, name: str) -> str:

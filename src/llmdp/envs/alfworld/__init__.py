@@ -42,9 +42,13 @@ class Alfworld(Environment):
 
         return DOMAIN
 
-    def list_games(self, split: str, data: str | None = None) -> list[Game]:
+    def list_games(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
         from llmdp.envs.alfworld.games import list_games
+        from llmdp.errors import ConfigError
 
+        if settings:
+            raise ConfigError(f"ALFWorld has no settings (got --settings {settings!r}): its "
+                              "games are the data folder's; drop --settings")
         return list_games(split, data)
 
     def data_folder(self, data: str | None = None) -> Path:

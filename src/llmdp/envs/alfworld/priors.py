@@ -150,7 +150,8 @@ class AlfworldPrior:
     def class_of(self, name: str) -> str:
         return vocabulary.class_of(name)
 
-    def weights(self, item: str, places: Mapping[str, str]) -> dict[str, float]:
+    def weights(self, item: str, places: Mapping[str, str], world: object = None
+                ) -> dict[str, float]:
         return self.prior.weights(item, places)
 
     def goal_factor(self, goal: Goal) -> float:

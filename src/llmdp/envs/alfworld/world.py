@@ -231,6 +231,18 @@ class WorldState(WorldUpdates, LookRules):
             for i in range(1, need - real + 1):
                 self.placeholders[f"{cls}{PLACEHOLDER_MARK}{i}"] = cls
 
+    def take_pending_task(self) -> str | None:
+        """ALFWorld states its whole task at the start: nothing is revealed later."""
+        return None
+
+    def set_goal(self, goal: GoalLike) -> None:
+        """A new goal: the items it needs (the scene stays what it is)."""
+        receptacle_classes = {vocabulary.class_of(r) for r in self.receptacles}
+        receptacle_classes |= vocabulary.receptacle_types()
+        self.needs = {c: int(n) for c, n in goal.required_items().items()
+                      if n > 0 and c not in receptacle_classes}
+        self._update_placeholders()
+
     # ----- for samplers -----
 
     def class_of(self, name: str) -> str:
