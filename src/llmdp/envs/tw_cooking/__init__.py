@@ -1,0 +1,1 @@
+"""TextWorld CookingWorld ("tw-cooking") behind the environment contract."""
