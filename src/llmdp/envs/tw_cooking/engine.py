@@ -10,10 +10,12 @@ The game ends (terminated) when it is won or lost; the step limit truncates it.
 from __future__ import annotations
 
 import re
+import warnings
 from pathlib import Path
 
 from llmdp.envs.contract import Game, Reset, Step
 from llmdp.envs.tw_cooking.games import find_game, read_game_json
+from llmdp.errors import DataError
 
 STEP_LIMIT = 100  # the anchor's
 OBJECTIVE = ("You are hungry! Let's cook a delicious meal. Check the cookbook in the kitchen "
@@ -96,12 +98,13 @@ class CookingEnv:
     def _start(self):
         import textworld
 
-        from llmdp.errors import DataError
-
         infos = textworld.EnvInfos(admissible_commands=True, won=True, lost=True, score=True,
                                    max_score=True)
         try:
-            return textworld.start(str(self.game.path), request_infos=infos)
+            with warnings.catch_warnings():  # Jericho does not know TextWorld's games: moot,
+                # TextWorld tracks the score and the state itself
+                warnings.filterwarnings("ignore", message=".*is not fully supported")
+                return textworld.start(str(self.game.path), request_infos=infos)
         except Exception as exc:  # TextWorld raises many kinds on a broken game
             raise DataError(
                 f"tw-cooking game {self.game.path} failed to load in TextWorld "
