@@ -100,4 +100,5 @@ COMMANDS = Registry("command", {
     "ablate": "llmdp.cli.ablate",
     "prior": "llmdp.cli.prior",
     "bench": "llmdp.cli.bench",
+    "data": "llmdp.cli.data",
 })

@@ -21,6 +21,7 @@ HELP = {
     "ablate": "a sampler x selector x n grid on a split, as one table",
     "prior": "fit the location prior on train games, or show what it believes",
     "bench": "speed benchmarks: planner paths, or env vs agent and workers",
+    "data": "make an environment's games ahead of time (tw-cooking), or check them (alfworld)",
 }
 
 
