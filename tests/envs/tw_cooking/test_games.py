@@ -124,6 +124,19 @@ def test_a_missing_compiler_and_a_failing_seed_are_data_errors(monkeypatch, tmp_
         generate.ensure_games(PRESETS["small"], [3], tmp_path / SLUG, workers=0)
 
 
+def test_a_seed_failing_in_a_worker_stops_the_run(monkeypatch, tmp_path: Path) -> None:
+    """A compiler that fails: the worker's error names the seed, and no half game is left."""
+    fake = tmp_path / "inform" / "share" / "inform7" / "Compilers" / "ni"
+    fake.parent.mkdir(parents=True)
+    fake.write_text("#!/bin/sh\necho 'Problem: the fake compiler' >&2\nexit 1\n")
+    fake.chmod(0o755)
+    monkeypatch.setenv("INFORM_HOME", str(tmp_path / "inform"))
+    folder = copy_data(tmp_path / "data") / SLUG  # with its parsed grammars: a quick start
+    with pytest.raises(DataError, match=r"seed 3 \(r1-t1-g1-open-cook-cut\) failed"):
+        generate.ensure_games(PRESETS["small"], [3], folder, workers=1, progress=False)
+    assert sorted(p.name for p in folder.iterdir()) == ["seed-1", "seed-2"]
+
+
 def fake_game(places: dict[str, str], grilled: str = "") -> dict:
     """A minimal game JSON: ingredients at places ("I" = held), a BBQ in the backyard."""
     rooms = {"r_0": "kitchen", "r_1": "garden", "r_2": "backyard", "r_3": "supermarket"}

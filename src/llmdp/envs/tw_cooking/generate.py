@@ -9,8 +9,9 @@ complete, so an interrupted run leaves no half game.
 Workers are `spawn`ed with ``PYTHONHASHSEED=0``: the generator iterates a set of strings when it
 writes the fail conditions, so only a fixed hash seed makes the same seed give byte-identical
 ``.ni`` files (the walkthrough and texts depend on the seed alone). Each worker memoises
-TextWorld's knowledge base, which it would otherwise re-parse for every game; the Inform 7
-compiler (~2 s a game) is the rest of the cost.
+TextWorld's knowledge base, which it would otherwise re-parse for every game, and starts with
+the text grammars parsed by earlier workers (`grammar_cache`); the Inform 7 compiler (~2 s a
+game on an idle core, twice without ``--drop``) is the rest of the cost.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import FIRST_EXCEPTION, Future, ProcessPoolExecutor, wait
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager, redirect_stdout
 from pathlib import Path
@@ -195,13 +196,11 @@ def _run_pool(settings: CookingSettings, seeds: list[int], folder: Path, workers
     with _fixed_hash_seed(), ProcessPoolExecutor(workers, mp_context=context,
                                                  initializer=_init_worker,
                                                  initargs=(folder.parent,)) as pool:
-        pending: set[Future] = {pool.submit(_work, settings, seed, seed_folder(folder, seed))
-                                for seed in seeds}
+        futures = [pool.submit(_work, settings, seed, seed_folder(folder, seed))
+                   for seed in seeds]
         try:
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_EXCEPTION)
-                for future in done:
-                    report(*future.result())
+            for future in as_completed(futures):
+                report(*future.result())
         except BrokenProcessPool as exc:
             raise DataError(f"a tw-cooking generation worker died ({exc}): run again (games "
                             "made so far are kept), with --workers 1 if memory is short") from None
