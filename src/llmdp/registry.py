@@ -56,9 +56,15 @@ class Registry(Mapping[str, str]):
 
 
 #: Environments (`--env`): each package's `Environment` object.
-ENVIRONMENTS = Registry("environment", {"alfworld": "llmdp.envs.alfworld:ENVIRONMENT"})
+ENVIRONMENTS = Registry("environment", {
+    "alfworld": "llmdp.envs.alfworld:ENVIRONMENT",
+    "tw-cooking": "llmdp.envs.tw_cooking:ENVIRONMENT",
+})
 #: PDDL domains by their PDDL name (planner workers resolve a pool's domain with it).
-DOMAINS = Registry("PDDL domain", {"alfred": "llmdp.envs.alfworld.planning:DOMAIN"})
+DOMAINS = Registry("PDDL domain", {
+    "alfred": "llmdp.envs.alfworld.planning:DOMAIN",
+    "tw-cooking": "llmdp.envs.tw_cooking.domain:DOMAIN",
+})
 #: Goal generation (`--language`).
 LANGUAGES = Registry("language module", {
     "offline": "llmdp.language.offline:OfflineLanguage",

@@ -28,8 +28,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     sub = parser.add_subparsers(dest="prior_command", required=True, metavar="ACTION")
     fit = sub.add_parser("fit", help="count where items start in a split's games and write the "
                                      "prior file", description="fit the location prior")
-    fit.add_argument("--split", default=TRAIN, choices=SPLITS,
-                     help="games to learn from (only train, unless --force)")
+    fit.add_argument("--env", default="alfworld", choices=["alfworld", "tw-cooking"],
+                     help="whose prior to fit")
+    fit.add_argument("--split", default=TRAIN,
+                     help=f"games to learn from (only train, unless --force; ALFWorld: one of "
+                          f"{', '.join(SPLITS)}; tw-cooking: train or seeds:A-B)")
+    fit.add_argument("--settings", default="", help="tw-cooking: the games' settings preset")
     fit.add_argument("--force", action="store_true",
                      help="allow a split other than train (leaks evaluation games: never ship it)")
     fit.add_argument("--data", default=None, help="ALFWorld data folder (else $ALFWORLD_DATA)")
@@ -58,8 +62,39 @@ def check_split(split: str, force: bool) -> None:
         )
 
 
+def fit_cooking(args: argparse.Namespace, console: Console) -> int:
+    """tw-cooking's prior from its train seeds' start places (read from their .json files)."""
+    from llmdp.envs.tw_cooking import ENVIRONMENT
+    from llmdp.envs.tw_cooking.games import read_game_json
+    from llmdp.envs.tw_cooking.prior_fit import fit_games
+    from llmdp.envs.tw_cooking.priors import default_path
+
+    games = ENVIRONMENT.list_games(args.split, args.data, args.settings)
+    if args.limit is not None:
+        games = games[: args.limit]
+    prior = fit_games((read_game_json(g.path.with_suffix(".json")) for g in games), args.split)
+    out = Path(args.out) if args.out else default_path()
+    _write(out, prior.to_json())
+    console.print(f"wrote {out}: {len(prior.counts)} things from {len(games)} {args.split} "
+                  f"games", highlight=False)
+    return 0
+
+
+def _write(out: Path, text: str) -> None:
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise ConfigError(f"cannot write {out} ({exc.strerror}): choose another --out") from None
+
+
 def fit_command(args: argparse.Namespace, console: Console) -> int:
     check_split(args.split, args.force)
+    if getattr(args, "env", "alfworld") == "tw-cooking":
+        return fit_cooking(args, console)
+    if args.split not in SPLITS:
+        raise ConfigError(f"unknown ALFWorld split {args.split!r}: choose one of "
+                          f"{', '.join(SPLITS)}")
     if args.alpha is not None and args.alpha <= 0:
         raise ConfigError(f"--alpha must be positive (got {args.alpha})")
     if args.limit is not None and args.limit < 1:
@@ -70,11 +105,7 @@ def fit_command(args: argparse.Namespace, console: Console) -> int:
     pairs = [(g.name, read_game_file(g.path)["pddl_problem"]) for g in games]
     prior = priors.fit(pairs, args.split, alpha=args.alpha)
     out = Path(args.out) if args.out else priors.default_path()
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(prior.to_json(), encoding="utf-8")
-    except OSError as exc:
-        raise ConfigError(f"cannot write {out} ({exc.strerror}): choose another --out") from None
+    _write(out, prior.to_json())
     if prior.selection:
         scores = ", ".join(f"{a:g}: {v:.4f}" for a, v in sorted(prior.selection.items()))
         console.print(f"held-out log-likelihood per alpha (floor-plan folds): {scores}")

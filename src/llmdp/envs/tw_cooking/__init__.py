@@ -1,1 +1,123 @@
-"""TextWorld CookingWorld ("tw-cooking") behind the environment contract."""
+"""TextWorld's CookingWorld behind the environment contract: `ENVIRONMENT` (``--env tw-cooking``).
+
+Games come from TextWorld's own generator (`generate`, by seed, cached under
+``~/.cache/llmdp/tw-cooking/``), in splits of the hardest setting (`settings`, `games`); the
+engine plays the .z8 (`engine`); the package also holds the PDDL domain (`domain`), the
+observation parser (`observe`), W and B for a house not known at the start (`world`,
+`house_map`, `world_updates`, `world_looks`, `problem`, `recipe_goal`), action <-> command
+(`commands`), the offline recipe reader and the LLM's prompt (`goals`), the location prior
+(`priors`) and ReAct's example (`react_examples`). The agent acts only on what the game says.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from llmdp.envs.contract import Environment, Game, GameEnv, Reset
+
+if TYPE_CHECKING:
+    from llmdp.language.base import GoalPrompt
+    from llmdp.pddl.domain import PlanningDomain
+    from llmdp.pddl.goal import Goal
+    from llmdp.pddl.model import Action
+    from llmdp.world.base import WorldModel
+
+STEP_LIMIT = 100  # the anchor's turn limit for this benchmark
+
+
+class TwCooking(Environment):
+    """CookingWorld games made by TextWorld's generator, by seed and settings."""
+
+    name = "tw-cooking"
+    splits = ("test", "dev", "train")
+    default_split = "test"
+    task_types = ("kitchen", "1 room", "2 rooms", "3 rooms")
+    default_step_limit = STEP_LIMIT
+
+    @property
+    def domain(self) -> PlanningDomain:
+        from llmdp.envs.tw_cooking.domain import DOMAIN
+
+        return DOMAIN
+
+    def list_games(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
+        from llmdp.envs.tw_cooking.games import list_games
+        from llmdp.envs.tw_cooking.settings import DEFAULT_PRESET
+
+        return list_games(split, data, settings or DEFAULT_PRESET)
+
+    def data_folder(self, data: str | None = None) -> Path:
+        from llmdp.envs.tw_cooking.games import data_folder
+
+        return data_folder(data)
+
+    def find_game(self, game: str, data: str | None = None) -> Game:
+        from llmdp.envs.tw_cooking.games import find_game
+
+        return find_game(game, data)
+
+    def make(self, game: Game, *, step_limit: int | None = None,
+             fast_engine: bool = True) -> GameEnv:
+        from llmdp.envs.tw_cooking.engine import CookingEnv
+
+        return CookingEnv(game, step_limit=step_limit or self.default_step_limit)
+
+    def new_world(self, reset: Reset, goal: Goal) -> WorldModel:
+        from llmdp.envs.tw_cooking.world import KitchenWorld
+
+        world = KitchenWorld(goal, capacity_rule=bool(reset.info.get("limited_inventory", True)))
+        world.observe(reset.text, "")
+        return world
+
+    def to_command(self, action: Action, world: WorldModel, admissible: Sequence[str]) -> str:
+        from llmdp.envs.tw_cooking.commands import to_command
+
+        return to_command(action)
+
+    def to_action(self, command: str, world: WorldModel) -> Action | None:
+        from llmdp.envs.tw_cooking.commands import to_action
+
+        return to_action(command, world)  # type: ignore[arg-type]
+
+    def spell(self, constant: str) -> str:
+        from llmdp.envs.tw_cooking.vocabulary import to_game
+
+        return to_game(constant)
+
+    def offline_goal(self, task: str) -> str:
+        from llmdp.envs.tw_cooking.goals import translate
+
+        return translate(task)
+
+    def goal_prompt(self) -> GoalPrompt:
+        from llmdp.envs.tw_cooking.goals import FEW_SHOT, INSTRUCTIONS
+        from llmdp.language.base import GoalPrompt
+
+        return GoalPrompt(INSTRUCTIONS, FEW_SHOT)
+
+    def location_prior(self) -> Any:
+        from llmdp.envs.tw_cooking.priors import load
+
+        return load()
+
+    def task_type_of(self, task: str) -> str:
+        return self.task_types[0]
+
+    def react_examples(self) -> Mapping[str, Sequence[Any]]:
+        from llmdp.envs.tw_cooking.react_examples import load_examples
+
+        return load_examples(self.task_types)
+
+    def react_opening(self, reset: Reset) -> str:
+        return reset.text.strip()
+
+    def read_command(self, text: str, reset: Reset) -> str | None:
+        from llmdp.envs.tw_cooking.react_examples import read_command
+
+        return read_command(text)
+
+
+#: The one instance the registry hands out.
+ENVIRONMENT = TwCooking()

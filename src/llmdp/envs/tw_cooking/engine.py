@@ -15,6 +15,7 @@ from pathlib import Path
 
 from llmdp.envs.contract import Game, Reset, Step
 from llmdp.envs.tw_cooking.games import find_game, read_game_json
+from llmdp.envs.tw_cooking.observe import parse_observation
 from llmdp.errors import DataError
 
 STEP_LIMIT = 100  # the anchor's
@@ -22,35 +23,6 @@ OBJECTIVE = ("You are hungry! Let's cook a delicious meal. Check the cookbook in
              "for the recipe. Once done, enjoy your meal!")
 _STATUS = re.compile(r"\s*>\s*-= (?P<room>.+?) =-(?P<score>-?\d+)/(?P<moves>\d+)\s*$")
 
-# Refusals: the command changed nothing. A stopgap until envs/tw_cooking/observe.py reads
-# every message kind.
-_REFUSALS = (
-    "You can't go that way.",
-    "That's not a verb I recognise.",
-    "You can't see any such thing.",
-    "You're carrying too many things already.",
-    "That's already open.",
-    "That's already closed.",
-    "You already have that.",
-    "You haven't got that.",
-    "That's fixed in place.",
-    "That's plainly inedible.",
-    "Cooking requires a source of heat.",
-    "Can only cook food.",
-    "Can only cut cuttable food.",
-    "Cutting something requires a knife.",
-    "Can only prepare meal in the",
-    "You still miss something.",
-    "Something still needs to be",
-    "I only understood you as far as",
-    "Please give one of the answers above.",
-)
-_REFUSAL_PATTERNS = re.compile(
-    r"^(You need to take the .+ first\.|You have to open the .+ first\.|"
-    r"The .+ is already (sliced|diced|chopped)\.|The .+ is closed\.|You should cook the .+ first\.|"
-    r"What do you want to .+\?|"
-    r"Which do you mean, .+\?)$"
-)
 
 
 def split_status(text: str) -> tuple[str, str | None]:
@@ -61,10 +33,10 @@ def split_status(text: str) -> tuple[str, str | None]:
     return text[: match.start()].strip(), match["room"]
 
 
-def is_refusal(observation: str) -> bool:
-    """Whether the game refused the command (nothing changed)."""
-    text = observation.strip()
-    return text.startswith(_REFUSALS) or bool(_REFUSAL_PATTERNS.match(text))
+def _settings(game_json: dict) -> dict:
+    """The generator's settings recorded in a game's metadata ({} if missing or odd)."""
+    settings = (game_json.get("metadata") or {}).get("settings")
+    return settings if isinstance(settings, dict) else {}
 
 
 def strip_banner(text: str) -> str:
@@ -90,6 +62,9 @@ class CookingEnv:
         self.fast_engine = fast_engine  # accepted for the contract; nothing to memoise here
         data = read_game_json(game.path.with_suffix(".json"))
         self.walkthrough: tuple[str, ...] = tuple(data["metadata"]["walkthrough"])
+        # --drop: the inventory holds only what the recipe needs (a rule the player is not
+        # told, but that the settings the game was made with say)
+        self.limited_inventory = bool(_settings(data).get("drop", True))
         self.task = data.get("objective") or OBJECTIVE
         self._env = None
         self._steps = 0
@@ -121,7 +96,8 @@ class CookingEnv:
         self._done = False
         text, room = split_status(state.feedback)
         return Reset(strip_banner(text), self.task, tuple(state.admissible_commands or ()),
-                     {"room": room, "score": state.score, "max_score": state.max_score})
+                     {"room": room, "score": state.score, "max_score": state.max_score,
+                      "limited_inventory": self.limited_inventory})
 
     def step(self, command: str) -> Step:
         """Send one command; won or lost terminates, the step limit truncates."""
@@ -134,8 +110,11 @@ class CookingEnv:
         truncated = not terminated and self._steps >= self.step_limit
         self._done = terminated or truncated
         observation, room = split_status(state.feedback)
-        info = {"won": won, "lost": lost, "no_effect": is_refusal(observation),
+        said = parse_observation(observation, command)
+        info = {"won": won, "lost": lost, "no_effect": said.no_effect, "kind": str(said.kind),
                 "score": state.score, "max_score": state.max_score, "room": room}
+        if lost:
+            info["lost_reason"] = said.lost_reason or "the game was lost"
         return Step(observation, terminated, truncated,
                     tuple(state.admissible_commands or ()), self._steps, info)
 

@@ -166,7 +166,7 @@ def _read(body: str, command: str | None) -> tuple[Kind, dict]:
     """The kind of a message and the fields it fills."""
     verb, _, rest = (command or "").strip().partition(" ")
     verb = verb.lower()
-    if _BANNER.search(body) and (header := HEADER.search(body)):
+    if (header := HEADER.search(body)) and _is_intro(body[: header.start()]):
         before = body[: header.start()]
         objective = before[before.rfind("$") + 1 :].strip()
         return Kind.INTRO, {"room": parse_room(body), "objective": objective or None}
@@ -177,6 +177,15 @@ def _read(body: str, command: str | None) -> tuple[Kind, dict]:
     if verb in ("examine", "x") and rest.strip() and body:
         return _examine(body, rest.strip())
     return Kind.UNKNOWN, {}
+
+
+def _is_intro(before_header: str) -> bool:
+    """Whether the text before a room header is the reset's: the banner, or (as the engine
+    hands it over, banner cut) the objective alone."""
+    if _BANNER.search(before_header):
+        return True
+    answer = match_answer(before_header.strip()) if before_header.strip() else None
+    return answer is not None and answer[0] is Kind.GOAL
 
 
 def _answer_fields(kind: Kind, groups: dict[str, str], body: str) -> dict:
