@@ -32,19 +32,20 @@ def option(default: Any, help: str, **kw: Any) -> Any:
 class RunConfig:
     """Everything that decides what an evaluation computes (secrets are never part of it)."""
 
-    out: str = option("", "run folder (default runs/<split>-<language>-<sampler>-...-s<seed>)")
+    out: str = option("", "run folder (default: runs/<split>-<language>-<sampler>-...-s<seed>)")
     env: str = option("alfworld", "environment", choices="ENVIRONMENTS")
     split: str = option("", "split to evaluate on (default: the environment's test split, "
                         "valid_unseen for ALFWorld)")
-    data: str | None = option(None, "data folder (ALFWorld: else $ALFWORLD_DATA, else "
-                              "ALFWorld's default)")
+    data: str | None = option(None, "data folder (default: $ALFWORLD_DATA, else the "
+                              "environment's own; ALFWorld's is ~/.cache/alfworld)")
     agent: str = option("llmdp", "llmdp (the paper's planner agent) or react (the LLM-only "
                         "baseline)", choices="AGENTS")
     language: str = option("", "goal generation: offline rules or an LLM (default: llm when "
                            "OPENAI_BASE_URL or OPENAI_API_KEY is set, else offline)",
                            choices="LANGUAGES")
-    model: str | None = option(None, "chat model name for the LLM parts (default gpt-4o-mini)")
-    base_url: str | None = option(None, "OpenAI-compatible endpoint URL (else $OPENAI_BASE_URL)")
+    model: str | None = option(None, "chat model name for the LLM parts (default: gpt-4o-mini)")
+    base_url: str | None = option(None, "OpenAI-compatible endpoint URL (default: "
+                                  "$OPENAI_BASE_URL, else OpenAI's when OPENAI_API_KEY is set)")
     sampler: str = option("prior", "belief sampler (prior: learned from train games; random: "
                           "the paper's LLM-DP-random; llm: the paper's LLM-DP)",
                           choices="SAMPLERS")
@@ -61,7 +62,8 @@ class RunConfig:
                           choices="PLANNERS")
     planner_timeout: float = option(DEFAULT_TIMEOUT_S, "seconds per planning problem",
                                     positive=True)
-    limit: int | None = option(None, "only the first K games", minimum=1, type=int)
+    limit: int | None = option(None, "only the first K games (default: every game)", minimum=1,
+                                type=int)
     workers: int = option(os.cpu_count() or 1, "episodes played in parallel processes "
                           "(default: number of cores)", minimum=1)
     react_show_admissible: bool = option(False, "ReAct: append the admissible commands to each "
@@ -70,7 +72,7 @@ class RunConfig:
                                     "exceed this many tokens", minimum=1)
     retry_errors: bool = option(False, "re-run only the episodes that ended in an error")
     progress: bool = option(True, "no progress bar", flag="--no-progress")
-    cache: str | None = option(None, "LLM response cache file (default "
+    cache: str | None = option(None, "LLM response cache file (default: "
                                "~/.cache/llmdp/responses.sqlite)", metavar="PATH")
     no_cache: bool = option(False, "ask the LLM every time: no response cache")
     llm_timeout: float = option(LLM_TIMEOUT_S, "seconds to wait for one LLM answer before retrying",

@@ -60,16 +60,27 @@ def _planner_seconds(out: Path) -> tuple[float, int, int]:
     return total, calls, won
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="llmdp bench eval", description=__doc__.splitlines()[0])
-    parser.add_argument("--split", default="valid_unseen")
-    parser.add_argument("--data", default=None)
-    parser.add_argument("--limit", type=int, default=None, help="only the first K games")
+def build_parser() -> argparse.ArgumentParser:
+    """`llmdp bench eval`'s options."""
+    from llmdp.cli.parser import Parser
+
+    parser = Parser(prog="llmdp bench eval", description=__doc__.splitlines()[0])
+    parser.add_argument("--split", default="valid_unseen", help="split to measure on")
+    parser.add_argument("--data", default=None,
+                        help="ALFWorld data folder (default: $ALFWORLD_DATA, else "
+                             "~/.cache/alfworld)")
+    parser.add_argument("--limit", type=int, default=None,
+                        help="only K games, as `llmdp eval --limit` picks them (default: all)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
                         help="the 'all cores' run (default: number of cores)")
     parser.add_argument("--repeats", type=int, default=2,
                         help="times the replay and the 1-worker eval are run, alternating; the "
                              "fastest of each counts (shared machines are noisy; default 2)")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
     args = parser.parse_args(argv)
     llmdp = [sys.executable, "-m", "llmdp.cli"]
     common = ["--split", args.split] + (["--data", args.data] if args.data else [])

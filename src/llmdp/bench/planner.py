@@ -173,10 +173,11 @@ def _print_table(report: BenchReport, workers: int, out) -> None:
     print(report.summary_line(), file=out)
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Entry point of ``llmdp bench planner``; 1 if a plan failed to validate or paths disagreed."""
-    parser = argparse.ArgumentParser(prog="llmdp bench planner",
-                                     description=__doc__.splitlines()[0])
+def build_parser() -> argparse.ArgumentParser:
+    """`llmdp bench planner`'s options."""
+    from llmdp.cli.parser import Parser
+
+    parser = Parser(prog="llmdp bench planner", description=__doc__.splitlines()[0])
     parser.add_argument("--problems", type=Path, default=DEFAULT_PROBLEMS,
                         help="folder of saved .pddl problems (default: %(default)s)")
     parser.add_argument("--repeats", type=int, default=5,
@@ -186,7 +187,12 @@ def main(argv: list[str] | None = None) -> int:
                         help="time the cold CLI on at most this many problems (default: all)")
     parser.add_argument("--no-cli", action="store_true", help="skip the cold CLI path")
     parser.add_argument("--no-pddl", action="store_true", help="skip the bfsf-pddl path")
-    args = parser.parse_args(argv)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of ``llmdp bench planner``; 1 if a plan failed to validate or paths disagreed."""
+    args = build_parser().parse_args(argv)
     report = run(args.problems, repeats=args.repeats, workers=args.workers,
                  pddl=not args.no_pddl, cli=not args.no_cli, cli_limit=args.cli_limit)
     return 1 if report.invalid else 0

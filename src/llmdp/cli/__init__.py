@@ -25,7 +25,10 @@ HELP = {
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    """The `llmdp` parser: one subparser per command, each with its defaults in --help."""
+    from llmdp.cli.parser import Parser
+
+    parser = Parser(
         prog="llmdp", description="LLM Dynamic Planner: an LLM and a classical planner playing "
         "text games (ALFWorld).")
     from llmdp import __version__
@@ -34,10 +37,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS:
         module = COMMANDS[name]
-        command = sub.add_parser(name, help=HELP[name], description=HELP[name],
-                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+        command = sub.add_parser(name, help=HELP[name], description=HELP[name])
         importlib.import_module(module).add_arguments(command)
-        command.set_defaults(_module=module)
+        command.set_defaults(_module=module, _parser=command)
     return parser
 
 

@@ -54,7 +54,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="comma-separated selectors")
     parser.add_argument("--n", default="1,3,5", help="comma-separated worlds per replan")
     parser.add_argument("--seed", type=int, default=1, help="run seed")
-    parser.add_argument("--out", default=None, help="grid folder (default runs/ablation-<split>)")
+    parser.add_argument("--out", default=None, help="grid folder (default: runs/ablation-<split>)")
     parser.add_argument("--table-only", action="store_true",
                         help="print the table of the runs already under --out; run nothing")
     parser.add_argument("--markdown", action="store_true",

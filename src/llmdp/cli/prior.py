@@ -32,20 +32,24 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                      help="games to learn from (only train, unless --force)")
     fit.add_argument("--force", action="store_true",
                      help="allow a split other than train (leaks evaluation games: never ship it)")
-    fit.add_argument("--data", default=None, help="ALFWorld data folder (else $ALFWORLD_DATA)")
+    fit.add_argument("--data", default=None,
+                     help="ALFWorld data folder (default: $ALFWORLD_DATA, else ~/.cache/alfworld)")
     fit.add_argument("--out", default=None,
                      help=f"file to write (default: the shipped {priors.default_path()})")
     fit.add_argument("--alpha", type=float, default=None,
                      help="smoothing strength (default: chosen by held-out likelihood on the "
                           "split, grouped by floor plan)")
-    fit.add_argument("--limit", type=int, default=None, help="only the first K games")
+    fit.add_argument("--limit", type=int, default=None,
+                     help="only the first K games by name (default: every game)")
     show = sub.add_parser("show", help="print where the prior looks for an item class",
                           description="print the prior's receptacle ranking for an item class")
+    fit.set_defaults(_parser=fit)
     show.add_argument("item", help="item class, e.g. mug or alarmclock")
     show.add_argument("--scene", default=None,
                       help="comma-separated receptacles of a scene (default: one of each class)")
     show.add_argument("--top", type=int, default=10, help="rows to print")
     show.add_argument("--file", default=None, help="prior file (default: the shipped one)")
+    show.set_defaults(_parser=show)
 
 
 def check_split(split: str, force: bool) -> None:

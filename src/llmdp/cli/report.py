@@ -22,10 +22,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--format", choices=FORMATS, default=None,
                         help="table format (default: from --out's suffix, else rich)")
     parser.add_argument("--out", type=Path, default=None, metavar="FILE",
-                        help="write the tables to FILE instead of printing them")
+                        help="write the tables to FILE instead of printing them (default: print)")
     parser.add_argument("--html", type=Path, default=None, metavar="FILE",
                         help="also write a self-contained HTML report (tables, plots, "
-                        "episode viewer) to FILE, e.g. runs/NAME/report.html")
+                        "episode viewer) to FILE, e.g. runs/NAME/report.html (default: none)")
 
 
 def main(args: argparse.Namespace) -> int:
