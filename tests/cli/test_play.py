@@ -28,11 +28,19 @@ def data_dir() -> Path:
                             or Path(__file__).resolve().parents[3] / "shared" / "alfworld")
 
 
-def session(data_dir: Path, lines: list[str], *extra: str, suggest=None) -> tuple[int, str]:
+class Terminal(io.StringIO):
+    """Output that says it is a terminal (its width comes from $COLUMNS)."""
+
+    def isatty(self) -> bool:
+        return True
+
+
+def session(data_dir: Path, lines: list[str], *extra: str, suggest=None,
+            out: io.StringIO | None = None) -> tuple[int, str]:
     parser = argparse.ArgumentParser()
     play.add_arguments(parser)
     args = parser.parse_args([GAME, "--data", str(data_dir), *extra])
-    out = io.StringIO()
+    out = out if out is not None else io.StringIO()
     code = play.main(args, stdin=io.StringIO("".join(f"{line}\n" for line in lines)),
                      stdout=out, suggest=suggest)
     return code, out.getvalue()
@@ -89,3 +97,23 @@ def test_unknown_game_names_the_fix(data_dir: Path) -> None:
     assert ENVIRONMENT.find_game(GAME, str(data_dir)).path.is_file()
     code, out = session(data_dir, [], "--step-limit", "2")  # a game by name plays
     assert code == 1 and "Playing valid_train/" in out
+
+
+def test_a_terminal_wraps_at_word_boundaries(data_dir: Path, monkeypatch) -> None:
+    monkeypatch.setenv("COLUMNS", "41")
+    _, wrapped = session(data_dir, ["help"], out=Terminal())
+    _, plain = session(data_dir, ["help"])
+    assert wrapped.split() == plain.split()  # the same words, none cut in two
+    assert all(len(line) <= 40 or " " not in line.strip() for line in wrapped.splitlines())
+    assert max(len(line) for line in plain.splitlines()) > 40  # a piped transcript: unwrapped
+    words = set(plain.split())
+    for line in wrapped.splitlines():
+        assert all(word in words for word in line.split()), line
+    assert "    step\n" not in wrapped and "  commands   list the commands the game" in wrapped
+
+
+def test_wrap_keeps_indents_and_long_words() -> None:
+    text = "  commands   list the commands the game accepts right now\n\nYou see a drawer 3."
+    assert play.wrap(text, 24) == ("  commands   list the\n  commands the game\n"
+                                   "  accepts right now\n\nYou see a drawer 3.")
+    assert play.wrap("a " + "x" * 30, 20) == "a\n" + "x" * 30

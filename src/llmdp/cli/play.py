@@ -7,7 +7,9 @@ may also be piped in (`llmdp play GAME < commands.txt`); the exit code is 0 when
 from __future__ import annotations
 
 import argparse
+import shutil
 import sys
+import textwrap
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -61,10 +63,13 @@ class Session:
     """One terminal session on one game: what was played, and the console's input and output."""
 
     def __init__(self, environment: Environment, game: Game, env: GameEnv, stdin: TextIO,
-                 out: TextIO, suggest: Suggest) -> None:
+                 out: TextIO, suggest: Suggest, width: int | None = None) -> None:
+        """``width``: wrap what is said at word boundaries to this many columns (None: never,
+        as for a piped transcript)."""
         self.environment, self.game, self.env = environment, game, env
         self.stdin, self.out, self.suggest = stdin, out, suggest
         self.interactive = stdin.isatty() and out.isatty()
+        self.width = width
         self.restart()
 
     def restart(self) -> None:
@@ -73,7 +78,7 @@ class Session:
         self.admissible = self.reset.admissible
 
     def say(self, text: str = "") -> None:
-        self.out.write(text + "\n")
+        self.out.write((wrap(text, self.width) if self.width else text) + "\n")
         self.out.flush()
 
     def read(self, prompt: str) -> str | None:
@@ -163,11 +168,25 @@ def main(
     environment = ENVIRONMENTS.get(getattr(args, "env", None) or DEFAULTS.env)
     game = environment.find_game(args.game, getattr(args, "data", None))
     env = environment.make(game, step_limit=getattr(args, "step_limit", None))
+    out = stdout if stdout is not None else sys.stdout
+    width = shutil.get_terminal_size().columns - 1 if out.isatty() else None
     try:
         return Session(environment, game, env, stdin if stdin is not None else sys.stdin,
-                       stdout if stdout is not None else sys.stdout, suggest).play()
+                       out, suggest, width).play()
     finally:
         env.close()
+
+
+def wrap(text: str, width: int) -> str:
+    """Each line wrapped at word boundaries (a terminal would cut "drawer" into "draw er"),
+    continuation lines indented like their first."""
+    lines = []
+    for line in text.split("\n"):
+        indent = line[: len(line) - len(line.lstrip())]
+        lines.extend(textwrap.wrap(line, max(width, 20), subsequent_indent=indent,
+                                   break_long_words=False, break_on_hyphens=False,
+                                   drop_whitespace=True) or [""])
+    return "\n".join(lines)
 
 
 def _hint(suggest: Suggest, state: PlayState) -> str:
