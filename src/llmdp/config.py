@@ -71,6 +71,12 @@ class RunConfig:
     react_max_context: int = option(16384, "ReAct: stop an episode whose conversation would "
                                     "exceed this many tokens", minimum=1)
     retry_errors: bool = option(False, "re-run only the episodes that ended in an error")
+    max_consecutive_errors: int = option(3, "stop the run when this many episodes in a row fail "
+                                         "with the same LLM or environment error (0: never)",
+                                         minimum=0, metavar="K")
+    endpoint_check: bool = option(True, "skip the check, before the run, that the LLM endpoint "
+                                  "answers with the model (e.g. to replay a run from its "
+                                  "response cache with no server)", flag="--no-endpoint-check")
     progress: bool = option(True, "no progress bar", flag="--no-progress")
     cache: str | None = option(None, "LLM response cache file (default: "
                                "~/.cache/llmdp/responses.sqlite)", metavar="PATH")
@@ -131,6 +137,7 @@ class RunConfig:
 # Fields that do not change what a run computes: a resumed run may differ in these.
 # The LLM cache and its patience only change how answers are fetched, not which ones.
 NOT_IDENTITY = {"out", "limit", "workers", "data", "retry_errors", "progress",
+                "max_consecutive_errors", "endpoint_check",  # when to stop, not what to compute
                 "cache", "no_cache", "llm_timeout", "llm_retries",
                 "executor", "ray_address",  # where episodes run, not what they compute
                 "fast_engine",  # the memoised engine gives the same text, only sooner

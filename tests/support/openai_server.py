@@ -9,6 +9,7 @@ Usage (or through the ``openai_server`` fixture in tests/conftest.py)::
         ...
         server.chat_requests[-1].messages          # what the client sent
 
+``server.models_reply = Reply.error(401)`` makes GET /models answer that instead of the list.
 Queued replies are served first, in order; then ``handler(messages)`` (a ``str`` or a
 ``Reply``) if set; otherwise the server answers HTTP 400 "no scripted reply left", which the
 client does not retry, so a test that under-scripts fails fast. Usage is computed by the
@@ -138,6 +139,7 @@ class ScriptedOpenAIServer:
     ) -> None:
         self.handler = handler
         self.models = tuple(models)
+        self.models_reply: Reply | None = None  # set: GET /models answers this instead
         self.lifetime_s = lifetime_s
         self.max_requests = max_requests
         self.reported_prompt_tokens = 0
@@ -285,7 +287,10 @@ def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:
 
         def do_GET(self) -> None:
             self._read()
-            if self.path.rstrip("/").endswith("/models"):
+            if self.path.rstrip("/").endswith("/models") and server.models_reply is not None:
+                reply = server.models_reply
+                self._send(reply.status, reply.body or b"{}", reply.content_type, reply.headers)
+            elif self.path.rstrip("/").endswith("/models"):
                 data = [
                     {"id": m, "object": "model", "created": 0, "owned_by": "tests"}
                     for m in server.models

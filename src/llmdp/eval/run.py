@@ -47,6 +47,39 @@ def ctrl_c_deferred() -> Iterator[None]:
             raise KeyboardInterrupt
 
 
+def check_endpoint_first(config: RunConfig, todo: list[Game], console: Console) -> None:
+    """One cheap request before any episode when a part of the run needs the LLM: a dead
+    endpoint stops here in seconds (LLMError, exit 2) instead of failing every game slowly."""
+    from llmdp.llm.probe import check_endpoint, needs_endpoint
+
+    if todo and config.endpoint_check and needs_endpoint(config):
+        note = check_endpoint(config)
+        console.print(f"LLM: {note}", style="dim", markup=False, highlight=False)
+
+
+def open_folder(config: RunConfig, games: list[Game],
+                console: Console) -> tuple[RunFolder, list[EpisodeResult], list[Game]]:
+    """The run folder, its results and the games still to play; nothing is written before the
+    configuration is known to fit the folder and the endpoint answered."""
+    folder = RunFolder(Path(config.out))
+    check_resume(config, folder.path)
+    results = folder.load()
+    kept = [r for r in results if not r.error] if config.retry_errors else results
+    todo = pending_games(games, kept)
+    check_endpoint_first(config, todo, console)
+    folder.prepare()
+    folder.config.write_text(config.to_json(), encoding="utf-8")
+    dropped = folder.repair()
+    if dropped:
+        console.print(f"repaired {folder.results}: dropped {dropped} truncated line(s)")
+        results = folder.load()
+        kept = [r for r in results if not r.error] if config.retry_errors else results
+    if len(kept) != len(results):
+        folder.rewrite(kept)
+        console.print(f"retrying {len(results) - len(kept)} episode(s) that ended in an error")
+    return folder, kept, pending_games(games, kept)
+
+
 def run(config: RunConfig, console: Console | None = None) -> int:
     """Play the run (resuming it), print the tables; 0 when done, 130 when interrupted."""
     from llmdp.eval.progress import Progress
@@ -58,21 +91,7 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     games = ENVIRONMENTS.get(config.env).list_games(config.split, config.data)
     if config.limit is not None:
         games = games[: config.limit]
-    folder = RunFolder(Path(config.out))
-    folder.prepare()
-    check_resume(config, folder.path)
-    folder.config.write_text(config.to_json(), encoding="utf-8")
-    dropped = folder.repair()
-    if dropped:
-        console.print(f"repaired {folder.results}: dropped {dropped} truncated line(s)")
-    results = folder.load()
-    if config.retry_errors:
-        kept = [r for r in results if not r.error]
-        if len(kept) != len(results):
-            folder.rewrite(kept)
-            console.print(f"retrying {len(results) - len(kept)} episode(s) that ended in an error")
-        results = kept
-    todo = pending_games(games, results)
+    folder, results, todo = open_folder(config, games, console)
     names = {g.name for g in games}
     done = [r for r in results if r.game in names]
     if len(todo) < len(games):

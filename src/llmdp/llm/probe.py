@@ -1,0 +1,97 @@
+"""One cheap request before a run: is the LLM endpoint there, does it take the key, serve the model?
+
+Without it a dead endpoint costs every episode its full retry budget (about 30 s a game) and the
+reason sits only in results.jsonl. The check lists the server's models (free); only when the
+list is unavailable or lacks the model does it send a 1-token chat, since some servers
+(llama.cpp, Ollama's tags) answer to names their list spells otherwise. No server, a refused
+key or an unknown model is an `LLMError` naming the endpoint, the status and the fix; a server
+that is up but failing (5xx, 429) is only a note: the run's retries and its fail-fast handle it.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import TYPE_CHECKING, Any
+
+from llmdp.errors import ConfigError, LLMError
+from llmdp.llm.client import PLACEHOLDER_KEY, ChatClient, RetryPolicy, from_env
+
+if TYPE_CHECKING:
+    from llmdp.config import RunConfig
+
+PROBE_TIMEOUT_S = 5.0
+SKIP = "--no-endpoint-check skips this check"
+
+
+def needs_endpoint(config: RunConfig) -> bool:
+    """Whether any part of the run talks to an LLM."""
+    return config.agent != "llmdp" or "llm" in (config.language, config.sampler)
+
+
+def check_endpoint(config: RunConfig, timeout_s: float = PROBE_TIMEOUT_S) -> str:
+    """Raise LLMError unless the configured endpoint answers with the model; else a one-line
+    note of what answered (for the console)."""
+    from llmdp.llm.factory import NO_ENDPOINT
+
+    timeout = min(float(config.llm_timeout), timeout_s)
+    client = from_env(config.model, config.base_url, timeout_s=timeout,
+                      retry=RetryPolicy(max_retries=0))
+    if client is None:
+        raise ConfigError(NO_ENDPOINT)
+    served, status = list_models(client, timeout)
+    if served is not None and client.model in served:
+        return f"endpoint {client.endpoint} serves {client.model}"
+    if status is not None and (status >= 500 or status == 429):  # up, but failing for now
+        return (f"endpoint {client.endpoint} answered HTTP {status} to GET /models: the run "
+                "retries and stops after repeated failures")
+    try:
+        client.complete([{"role": "user", "content": "Say OK."}], max_tokens=1)
+    except LLMError as exc:
+        listing = f" (it lists: {', '.join(served[:8])})" if served else ""
+        raise LLMError(f"{exc}{listing}; {SKIP}") from None
+    return f"endpoint {client.endpoint} answered a 1-token chat with {client.model}"
+
+
+def list_models(client: ChatClient, timeout: float) -> tuple[list[str] | None, int | None]:
+    """The model ids the server lists, or None (and the HTTP status, if any) when it lists
+    none we can read.
+
+    LLMError for no server, no answer in time, or a refused key: nothing else would work."""
+    import openai
+
+    key = os.environ.get("OPENAI_API_KEY") or PLACEHOLDER_KEY
+    api = openai.OpenAI(base_url=client.base_url, api_key=key, timeout=timeout, max_retries=0)
+    where = f"LLM endpoint {client.endpoint}"
+    try:
+        page = api.models.list()
+        return [str(getattr(m, "id", "")) for m in getattr(page, "data", None) or []], 200
+    except openai.APITimeoutError:
+        raise LLMError(f"{where} did not answer within {timeout:g} s: check that the server "
+                       "is up and reachable (--base-url / OPENAI_BASE_URL), or raise "
+                       f"--llm-timeout; {SKIP}") from None
+    except openai.APIConnectionError as exc:
+        cause = type(exc.__cause__ or exc).__name__
+        raise LLMError(f"{where}: no server answers ({cause}): start one there, or point "
+                       f"--base-url / OPENAI_BASE_URL at a running one; {SKIP}") from None
+    except openai.APIStatusError as exc:
+        if exc.status_code in (401, 403):
+            raise LLMError(_redact(
+                f"{where} refused the key: HTTP {exc.status_code}{_detail(exc)}. Fix: check "
+                f"OPENAI_API_KEY (the server at {client.endpoint} does not accept it); {SKIP}",
+                key)) from None
+        return None, int(exc.status_code)
+    except (ValueError, TypeError, AttributeError, openai.APIResponseValidationError):
+        return None, None  # not an OpenAI model list: the chat will say more
+
+
+def _detail(exc: Any) -> str:
+    body = getattr(exc, "body", None)
+    inner = body.get("error", body) if isinstance(body, dict) else body
+    message = inner.get("message") if isinstance(inner, dict) else inner
+    return f" ({' '.join(str(message).split())[:200]})" if message else ""
+
+
+def _redact(text: str, key: str) -> str:
+    if key and key != PLACEHOLDER_KEY and len(key) >= 4:
+        text = text.replace(key, "[redacted]")
+    return text

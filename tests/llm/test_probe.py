@@ -1,0 +1,113 @@
+"""The endpoint check before a run: no server, a refused key or an unknown model stop `llmdp eval`
+in seconds with exit 2 and one line naming the endpoint, the status and the fix."""
+
+from __future__ import annotations
+
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from llmdp.cli import main as llmdp
+from tests.support.openai_server import Reply
+
+EVAL = ["eval", "--split", "valid_train", "--limit", "1", "--workers", "1", "--no-progress",
+        "--language", "llm"]
+
+
+@pytest.fixture
+def no_endpoint_env(monkeypatch: pytest.MonkeyPatch) -> None:
+    for name in ("OPENAI_API_KEY", "OPENAI_BASE_URL"):
+        monkeypatch.delenv(name, raising=False)
+    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
+
+
+def free_port() -> int:
+    """A port nobody listens on (bound, then released)."""
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+def test_no_server_stops_in_under_5_s_with_exit_2(no_endpoint_env, tmp_path: Path,
+                                                  capsys) -> None:
+    url = f"http://127.0.0.1:{free_port()}/v1"
+    start = time.perf_counter()
+    code = llmdp([*EVAL, "--base-url", url, "--out", str(tmp_path / "run")])
+    assert code == 2 and time.perf_counter() - start < 5
+    assert "no server answers" in capsys.readouterr().err
+
+
+def test_no_server_is_one_line_from_the_command(tmp_path: Path) -> None:
+    """The whole command, a fresh process (importing `openai` alone takes ~2 s of it)."""
+    url = f"http://127.0.0.1:{free_port()}/v1"
+    env = {"NO_PROXY": "127.0.0.1", "PATH": "/usr/bin:/bin", "ALFWORLD_DATA": _data()}
+    start = time.perf_counter()
+    done = subprocess.run([sys.executable, "-m", "llmdp.cli", *EVAL, "--base-url", url,
+                           "--out", str(tmp_path / "run")], capture_output=True, text=True,
+                          env={**env, "PYTHONPATH": ":".join(sys.path)}, timeout=60)
+    wall = time.perf_counter() - start
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in done.stderr
+    assert lines[0].startswith(f"llmdp: error: LLM endpoint {url}: no server answers")
+    assert "--base-url" in lines[0]
+    assert wall < 10, f"{wall:.1f} s"  # 2.7 s measured on the 2-core test machine
+    assert not (tmp_path / "run" / "config.json").exists()  # nothing written for a dead run
+
+
+def test_a_refused_key_stops_with_exit_2(openai_server, no_endpoint_env, tmp_path: Path,
+                                         monkeypatch, capsys) -> None:
+    monkeypatch.setenv("OPENAI_API_KEY", "sk-wrong-key-1234")
+    openai_server.models_reply = Reply.error(401, "Incorrect API key provided: sk-wrong-key-1234")
+    start = time.perf_counter()
+    code = llmdp([*EVAL, "--base-url", openai_server.url, "--model", "scripted",
+                  "--out", str(tmp_path / "run")])
+    assert code == 2 and time.perf_counter() - start < 5
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert f"LLM endpoint {openai_server.url} refused the key: HTTP 401" in err
+    assert "check OPENAI_API_KEY" in err and "sk-wrong-key-1234" not in err
+    assert not openai_server.chat_requests
+
+
+def test_an_unknown_model_is_named_with_what_the_server_lists(openai_server, no_endpoint_env,
+                                                              tmp_path: Path, capsys) -> None:
+    openai_server.push(Reply.error(404, "The model `gpt-nope` does not exist"))
+    code = llmdp([*EVAL, "--base-url", openai_server.url, "--model", "gpt-nope",
+                  "--out", str(tmp_path / "run")])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "HTTP 404" in err and "--model gpt-nope" in err and "(it lists: scripted)" in err
+    assert len(openai_server.chat_requests) == 1  # the 1-token chat, and nothing after it
+    assert openai_server.chat_requests[0].params.get("max_tokens") == 1
+
+
+def test_a_served_model_costs_one_free_request(openai_server, no_endpoint_env, monkeypatch,
+                                               tmp_path: Path) -> None:
+    from llmdp.config import RunConfig
+    from llmdp.llm.probe import check_endpoint
+
+    config = RunConfig(out=str(tmp_path), language="llm", model="scripted",
+                       base_url=openai_server.url)
+    assert "serves scripted" in check_endpoint(config)
+    assert [r.path for r in openai_server.requests] == ["/v1/models"]
+    openai_server.models_reply = Reply.error(503, "loading")  # up but failing: a note only
+    assert "HTTP 503" in check_endpoint(config)
+
+
+def test_offline_runs_and_finished_runs_ask_nothing(no_endpoint_env, tmp_path: Path) -> None:
+    from llmdp.config import RunConfig
+    from llmdp.llm.probe import needs_endpoint
+
+    assert not needs_endpoint(RunConfig(out=str(tmp_path), language="offline"))
+    assert needs_endpoint(RunConfig(out=str(tmp_path), language="offline", sampler="llm"))
+
+
+def _data() -> str:
+    import os
+
+    return os.environ["ALFWORLD_DATA"]
