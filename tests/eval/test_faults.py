@@ -17,7 +17,8 @@ def _records(out: Path) -> list[dict]:
     return [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
 
 
-def test_environment_exception_is_contained_then_retried(tmp_path: Path, monkeypatch) -> None:
+def test_environment_exception_is_contained_then_retried(tmp_path: Path, monkeypatch,
+                                                         capsys) -> None:
     out = tmp_path / "run"
     real_step = AlfworldEnv.step
     calls = {"n": 0}
@@ -29,7 +30,10 @@ def test_environment_exception_is_contained_then_retried(tmp_path: Path, monkeyp
         return real_step(self, command)
 
     monkeypatch.setattr(AlfworldEnv, "step", flaky_step)
-    assert llmdp([*ARGS, "--out", str(out)]) == 0
+    assert llmdp([*ARGS, "--out", str(out)]) == 1  # an episode failed: exit 1, and a hint
+    printed = " ".join(capsys.readouterr().out.split())
+    assert "failed: RuntimeError: engine exploded" in printed  # as it happened
+    assert "1 episode failed (exception 1;" in printed and "--retry-errors" in printed
     records = _records(out)
     assert len(records) == 3
     failed = [r for r in records if r["error"]]

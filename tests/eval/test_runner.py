@@ -85,7 +85,7 @@ def test_a_broken_game_is_recorded_and_the_run_goes_on(tmp_path: Path) -> None:
     broken.write_text("{not json")
     out = tmp_path / "run"
     assert llmdp(["eval", *SPLIT, "--data", str(data), "--out", str(out), "--workers", "1",
-                  "--no-progress"]) == 0
+                  "--no-progress"]) == 1  # played on, but an episode failed
     records = {r["game"]: r for r in _lines(out)}
     assert "is not valid JSON" in records[games[0].name]["error"]
     assert records[games[1].name]["error"] is None and records[games[1].name]["success"]

@@ -12,6 +12,7 @@ steps over won episodes (overall and per task type), planner calls and wall time
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import statistics
 from dataclasses import dataclass
@@ -166,30 +167,37 @@ def markdown(rows: list[GridRow], split: str, task_types: tuple[str, ...]) -> st
     return "\n".join(lines) + "\n"
 
 
-def main(args: argparse.Namespace) -> int:
+def run_grid(args: argparse.Namespace, out: Path, env: str, console: Console) -> int:
+    """Each configuration of the grid as an ordinary run; the worst exit code (a run with
+    failed episodes does not stop the grid, Ctrl-C does)."""
     from llmdp.eval.run import run
 
+    worst = 0
+    for sampler, selector, n in itertools.product(_names(args.samplers, SAMPLERS, "samplers"),
+                                                  _names(args.selectors, SELECTORS, "selectors"),
+                                                  _ns(args.n)):
+        name = run_name(sampler, selector, n)
+        console.rule(f"{args.split} (--split): {name}")
+        config = RunConfig(
+            out=str(out / name), env=env, split=args.split, data=args.data,
+            sampler=sampler, selector=selector, n=n, seed=args.seed,
+            language="offline", limit=args.limit, workers=args.workers,
+            progress=False)
+        code = run(config, console)
+        if code == 130:
+            return code
+        worst = max(worst, code)
+    return worst
+
+
+def main(args: argparse.Namespace) -> int:
     console = Console(width=200) if not Console().is_terminal else Console()
-    samplers = _names(args.samplers, SAMPLERS, "samplers")
-    selectors = _names(args.selectors, SELECTORS, "selectors")
-    ns = _ns(args.n)
     env = args.env or DEFAULTS.env
     task_types = ENVIRONMENTS.get(env).task_types
     out = Path(args.out or f"runs/ablation-{args.split}")
-    if not args.table_only:
-        for sampler in samplers:
-            for selector in selectors:
-                for n in ns:
-                    name = run_name(sampler, selector, n)
-                    console.rule(f"{args.split}: {name}")
-                    config = RunConfig(
-                        out=str(out / name), env=env, split=args.split, data=args.data,
-                        sampler=sampler, selector=selector, n=n, seed=args.seed,
-                        language="offline", limit=args.limit, workers=args.workers,
-                        progress=False)
-                    code = run(config, console)
-                    if code != 0:
-                        return code
+    code = 0 if args.table_only else run_grid(args, out, env, console)
+    if code == 130:
+        return code
     if not out.is_dir():
         raise ConfigError(f"{out} holds no runs yet: run `llmdp ablate --out {out}` first")
     rows = collect(out, task_types)
@@ -201,4 +209,4 @@ def main(args: argparse.Namespace) -> int:
         print(text, end="")
     else:
         console.print(table(rows, args.split, task_types))
-    return 0
+    return code

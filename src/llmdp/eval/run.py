@@ -19,6 +19,7 @@ from rich.console import Console
 
 from llmdp.config import RunConfig, check_resume
 from llmdp.envs.contract import Game
+from llmdp.eval.failures import RepeatedFailures
 from llmdp.eval.records import EpisodeResult
 from llmdp.eval.run_folder import RunFolder
 from llmdp.registry import ENVIRONMENTS, EXECUTORS
@@ -81,10 +82,8 @@ def open_folder(config: RunConfig, games: list[Game],
 
 
 def run(config: RunConfig, console: Console | None = None) -> int:
-    """Play the run (resuming it), print the tables; 0 when done, 130 when interrupted."""
-    from llmdp.eval.progress import Progress
-    from llmdp.eval.tables import print_table
-
+    """Play the run (resuming it) and print the tables. The exit code: 0 when every episode was
+    played, 1 when some failed or repeated failures stopped the run, 130 when interrupted."""
     console = console or Console(stderr=False)
     executor_class = EXECUTORS.get(config.executor)
     executor_class.check(config)
@@ -97,23 +96,53 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     if len(todo) < len(games):
         console.print(f"resuming {folder.path}: {len(games) - len(todo)} of {len(games)} "
                       "games done")
-    interrupted = False
+    ending = play(config, folder, todo, done, len(games), console)
+    return close(config, folder, done, ending, console)
+
+
+def play(config: RunConfig, folder: RunFolder, todo: list[Game], done: list[EpisodeResult],
+         total: int, console: Console) -> BaseException | None:
+    """Play ``todo``, recording each episode as it ends (into ``done`` too); what ended the run
+    early (Ctrl-C, repeated failures), or None."""
+    from llmdp.eval.failures import FailureWatch
+    from llmdp.eval.progress import Progress
+
+    watch = FailureWatch(config.max_consecutive_errors, console)
     quiet = None if config.progress else True
-    with Progress(total=len(games), done=done, quiet=quiet, console=console) as bar:
+    with Progress(total=total, done=done, quiet=quiet, console=console) as bar:
 
         def on_result(result: EpisodeResult, trace: list[dict]) -> None:
             with ctrl_c_deferred():
                 folder.record(result, trace)
                 done.append(result)
                 bar.update(result)
+            watch.see(result)
 
         try:
-            executor_class(config, console).run(todo, on_result)
-        except KeyboardInterrupt:
-            interrupted = True
+            EXECUTORS.get(config.executor)(config, console).run(todo, on_result)
+        except (KeyboardInterrupt, RepeatedFailures) as exc:
+            return exc
+    return None
+
+
+def close(config: RunConfig, folder: RunFolder, done: list[EpisodeResult],
+          ending: BaseException | None, console: Console) -> int:
+    """The tables, then why the run ended and what to do next; the exit code."""
+    from llmdp.eval.failures import closing_hint
+    from llmdp.eval.tables import print_table
+
     print_table(done, console, config=asdict(config), title=f"{folder.path}")
-    console.print(f"results: {folder.results}")
-    if interrupted:
+    console.print(f"results: {folder.results}", markup=False, highlight=False)
+    if isinstance(ending, KeyboardInterrupt):
         console.print("interrupted: re-run the same command to resume", style="yellow")
         return 130
+    if isinstance(ending, RepeatedFailures):
+        console.print(f"llmdp: {ending}", style="bold red", markup=False, highlight=False)
+        console.print("fix the cause, then re-run the same command with --retry-errors (or "
+                      "--max-consecutive-errors 0 to never stop)", style="yellow")
+        return 1
+    hint = closing_hint(done)
+    if hint:
+        console.print(hint, style="yellow", markup=False, highlight=False)
+        return 1
     return 0
