@@ -62,8 +62,12 @@ class RunConfig:
                           choices="PLANNERS")
     planner_timeout: float = option(DEFAULT_TIMEOUT_S, "seconds per planning problem",
                                     positive=True)
-    limit: int | None = option(None, "only the first K games (default: every game)", minimum=1,
-                                type=int)
+    limit: int | None = option(None, "only K games, spread over the task types (round-robin in "
+                               "the table's order, the same games for every seed; default: "
+                               "every game)", minimum=1, type=int, metavar="K")
+    first: int | None = option(None, "only the first K games by name (how --limit chose before; "
+                               "to resume such a run; default: every game)", minimum=1,
+                               type=int, metavar="K")
     workers: int = option(os.cpu_count() or 1, "episodes played in parallel processes "
                           "(default: number of cores)", minimum=1)
     react_show_admissible: bool = option(False, "ReAct: append the admissible commands to each "
@@ -136,7 +140,7 @@ class RunConfig:
 
 # Fields that do not change what a run computes: a resumed run may differ in these.
 # The LLM cache and its patience only change how answers are fetched, not which ones.
-NOT_IDENTITY = {"out", "limit", "workers", "data", "retry_errors", "progress",
+NOT_IDENTITY = {"out", "limit", "first", "workers", "data", "retry_errors", "progress",
                 "max_consecutive_errors", "endpoint_check",  # when to stop, not what to compute
                 "cache", "no_cache", "llm_timeout", "llm_retries",
                 "executor", "ray_address",  # where episodes run, not what they compute
@@ -196,6 +200,13 @@ def endpoint_configured(config: RunConfig) -> bool:
                 or os.environ.get("OPENAI_API_KEY"))
 
 
+def check_selection(limit: int | None, first: int | None) -> None:
+    """--limit and --first choose games two ways; only one may be given."""
+    if limit is not None and first is not None:
+        raise ConfigError("--limit K (spread over the task types) and --first K (the first by "
+                          "name) choose games two ways: pass one of them")
+
+
 def check_combinations(config: RunConfig) -> None:
     """Options that contradict each other, or need something that is not there."""
     if config.ray_address is not None and config.executor != "ray":
@@ -204,6 +215,7 @@ def check_combinations(config: RunConfig) -> None:
     if config.ray_address is not None and not config.ray_address.strip():
         raise ConfigError("--ray-address is empty: pass host:port, ray://host:port, auto or "
                           "local, or leave it out")
+    check_selection(config.limit, config.first)
     if config.cache is not None and config.no_cache:
         raise ConfigError("--cache PATH and --no-cache contradict each other: pass one of them")
     if config.resample_every_replan and config.sampler != "llm":

@@ -27,7 +27,7 @@ def test_react_eval_then_report_side_by_side(data_dir: Path, tmp_path: Path,
     intros = load_intros(games, tmp_path / "intros.json")
     model = WalkthroughReactModel(intros)
     out = tmp_path / "react"
-    stats = run(["--agent", "react", "--split", "valid_train", "--limit", "2",
+    stats = run(["--agent", "react", "--split", "valid_train", "--first", "2",
                  "--data", str(data_dir), "--workers", "1", "--no-progress", "--no-cache",
                  "--out", str(out)], lifetime_s=120.0, model=model)
     assert stats["exit_code"] == 0, stats

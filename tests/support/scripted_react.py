@@ -110,8 +110,11 @@ class WalkthroughReactModel:
     @classmethod
     def for_split(cls, split: str, limit: int | None = None,
                   **kwargs: Any) -> WalkthroughReactModel:
-        """The model for the first `limit` games of `split` (all of them without a limit)."""
-        games = list_games(split)[:limit] if limit else list_games(split)
+        """The model for the games `llmdp eval --split split --limit limit` plays."""
+        from llmdp.envs.alfworld.games import TASK_TYPES
+        from llmdp.eval.selection import select_games
+
+        games = select_games(list_games(split), TASK_TYPES, limit)
         return cls(load_intros(games), **kwargs)
 
     # -- reading the conversation ------------------------------------------------------------

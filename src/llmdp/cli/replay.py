@@ -12,9 +12,11 @@ from dataclasses import dataclass
 
 from rich.console import Console
 from rich.progress import track
+from rich.text import Text
 
-from llmdp.config import DEFAULTS, add_run_options
+from llmdp.config import DEFAULTS, add_run_options, check_selection
 from llmdp.envs.contract import Environment, Game
+from llmdp.eval.selection import select_games
 from llmdp.registry import ENVIRONMENTS
 
 
@@ -50,16 +52,16 @@ def replay_game(environment: Environment, game: Game, fast_engine: bool = True) 
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    add_run_options(parser, ["env", "split", "data", "limit", "fast_engine"])
+    add_run_options(parser, ["env", "split", "data", "limit", "first", "fast_engine"])
 
 
 def main(args: argparse.Namespace) -> int:
     console = Console()
     environment = ENVIRONMENTS.get(args.env or DEFAULTS.env)
     split = args.split or environment.default_split
-    games = environment.list_games(split, args.data)
-    if args.limit is not None:
-        games = games[: args.limit]
+    check_selection(args.limit, args.first)
+    games = select_games(environment.list_games(split, args.data), environment.task_types,
+                         args.limit, args.first)
     start = time.perf_counter()
     results = [
         replay_game(environment, game, args.fast_engine)
@@ -71,7 +73,8 @@ def main(args: argparse.Namespace) -> int:
     steps = sum(r.steps for r in results)
     for result in results:
         if not result.won:
-            console.print(f"[red]not won[/red] {result.game} after {result.steps} steps")
+            console.print(Text.assemble(("not won", "red"), f" {result.game} after "
+                                        f"{result.steps} steps"))
     console.print(
         f"won {won}/{len(results)}  wall {wall:.1f} s  "
         f"reset {sum(r.reset_s for r in results) / len(results):.3f} s/game  "

@@ -22,6 +22,7 @@ from llmdp.envs.contract import Game
 from llmdp.eval.failures import RepeatedFailures
 from llmdp.eval.records import EpisodeResult
 from llmdp.eval.run_folder import RunFolder
+from llmdp.eval.selection import select_games
 from llmdp.registry import ENVIRONMENTS, EXECUTORS
 
 
@@ -87,9 +88,9 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     console = console or Console(stderr=False)
     executor_class = EXECUTORS.get(config.executor)
     executor_class.check(config)
-    games = ENVIRONMENTS.get(config.env).list_games(config.split, config.data)
-    if config.limit is not None:
-        games = games[: config.limit]
+    environment = ENVIRONMENTS.get(config.env)
+    games = select_games(environment.list_games(config.split, config.data),
+                         environment.task_types, config.limit, config.first)
     folder, results, todo = open_folder(config, games, console)
     names = {g.name for g in games}
     done = [r for r in results if r.game in names]
