@@ -40,6 +40,9 @@ def main(args: argparse.Namespace) -> int:
         print_summary(summary, console)
     else:
         sys.stdout.write(render(summary, fmt))
+    if args.out is not None or fmt != "rich":  # the tables went elsewhere: warnings to stderr
+        for warning in summary.warnings:
+            print(f"llmdp: warning: {warning}", file=sys.stderr)
     if args.html is not None:
         from llmdp.eval.report import write_html
 

@@ -1,12 +1,15 @@
 """The paper's figures from run folders: success and episode length per task type, mean ± sd.
 
-Runs whose config.json differ only by seed (and output folder) form one row; every figure is
-computed per run first and then averaged, so the sd is the spread across seeds, not across
-episodes. The task columns are the environment's (`Environment.task_types`).
+Runs whose config.json differ only by seed (and output folder) and that played the same games
+form one row; every figure is computed per run first and then averaged, so the sd is the spread
+across seeds, not across episodes. Runs of one configuration over different games (a 12-game and
+a 25-game run) are separate rows with a warning, and a run over part of its split says so
+("12/134 games"). The task columns are the environment's (`Environment.task_types`).
 """
 
 from __future__ import annotations
 
+import functools
 import json
 import statistics
 from collections.abc import Iterable, Sequence
@@ -14,11 +17,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from llmdp.errors import LLMDPError
+from llmdp.eval.labels import config_label, unique_labels
 from llmdp.eval.records import EpisodeResult, read_results
+from llmdp.eval.run_folder import read_summary
+
+__all__ = ["OVERALL", "ReportError", "Row", "Run", "RunFigures", "Stat", "Summary",
+           "config_label", "group_key", "load_run", "summarize", "summarize_runs"]
 
 OVERALL = "overall"
 # Config keys that do not change what a run measures; runs differing only in these share a row
-# (`limit` is not among them: runs over different games are not averaged).
+# when they played the same games (`group_key`: the game set is part of the key).
 NOT_GROUPING = ("seed", "out", "data", "workers", "retry_errors", "progress")
 
 
@@ -66,6 +74,7 @@ class Run:
     path: Path | None
     config: dict
     results: tuple[EpisodeResult, ...]
+    summary: dict = field(default_factory=dict)  # its summary.json ({} for none)
 
     @property
     def seed(self) -> int | None:
@@ -77,6 +86,43 @@ class Run:
     @property
     def name(self) -> str:
         return self.path.name if self.path is not None else "this run"
+
+    @property
+    def games(self) -> frozenset[str]:
+        return frozenset(r.game for r in self.results)
+
+    @property
+    def split_games(self) -> int | None:
+        """How many games its split has: from summary.json, else from the data if present."""
+        games = self.summary.get("games")
+        total = games.get("split") if isinstance(games, dict) else None
+        if isinstance(total, int) and not isinstance(total, bool) and total > 0:
+            return total
+        if not self.config.get("split"):
+            return None
+        return _split_size(str(self.config.get("env") or "alfworld"), str(self.config["split"]),
+                           self.config.get("data") if isinstance(self.config.get("data"), str)
+                           else None)
+
+    @property
+    def coverage(self) -> str | None:
+        """"12/134 games" for a run over part of its split; None for a whole one."""
+        played, total = len(self.games), self.split_games
+        if total is None:
+            limited = self.config.get("limit") or self.config.get("first")
+            return f"{played} games" if limited else None
+        return f"{played}/{total} games" if played < total else None
+
+
+@functools.lru_cache(maxsize=64)
+def _split_size(env: str, split: str, data: str | None) -> int | None:
+    """The games in a split, for runs older than summary.json (None without the data)."""
+    from llmdp.registry import ENVIRONMENTS
+
+    try:
+        return len(ENVIRONMENTS.get(env).list_games(split, data))
+    except (LLMDPError, OSError):
+        return None
 
 
 @dataclass(frozen=True)
@@ -155,10 +201,17 @@ class Row:
         return tuple(f.run.seed for f in self.runs)
 
     @property
+    def coverage(self) -> str | None:
+        """"12/134 games" when the row's runs played part of their split (they share games)."""
+        return self.runs[0].run.coverage if self.runs else None
+
+    @property
     def seed_note(self) -> str:
-        """Which seeds the mean is over: "seed 1" or "seeds 1, 2, 3"."""
+        """Which seeds the mean is over and, for part of a split, how much of it:
+        "seed 1", "seeds 1, 2, 3 · 12/134 games"."""
         seeds = [str(s) if s is not None else "?" for s in self.seeds]
-        return f"seed {seeds[0]}" if len(seeds) == 1 else f"seeds {', '.join(seeds)}"
+        note = f"seed {seeds[0]}" if len(seeds) == 1 else f"seeds {', '.join(seeds)}"
+        return f"{note} · {self.coverage}" if self.coverage else note
 
 
 @dataclass(frozen=True)
@@ -167,6 +220,7 @@ class Summary:
 
     rows: tuple[Row, ...]
     task_types: tuple[str, ...] = ()
+    warnings: tuple[str, ...] = ()  # e.g. runs of one configuration over different games
 
     @property
     def columns(self) -> tuple[str, ...]:
@@ -217,14 +271,22 @@ def load_run(path: Path) -> Run:
             ) from None
         if not isinstance(config, dict):
             raise ReportError(f"{config_file} is not a JSON object: restore it or delete it")
-    return Run(path, config, tuple(results))
+    return Run(path, config, tuple(results), read_summary(path))
 
 
-def group_key(run: Run) -> str:
+def config_key(run: Run) -> str:
     """Runs with equal keys differ only by seed or output folder."""
     if not run.config:  # nothing says what it is: it stands alone
         return f"path:{run.path}"
     return json.dumps(_with_defaults(run.config), sort_keys=True, default=str)
+
+
+def group_key(run: Run) -> str:
+    """Runs with equal keys differ only by seed or output folder, and played the same games:
+    the seeds of one row."""
+    from llmdp.eval.provenance import games_hash
+
+    return f"{config_key(run)}|{games_hash(run.games)}"
 
 
 def summarize(runs: Sequence[Path]) -> Summary:
@@ -264,67 +326,32 @@ def summarize_runs(runs: Sequence[Run]) -> Summary:
     for run in runs:
         groups.setdefault(group_key(run), []).append(run)
     members = list(groups.values())
-    configs = [_shared_config(group) for group in members]
-    labels = _labels(configs, [group[0] for group in members])
+    configs = [_with_defaults(group[0].config) for group in members]
+    keys = [config_key(group[0]) for group in members]
+    split = [k for k in dict.fromkeys(keys) if keys.count(k) > 1]  # one config, other games
+    labels = unique_labels(
+        [{**c, "games": _games_text(g[0])} if k in split else c
+         for c, g, k in zip(configs, members, keys, strict=True)],
+        [group[0].name for group in members])
     rows = []
     for label, config, group in zip(labels, configs, members, strict=True):
         ordered = sorted(group, key=lambda r: (r.seed is None, r.seed if r.seed is not None else 0))
         rows.append(Row.of(label, config, [RunFigures.of(run, task_types) for run in ordered],
                            columns))
-    return Summary(tuple(rows), task_types)
+    warnings = tuple(_games_warning([g for g, k in zip(members, keys, strict=True) if k == key])
+                     for key in split)
+    return Summary(tuple(rows), task_types, warnings)
 
 
-def _shared_config(group: Sequence[Run]) -> dict:
-    return _with_defaults(group[0].config)
+def _games_text(run: Run) -> str:
+    total = run.split_games
+    return f"{len(run.games)}/{total}" if total else str(len(run.games))
 
 
-# ---------------------------------------------------------------- row labels
-
-
-def config_label(config: dict, fallback: str = "run") -> str:
-    """A short name for a configuration: "LLM-DP (offline, random, n=3)", "ReAct (gpt-4o)"."""
-    if not config:
-        return fallback
-    if config.get("label"):
-        return str(config["label"])
-    agent = str(config.get("agent", "llmdp"))
-    if agent == "react":
-        return f"ReAct ({config['model']})" if config.get("model") else "ReAct"
-    parts: list[str] = []
-    language = config.get("language")
-    if language == "llm":
-        parts.append(str(config.get("model") or "llm"))
-    elif language:
-        parts.append(str(language))
-    if config.get("sampler"):
-        parts.append(str(config["sampler"]))
-    if config.get("selector") and config["selector"] != "shortest":
-        parts.append(str(config["selector"]))
-    if config.get("n") is not None:
-        parts.append(f"n={config['n']}")
-    if config.get("fallback") is False:
-        parts.append("no fallback")
-    name = "LLM-DP" if agent == "llmdp" else agent
-    return f"{name} ({', '.join(parts)})" if parts else name
-
-
-def _labels(configs: Sequence[dict], firsts: Sequence[Run]) -> list[str]:
-    """Config labels, with the keys that tell apart rows that would share a label appended."""
-    labels = [config_label(c, fallback=run.name) for c, run in zip(configs, firsts, strict=True)]
-    result = list(labels)
-    for label in set(labels):
-        same = [i for i, other in enumerate(labels) if other == label]
-        if len(same) < 2:
-            continue
-        keys = sorted({k for i in same for k in configs[i]})
-        differing = [k for k in keys if len({_text(configs[i].get(k)) for i in same}) > 1]
-        for i in same:
-            extra = "; ".join(f"{k}={_text(configs[i].get(k))}" for k in differing)
-            result[i] = f"{label} [{extra}]" if extra else f"{label} [{firsts[i].name}]"
-    return result
-
-
-def _text(value: object) -> str:
-    return value if isinstance(value, str) else json.dumps(value, sort_keys=True, default=str)
-
-
+def _games_warning(groups: Sequence[Sequence[Run]]) -> str:
+    first = groups[0][0]
+    label = config_label(_with_defaults(first.config), fallback=first.name)
+    parts = [f"{', '.join(r.name for r in group)} ({_games_text(group[0])} games)"
+             for group in groups]
+    return (f"{label}: runs of one configuration played different games, so they are separate "
+            f"rows, not seeds of one: {'; '.join(parts)}")

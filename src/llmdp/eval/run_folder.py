@@ -1,4 +1,5 @@
-"""A run folder on disk: ``config.json``, ``results.jsonl`` and ``traces/``, read and written here.
+"""A run folder on disk: ``config.json``, ``results.jsonl``, ``summary.json`` and ``traces/``,
+read and written here.
 
 The results file is the run's source of truth (`records`); each game's trace is written before
 its result line, so a result always has its trace, and atomically, so a reader never sees half
@@ -7,14 +8,27 @@ of one.
 
 from __future__ import annotations
 
+import json
 from dataclasses import dataclass
 from pathlib import Path
 
 from llmdp.episode import trace_lines
 from llmdp.errors import ConfigError
 from llmdp.eval.records import EpisodeResult, append_result, read_results, repair, write_results
+from llmdp.files import write_text_atomically
 
 TRACES = "traces"
+SUMMARY = "summary.json"
+
+
+def read_summary(folder: Path) -> dict:
+    """A run folder's summary.json, or {} when it has none or it is unreadable (a summary is
+    derived from the results, so nothing is lost: the next `llmdp eval` rewrites it)."""
+    try:
+        data = json.loads((Path(folder) / SUMMARY).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return data if isinstance(data, dict) else {}
 
 
 @dataclass(frozen=True)
@@ -30,6 +44,14 @@ class RunFolder:
     @property
     def results(self) -> Path:
         return self.path / "results.jsonl"
+
+    @property
+    def summary(self) -> Path:
+        return self.path / SUMMARY
+
+    def write_summary(self, summary: dict) -> None:
+        """Atomically: a reader sees the previous summary or this one, never half of one."""
+        write_text_atomically(self.summary, json.dumps(summary, indent=1) + "\n")
 
     def trace(self, game: str) -> Path:
         """Where a game's trace goes: its name with "/" as "__" (docs/traces.md)."""

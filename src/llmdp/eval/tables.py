@@ -154,9 +154,12 @@ def rich_tables(summary: Summary) -> list[RichTable]:
 
 
 def print_summary(summary: Summary, console: Console) -> None:
-    """Print both tables to a rich console (colours where it supports them)."""
+    """Print both tables to a rich console (colours where it supports them), then any
+    warning about how runs were grouped."""
     for table in rich_tables(summary):
         console.print(table)
+    for warning in summary.warnings:
+        console.print(f"warning: {warning}", style="yellow", markup=False, highlight=False)
 
 
 def print_table(
@@ -195,12 +198,13 @@ def _markdown(summary: Summary) -> str:
             name = _md_escape(f"{label} [{note}]")
             out.append("| " + " | ".join([name, *(_joined(c) for c in cells)]) + " |")
         out.append(f"\n{spec.caption}\n")
+    out += [f"**Warning:** {_md_escape(warning)}\n" for warning in summary.warnings]
     return "\n".join(out)
 
 
 def _csv(summary: Summary) -> str:
     """One line per row with every figure as a number (mean and sd columns), for scripts."""
-    header = ["label", "seeds", "runs", "errors_total"]
+    header = ["label", "seeds", "runs", "errors_total"]  # ..., then "games" last
     metrics: list[tuple[str, Callable[[Row], Stat]]] = []
     metrics.append(("episodes", lambda row: row.episodes))
     metrics += [(f"success_{c}", lambda row, c=c: row.success[c]) for c in summary.columns]
@@ -212,6 +216,7 @@ def _csv(summary: Summary) -> str:
     ]
     for name, _ in metrics:
         header += [name, f"{name}_sd"]
+    header.append("games")  # "12/134 games" for part of a split, else empty
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(header)
@@ -225,7 +230,7 @@ def _csv(summary: Summary) -> str:
         for _, get in metrics:
             stat = get(row)
             line += [_number(stat.mean), _number(stat.sd)]
-        writer.writerow(line)
+        writer.writerow([*line, row.coverage or ""])
     return buffer.getvalue()
 
 
@@ -270,4 +275,5 @@ def _latex(summary: Summary) -> str:
     out += [r"\caption{Summary of model performance" +
             (f" on {latex_escape(', '.join(summary.splits))}" if summary.splits else "") + ".}",
             r"\end{table*}", ""]
-    return "\n".join(out)
+    out += [f"% warning: {' '.join(w.split())}" for w in summary.warnings]
+    return "\n".join(out) + ("\n" if summary.warnings else "")

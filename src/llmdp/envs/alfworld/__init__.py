@@ -35,6 +35,7 @@ class Alfworld(Environment):
     default_split = "valid_unseen"
     task_types = ("clean", "cool", "examine", "heat", "put", "puttwo")
     default_step_limit = STEP_LIMIT
+    packages = ("alfworld", "textworld", "tarski", "clingo")
 
     @property
     def domain(self) -> PlanningDomain:
