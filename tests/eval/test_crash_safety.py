@@ -75,6 +75,9 @@ def test_ctrl_c_stops_with_the_partial_table(tmp_path: Path) -> None:
     assert proc.returncode == 130
     assert "Average accuracy" in stdout and "re-run the same command to resume" in stdout
     assert 1 <= len(_games(out)) <= GAMES
+    summary = json.loads((out / "summary.json").read_text())  # written on Ctrl-C too
+    assert summary["status"] == "interrupted"
+    assert summary["games"]["finished"] == len(_games(out)) and summary["games"]["selected"] == 6
 
 
 class _ignore:

@@ -106,6 +106,9 @@ def test_a_server_failing_mid_run_stops_it_after_k_episodes(openai_server, monke
     assert code == 1
     records = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
     assert [r["error"] is None for r in records] == [True, False, False, False]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] == "stopped"
+    assert summary["errors"] == {"total": 3, "failures": 3, "by_kind": {"llm": 3}}
     printed = " ".join(capsys.readouterr().out.split())
     assert printed.count("first 'llm' episode:") == 1
     assert "Average accuracy" in printed  # the partial table

@@ -12,7 +12,7 @@ from llmdp.eval.tables import FORMATS, print_summary, render, summarize
 from llmdp.files import write_text_atomically
 
 SUFFIX_FORMATS = {".md": "markdown", ".markdown": "markdown", ".csv": "csv", ".tex": "latex",
-                  ".txt": "rich"}
+                  ".txt": "rich", ".json": "json"}
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

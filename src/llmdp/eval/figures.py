@@ -30,7 +30,7 @@ OVERALL = "overall"
 NOT_GROUPING = ("seed", "out", "data", "workers", "retry_errors", "progress")
 
 
-def _with_defaults(config: dict) -> dict:
+def with_defaults(config: dict) -> dict:
     """The config with RunConfig's defaults for fields an older run did not record yet, without
     the fields that never change what a run computes (so old and new runs still group)."""
     from dataclasses import asdict
@@ -278,7 +278,7 @@ def config_key(run: Run) -> str:
     """Runs with equal keys differ only by seed or output folder."""
     if not run.config:  # nothing says what it is: it stands alone
         return f"path:{run.path}"
-    return json.dumps(_with_defaults(run.config), sort_keys=True, default=str)
+    return json.dumps(with_defaults(run.config), sort_keys=True, default=str)
 
 
 def group_key(run: Run) -> str:
@@ -326,7 +326,7 @@ def summarize_runs(runs: Sequence[Run]) -> Summary:
     for run in runs:
         groups.setdefault(group_key(run), []).append(run)
     members = list(groups.values())
-    configs = [_with_defaults(group[0].config) for group in members]
+    configs = [with_defaults(group[0].config) for group in members]
     keys = [config_key(group[0]) for group in members]
     split = [k for k in dict.fromkeys(keys) if keys.count(k) > 1]  # one config, other games
     labels = unique_labels(
@@ -350,7 +350,7 @@ def _games_text(run: Run) -> str:
 
 def _games_warning(groups: Sequence[Sequence[Run]]) -> str:
     first = groups[0][0]
-    label = config_label(_with_defaults(first.config), fallback=first.name)
+    label = config_label(with_defaults(first.config), fallback=first.name)
     parts = [f"{', '.join(r.name for r in group)} ({_games_text(group[0])} games)"
              for group in groups]
     return (f"{label}: runs of one configuration played different games, so they are separate "

@@ -3,16 +3,18 @@
 Re-running the same configuration resumes it: finished games (already in results.jsonl) are
 skipped, a line cut short by a crash is repaired, and a different configuration in the same
 folder is refused. `--retry-errors` re-runs only the episodes that ended in an error. Episodes
-are played by the configured executor; the tables are printed at the end and on Ctrl-C.
+are played by the configured executor; the tables are printed, and summary.json written, at the
+end and on Ctrl-C.
 """
 
 from __future__ import annotations
 
 import signal
 import threading
+import time
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 
 from rich.console import Console
@@ -20,9 +22,11 @@ from rich.console import Console
 from llmdp.config import RunConfig, check_resume
 from llmdp.envs.contract import Game
 from llmdp.eval.failures import RepeatedFailures
+from llmdp.eval.figures import Run
 from llmdp.eval.records import EpisodeResult
 from llmdp.eval.run_folder import RunFolder
 from llmdp.eval.selection import select_games
+from llmdp.eval.summary import run_context, run_summary
 from llmdp.registry import ENVIRONMENTS, EXECUTORS
 
 
@@ -85,12 +89,17 @@ def open_folder(config: RunConfig, games: list[Game],
 def run(config: RunConfig, console: Console | None = None) -> int:
     """Play the run (resuming it) and print the tables. The exit code: 0 when every episode was
     played, 1 when some failed or repeated failures stopped the run, 130 when interrupted."""
+    from llmdp.eval.provenance import now
+
+    started_at, clock = now(), time.monotonic()
     console = console or Console(stderr=False)
     executor_class = EXECUTORS.get(config.executor)
     executor_class.check(config)
     environment = ENVIRONMENTS.get(config.env)
-    games = select_games(environment.list_games(config.split, config.data),
-                         environment.task_types, config.limit, config.first)
+    # config.json says which data folder was used ("data" is no part of a run's identity).
+    config = replace(config, data=str(environment.data_folder(config.data)))
+    split = environment.list_games(config.split, config.data)
+    games = select_games(split, environment.task_types, config.limit, config.first)
     folder, results, todo = open_folder(config, games, console)
     names = {g.name for g in games}
     done = [r for r in results if r.game in names]
@@ -98,7 +107,20 @@ def run(config: RunConfig, console: Console | None = None) -> int:
         console.print(f"resuming {folder.path}: {len(games) - len(todo)} of {len(games)} "
                       "games done")
     ending = play(config, folder, todo, done, len(games), console)
-    return close(config, folder, done, ending, console)
+    with ctrl_c_deferred():
+        context = run_context(config, environment, len(split), games,
+                              _status(ending, done, games), started_at, time.monotonic() - clock)
+        folder.write_summary(run_summary(Run(folder.path, asdict(config), tuple(done)),
+                                         environment.task_types, context))
+    return close(config, folder, done, ending, console, len(split))
+
+
+def _status(ending: BaseException | None, done: list[EpisodeResult], games: list[Game]) -> str:
+    if isinstance(ending, KeyboardInterrupt):
+        return "interrupted"
+    if isinstance(ending, RepeatedFailures):
+        return "stopped"
+    return "finished" if len({r.game for r in done}) >= len(games) else "incomplete"
 
 
 def play(config: RunConfig, folder: RunFolder, todo: list[Game], done: list[EpisodeResult],
@@ -127,13 +149,15 @@ def play(config: RunConfig, folder: RunFolder, todo: list[Game], done: list[Epis
 
 
 def close(config: RunConfig, folder: RunFolder, done: list[EpisodeResult],
-          ending: BaseException | None, console: Console) -> int:
+          ending: BaseException | None, console: Console, split_games: int) -> int:
     """The tables, then why the run ended and what to do next; the exit code."""
     from llmdp.eval.failures import closing_hint
     from llmdp.eval.tables import print_table
 
-    print_table(done, console, config=asdict(config), title=f"{folder.path}")
-    console.print(f"results: {folder.results}", markup=False, highlight=False)
+    print_table(done, console, config=asdict(config), title=f"{folder.path}",
+                split_games=split_games)
+    console.print(f"results: {folder.results} (summary: {folder.summary.name})", markup=False,
+                  highlight=False)
     if isinstance(ending, KeyboardInterrupt):
         console.print("interrupted: re-run the same command to resume", style="yellow")
         return 130

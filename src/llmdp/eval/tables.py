@@ -27,8 +27,8 @@ from llmdp.eval.figures import (
 )
 from llmdp.eval.records import EpisodeResult
 
-FORMATS = ("rich", "markdown", "csv", "latex")
-Format = Literal["rich", "markdown", "csv", "latex"]
+FORMATS = ("rich", "markdown", "csv", "latex", "json")
+Format = Literal["rich", "markdown", "csv", "latex", "json"]
 
 __all__ = ["FORMATS", "ReportError", "Row", "Run", "RunFigures", "Stat", "Summary", "summarize"]
 
@@ -118,7 +118,8 @@ def paper_tables(summary: Summary) -> tuple[TableSpec, TableSpec]:
 
 
 def render(summary: Summary, fmt: Format = "rich") -> str:
-    """The two tables as text in one of FORMATS (rich = box-drawn plain text)."""
+    """The two tables as text in one of FORMATS (rich = box-drawn plain text; json = the
+    rows with every run's summary, `eval.summary.report_json`)."""
     if fmt == "rich":
         buffer = io.StringIO()
         console = Console(file=buffer, width=200, color_system=None, highlight=False)
@@ -130,6 +131,12 @@ def render(summary: Summary, fmt: Format = "rich") -> str:
         return _csv(summary)
     if fmt == "latex":
         return _latex(summary)
+    if fmt == "json":
+        import json
+
+        from llmdp.eval.summary import report_json
+
+        return json.dumps(report_json(summary), indent=1) + "\n"
     raise ReportError(f"unknown table format {fmt!r}: choose one of {', '.join(FORMATS)}")
 
 
@@ -168,6 +175,7 @@ def print_table(
     *,
     config: dict | None = None,
     title: str | None = None,
+    split_games: int | None = None,
 ) -> None:
     """The paper's tables for one run in memory: the end of `llmdp eval`, or after Ctrl-C."""
     if title:
@@ -175,7 +183,8 @@ def print_table(
     if not results:
         console.print("no finished episode yet: nothing to tabulate", highlight=False)
         return
-    summary = summarize_runs([Run(None, dict(config or {}), tuple(results))])
+    known = {"games": {"split": split_games}} if split_games else {}
+    summary = summarize_runs([Run(None, dict(config or {}), tuple(results), known)])
     print_summary(summary, console)
 
 
