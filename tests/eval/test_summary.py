@@ -53,6 +53,16 @@ def test_summary_json_says_where_the_numbers_came_from(limited_run: Path) -> Non
     assert json.loads((limited_run / "config.json").read_text())["data"] == data
 
 
+def test_the_closing_table_fits_80_columns_and_says_it_covers_part_of_the_split(
+        limited_run: Path, capsys) -> None:
+    assert llmdp(["eval", "--split", "valid_train", "--limit", "2", "--out", str(limited_run),
+                  "--workers", "1", "--no-progress"]) == 0  # resumed: nothing left to play
+    out = capsys.readouterr().out
+    assert "#1 LLM-DP (offline, prior, expected, n=3) · seed 1 · 2/200 games" in out
+    assert max(len(line) for line in out.splitlines()) <= 80 and "…" not in out
+    assert "(summary: summary.json)" in " ".join(out.split())
+
+
 def test_report_format_json_gives_rows_and_each_runs_summary(limited_run: Path, tmp_path: Path,
                                                              capsys) -> None:
     assert llmdp(["report", *map(str, LLMDP_RUNS), str(REACT_RUN), str(limited_run),

@@ -123,7 +123,7 @@ def render(summary: Summary, fmt: Format = "rich") -> str:
     if fmt == "rich":
         buffer = io.StringIO()
         console = Console(file=buffer, width=200, color_system=None, highlight=False)
-        print_summary(summary, console)
+        print_summary(summary, console, compact=False)
         return buffer.getvalue()
     if fmt == "markdown":
         return _markdown(summary)
@@ -160,13 +160,35 @@ def rich_tables(summary: Summary) -> list[RichTable]:
     return tables
 
 
-def print_summary(summary: Summary, console: Console) -> None:
+def print_summary(summary: Summary, console: Console, compact: bool | None = None) -> None:
     """Print both tables to a rich console (colours where it supports them), then any
-    warning about how runs were grouped."""
-    for table in rich_tables(summary):
-        console.print(table)
+    warning about how runs were grouped. ``compact`` (default: when the console is not a
+    terminal or the full tables do not fit) numbers the rows and names them above the tables
+    (`eval.compact`)."""
+    from llmdp.eval.compact import fits
+
+    full = rich_tables(summary)
+    if compact is None:
+        compact = not console.is_terminal or not fits(full, console)
+    for renderable in compact_layout(summary, console) if compact else full:
+        console.print(renderable)
     for warning in summary.warnings:
         console.print(f"warning: {warning}", style="yellow", markup=False, highlight=False)
+
+
+def compact_layout(summary: Summary, console: Console) -> list:
+    """The compact layout's parts: every figure if they fit the console, else success per task
+    type and overall, LLM tokens and errors; and episode length per task type and overall."""
+    from rich.table import Table as RichTable
+
+    from llmdp.eval.compact import compact_renderables, fits
+
+    accuracy, length = paper_tables(summary)
+    n = len(summary.columns)
+    every = compact_renderables([accuracy, length], [list(range(n + 4)), list(range(n))])
+    if fits([r for r in every if isinstance(r, RichTable)], console):
+        return every
+    return compact_renderables([accuracy, length], [[*range(n), n, n + 3], list(range(n))])
 
 
 def print_table(
@@ -179,7 +201,7 @@ def print_table(
 ) -> None:
     """The paper's tables for one run in memory: the end of `llmdp eval`, or after Ctrl-C."""
     if title:
-        console.print(title, style="bold", highlight=False)
+        console.print(title, style="bold", highlight=False, markup=False)
     if not results:
         console.print("no finished episode yet: nothing to tabulate", highlight=False)
         return
