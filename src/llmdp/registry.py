@@ -98,6 +98,7 @@ COMMANDS = Registry("command", {
     "play": "llmdp.cli.play",
     "replay": "llmdp.cli.replay",
     "ablate": "llmdp.cli.ablate",
+    "paper": "llmdp.cli.paper",
     "prior": "llmdp.cli.prior",
     "bench": "llmdp.cli.bench",
 })

@@ -19,6 +19,7 @@ HELP = {
     "play": "play one game in the terminal, with the agent's hints",
     "replay": "play each game's expert walkthrough (smoke test, env speed)",
     "ablate": "a sampler x selector x n grid on a split, as one table",
+    "paper": "the paper's Table 1 (LLM-DP, LLM-DP-random, ReAct) over seeds on your endpoint",
     "prior": "fit the location prior on train games, or show what it believes",
     "bench": "speed benchmarks: planner paths, or env vs agent and workers",
 }
