@@ -26,3 +26,27 @@ def test_version_is_the_package_s() -> None:
     import llmdp
 
     assert llmdp.__version__ == metadata.version("llmdp")
+
+
+def test_the_summary_json_example_has_the_fields_a_run_writes() -> None:
+    import json
+
+    from llmdp.config import RunConfig
+    from llmdp.envs.alfworld import ENVIRONMENT
+    from llmdp.eval.figures import Run
+    from llmdp.eval.records import EpisodeResult
+    from llmdp.eval.summary import run_context, run_summary
+
+    (block,) = re.findall(r"```json\n(.*?)```", README.read_text(encoding="utf-8"), re.DOTALL)
+    example = json.loads(block)
+    config = RunConfig(out="runs/x", data="/data")
+    games = ENVIRONMENT.list_games("valid_unseen")[:2]
+    results = tuple(EpisodeResult(game=g.name, task_type=g.task_type, success=True, steps=5)
+                    for g in games)
+    context = run_context(config, ENVIRONMENT, 134, games, "finished", "t0", 1.0)
+    real = run_summary(Run(None, {}, results), ENVIRONMENT.task_types, context)
+    assert list(example) == list(real)
+    for part in ("games", "tokens", "errors", "wall_s", "provenance"):
+        assert set(example[part]) == set(real[part]), part
+    assert set(example["provenance"]["versions"]) == set(real["provenance"]["versions"])
+    assert set(example["provenance"]["host"]) == set(real["provenance"]["host"])

@@ -10,7 +10,6 @@ import hashlib
 import os
 import platform
 import subprocess
-import sys
 from collections.abc import Iterable
 from datetime import UTC, datetime
 from importlib import metadata
@@ -65,4 +64,4 @@ def git_state(where: Path | None = None) -> dict[str, object] | None:
 def host() -> dict[str, object]:
     """The machine, as far as it explains speed (no host name: summaries get shared)."""
     return {"cpus": os.cpu_count(), "platform": platform.platform(),
-            "machine": platform.machine(), "python": sys.version.split()[0]}
+            "machine": platform.machine()}
