@@ -41,8 +41,9 @@ def test_no_server_stops_in_under_5_s_with_exit_2(no_endpoint_env, tmp_path: Pat
     assert "no server answers" in capsys.readouterr().err
 
 
-def test_no_server_is_one_line_from_the_command(tmp_path: Path) -> None:
-    """The whole command, a fresh process (importing `openai` alone takes ~2 s of it)."""
+def test_no_server_is_one_line_from_the_command_in_under_5_s(tmp_path: Path) -> None:
+    """The whole command, a fresh process: 1.1-1.4 s measured on the loaded 2-core machine
+    (the check is plain urllib: importing the `openai` SDK alone takes ~2.5 s there)."""
     url = f"http://127.0.0.1:{free_port()}/v1"
     env = {"NO_PROXY": "127.0.0.1", "PATH": "/usr/bin:/bin", "ALFWORLD_DATA": _data()}
     start = time.perf_counter()
@@ -53,9 +54,10 @@ def test_no_server_is_one_line_from_the_command(tmp_path: Path) -> None:
     assert done.returncode == 2, done.stderr
     lines = done.stderr.strip().splitlines()
     assert len(lines) == 1 and "Traceback" not in done.stderr
-    assert lines[0].startswith(f"llmdp: error: LLM endpoint {url}: no server answers")
+    assert lines[0].startswith(f"llmdp: error: LLM endpoint {url}: no server answers "
+                               "(Connection refused)")
     assert "--base-url" in lines[0]
-    assert wall < 10, f"{wall:.1f} s"  # 2.7 s measured on the 2-core test machine
+    assert wall < 5, f"{wall:.1f} s"
     assert not (tmp_path / "run" / "config.json").exists()  # nothing written for a dead run
 
 

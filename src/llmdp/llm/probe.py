@@ -10,7 +10,10 @@ that is up but failing (5xx, 429) is only a note: the run's retries and its fail
 
 from __future__ import annotations
 
+import json
 import os
+import urllib.error
+import urllib.request
 from typing import TYPE_CHECKING, Any
 
 from llmdp.errors import ConfigError, LLMError
@@ -54,38 +57,48 @@ def check_endpoint(config: RunConfig, timeout_s: float = PROBE_TIMEOUT_S) -> str
 
 def list_models(client: ChatClient, timeout: float) -> tuple[list[str] | None, int | None]:
     """The model ids the server lists, or None (and the HTTP status, if any) when it lists
-    none we can read.
+    none we can read. LLMError for no server, no answer in time, or a refused key.
 
-    LLMError for no server, no answer in time, or a refused key: nothing else would work."""
-    import openai
-
+    Plain urllib, not the `openai` SDK: importing the SDK alone takes ~2 s, and a dead
+    endpoint should be told in well under 5."""
     key = os.environ.get("OPENAI_API_KEY") or PLACEHOLDER_KEY
-    api = openai.OpenAI(base_url=client.base_url, api_key=key, timeout=timeout, max_retries=0)
+    request = urllib.request.Request(f"{client.base_url}/models",
+                                     headers={"Authorization": f"Bearer {key}",
+                                              "Accept": "application/json"})
     where = f"LLM endpoint {client.endpoint}"
     try:
-        page = api.models.list()
-        return [str(getattr(m, "id", "")) for m in getattr(page, "data", None) or []], 200
-    except openai.APITimeoutError:
-        raise LLMError(f"{where} did not answer within {timeout:g} s: check that the server "
-                       "is up and reachable (--base-url / OPENAI_BASE_URL), or raise "
-                       f"--llm-timeout; {SKIP}") from None
-    except openai.APIConnectionError as exc:
-        cause = type(exc.__cause__ or exc).__name__
-        raise LLMError(f"{where}: no server answers ({cause}): start one there, or point "
-                       f"--base-url / OPENAI_BASE_URL at a running one; {SKIP}") from None
-    except openai.APIStatusError as exc:
-        if exc.status_code in (401, 403):
+        with urllib.request.urlopen(request, timeout=timeout) as response:  # noqa: S310
+            body = json.loads(response.read(1 << 22) or b"null")
+    except urllib.error.HTTPError as exc:
+        if exc.code in (401, 403):
             raise LLMError(_redact(
-                f"{where} refused the key: HTTP {exc.status_code}{_detail(exc)}. Fix: check "
+                f"{where} refused the key: HTTP {exc.code}{_detail(exc)}. Fix: check "
                 f"OPENAI_API_KEY (the server at {client.endpoint} does not accept it); {SKIP}",
                 key)) from None
-        return None, int(exc.status_code)
-    except (ValueError, TypeError, AttributeError, openai.APIResponseValidationError):
-        return None, None  # not an OpenAI model list: the chat will say more
+        return None, int(exc.code)
+    except (urllib.error.URLError, OSError) as exc:  # TimeoutError is an OSError
+        reason = getattr(exc, "reason", exc)
+        if isinstance(reason, TimeoutError):
+            raise LLMError(f"{where} did not answer within {timeout:g} s: check that the "
+                           "server is up and reachable (--base-url / OPENAI_BASE_URL), or "
+                           f"raise --llm-timeout; {SKIP}") from None
+        why = getattr(reason, "strerror", None) or type(reason).__name__
+        raise LLMError(f"{where}: no server answers ({why}): start one there, or point "
+                       f"--base-url / OPENAI_BASE_URL at a running one; {SKIP}") from None
+    except ValueError:  # not JSON: not an OpenAI-compatible /models; the chat will say more
+        return None, None
+    data = body.get("data") if isinstance(body, dict) else None
+    if not isinstance(data, list):
+        return None, None
+    return [str(m.get("id", "")) for m in data if isinstance(m, dict)], 200
 
 
-def _detail(exc: Any) -> str:
-    body = getattr(exc, "body", None)
+def _detail(exc: urllib.error.HTTPError) -> str:
+    """The server's own error message, if its body says one."""
+    try:
+        body: Any = json.loads(exc.read(1 << 16) or b"null")
+    except (ValueError, OSError):
+        return ""
     inner = body.get("error", body) if isinstance(body, dict) else body
     message = inner.get("message") if isinstance(inner, dict) else inner
     return f" ({' '.join(str(message).split())[:200]})" if message else ""
