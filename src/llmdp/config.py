@@ -32,7 +32,9 @@ def option(default: Any, help: str, **kw: Any) -> Any:
 class RunConfig:
     """Everything that decides what an evaluation computes (secrets are never part of it)."""
 
-    out: str = option("", "run folder (default: runs/<split>-<language>-<sampler>-...-s<seed>)")
+    out: str = option("", "run folder (default: runs/<split>-<language>-<sampler>-<selector>-"
+                      "n<N>-s<seed>, with -every before -s for --resample-every-replan; ReAct: "
+                      "runs/<split>-react-<model>-s<seed>)")
     env: str = option("alfworld", "environment", choices="ENVIRONMENTS")
     split: str = option("", "split to evaluate on (default: the environment's test split, "
                         "valid_unseen for ALFWorld)")

@@ -11,6 +11,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from rich.console import Console
+from rich.text import Text
 
 from llmdp.config import RunConfig
 from llmdp.errors import ConfigError
@@ -38,7 +39,7 @@ def run_all(configs: Sequence[RunConfig], console: Console) -> int:
     """Play each run in turn; the worst exit code (Ctrl-C stops the sweep at once)."""
     worst = 0
     for index, config in enumerate(configs, start=1):
-        console.rule(f"run {index}/{len(configs)}: {config.out}", style="dim")
+        console.rule(Text(f"run {index}/{len(configs)}: {config.out}"), style="dim")  # a path
         code = run(config, console)
         if code == 130:
             return code
