@@ -32,22 +32,26 @@ def option(default: Any, help: str, **kw: Any) -> Any:
 class RunConfig:
     """Everything that decides what an evaluation computes (secrets are never part of it)."""
 
-    out: str = option("", "run folder (default runs/<split>-<language>-<sampler>-...-s<seed>)")
+    out: str = option("", "run folder (default: runs/<split>-<language>-<sampler>-<selector>-"
+                      "n<N>-s<seed>, with -every before -s for --resample-every-replan; ReAct: "
+                      "runs/<split>-react-<model>-s<seed>)")
     env: str = option("alfworld", "environment", choices="ENVIRONMENTS")
     split: str = option("", "split to evaluate on (default: the environment's test split: "
                         "valid_unseen for ALFWorld, test for tw-cooking)")
     settings: str = option("", "the environment's game settings: a preset name or key=value "
                            "list (tw-cooking: hard, the default, medium, small, or e.g. "
                            "recipe=2,take=1,go=6,open,cook,cut,drop; ALFWorld has none)")
-    data: str | None = option(None, "data folder (ALFWorld: else $ALFWORLD_DATA, else "
-                              "ALFWorld's default)")
+    data: str | None = option(None, "data folder (default: the environment's: for ALFWorld "
+                              "$ALFWORLD_DATA, else ~/.cache/alfworld; for tw-cooking "
+                              "$LLMDP_TW_COOKING, else ~/.cache/llmdp/tw-cooking)")
     agent: str = option("llmdp", "llmdp (the paper's planner agent) or react (the LLM-only "
                         "baseline)", choices="AGENTS")
     language: str = option("", "goal generation: offline rules or an LLM (default: llm when "
                            "OPENAI_BASE_URL or OPENAI_API_KEY is set, else offline)",
                            choices="LANGUAGES")
-    model: str | None = option(None, "chat model name for the LLM parts (default gpt-4o-mini)")
-    base_url: str | None = option(None, "OpenAI-compatible endpoint URL (else $OPENAI_BASE_URL)")
+    model: str | None = option(None, "chat model name for the LLM parts (default: gpt-4o-mini)")
+    base_url: str | None = option(None, "OpenAI-compatible endpoint URL (default: "
+                                  "$OPENAI_BASE_URL, else OpenAI's when OPENAI_API_KEY is set)")
     sampler: str = option("prior", "belief sampler (prior: learned from train games; random: "
                           "the paper's LLM-DP-random; llm: the paper's LLM-DP)",
                           choices="SAMPLERS")
@@ -64,7 +68,12 @@ class RunConfig:
                           choices="PLANNERS")
     planner_timeout: float = option(DEFAULT_TIMEOUT_S, "seconds per planning problem",
                                     positive=True)
-    limit: int | None = option(None, "only the first K games", minimum=1, type=int)
+    limit: int | None = option(None, "only K games, spread over the task types (round-robin in "
+                               "the table's order, the same games for every seed; default: "
+                               "every game)", minimum=1, type=int, metavar="K")
+    first: int | None = option(None, "only the first K games by name (how --limit chose before; "
+                               "to resume such a run; default: every game)", minimum=1,
+                               type=int, metavar="K")
     workers: int = option(os.cpu_count() or 1, "episodes played in parallel processes "
                           "(default: number of cores)", minimum=1)
     react_show_admissible: bool = option(False, "ReAct: append the admissible commands to each "
@@ -72,8 +81,14 @@ class RunConfig:
     react_max_context: int = option(16384, "ReAct: stop an episode whose conversation would "
                                     "exceed this many tokens", minimum=1)
     retry_errors: bool = option(False, "re-run only the episodes that ended in an error")
+    max_consecutive_errors: int = option(3, "stop the run when this many episodes in a row fail "
+                                         "with the same LLM or environment error (0: never)",
+                                         minimum=0, metavar="K")
+    endpoint_check: bool = option(True, "skip the check, before the run, that the LLM endpoint "
+                                  "answers with the model (e.g. to replay a run from its "
+                                  "response cache with no server)", flag="--no-endpoint-check")
     progress: bool = option(True, "no progress bar", flag="--no-progress")
-    cache: str | None = option(None, "LLM response cache file (default "
+    cache: str | None = option(None, "LLM response cache file (default: "
                                "~/.cache/llmdp/responses.sqlite)", metavar="PATH")
     no_cache: bool = option(False, "ask the LLM every time: no response cache")
     llm_timeout: float = option(LLM_TIMEOUT_S, "seconds to wait for one LLM answer before retrying",
@@ -131,7 +146,8 @@ class RunConfig:
 
 # Fields that do not change what a run computes: a resumed run may differ in these.
 # The LLM cache and its patience only change how answers are fetched, not which ones.
-NOT_IDENTITY = {"out", "limit", "workers", "data", "retry_errors", "progress",
+NOT_IDENTITY = {"out", "limit", "first", "workers", "data", "retry_errors", "progress",
+                "max_consecutive_errors", "endpoint_check",  # when to stop, not what to compute
                 "cache", "no_cache", "llm_timeout", "llm_retries",
                 "executor", "ray_address",  # where episodes run, not what they compute
                 "fast_engine",  # the memoised engine gives the same text, only sooner
@@ -190,6 +206,13 @@ def endpoint_configured(config: RunConfig) -> bool:
                 or os.environ.get("OPENAI_API_KEY"))
 
 
+def check_selection(limit: int | None, first: int | None) -> None:
+    """--limit and --first choose games two ways; only one may be given."""
+    if limit is not None and first is not None:
+        raise ConfigError("--limit K (spread over the task types) and --first K (the first by "
+                          "name) choose games two ways: pass one of them")
+
+
 def check_combinations(config: RunConfig) -> None:
     """Options that contradict each other, or need something that is not there."""
     if config.ray_address is not None and config.executor != "ray":
@@ -198,6 +221,7 @@ def check_combinations(config: RunConfig) -> None:
     if config.ray_address is not None and not config.ray_address.strip():
         raise ConfigError("--ray-address is empty: pass host:port, ray://host:port, auto or "
                           "local, or leave it out")
+    check_selection(config.limit, config.first)
     if config.cache is not None and config.no_cache:
         raise ConfigError("--cache PATH and --no-cache contradict each other: pass one of them")
     if config.resample_every_replan and config.sampler != "llm":

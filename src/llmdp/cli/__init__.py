@@ -19,6 +19,7 @@ HELP = {
     "play": "play one game in the terminal, with the agent's hints",
     "replay": "play each game's expert walkthrough (smoke test, env speed)",
     "ablate": "a sampler x selector x n grid on a split, as one table",
+    "paper": "the paper's Table 1 (LLM-DP, LLM-DP-random, ReAct) over seeds on your endpoint",
     "prior": "fit the location prior on train games, or show what it believes",
     "bench": "speed benchmarks: planner paths, or env vs agent and workers",
     "data": "make an environment's games ahead of time (tw-cooking), or check them (alfworld)",
@@ -26,7 +27,10 @@ HELP = {
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    """The `llmdp` parser: one subparser per command, each with its defaults in --help."""
+    from llmdp.cli.parser import Parser
+
+    parser = Parser(
         prog="llmdp", description="LLM Dynamic Planner: an LLM and a classical planner playing "
         "text games (ALFWorld).")
     from llmdp import __version__
@@ -35,10 +39,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for name in COMMANDS:
         module = COMMANDS[name]
-        command = sub.add_parser(name, help=HELP[name], description=HELP[name],
-                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+        command = sub.add_parser(name, help=HELP[name], description=HELP[name])
         importlib.import_module(module).add_arguments(command)
-        command.set_defaults(_module=module)
+        command.set_defaults(_module=module, _parser=command)
     return parser
 
 

@@ -12,7 +12,7 @@ from llmdp.eval.tables import FORMATS, print_summary, render, summarize
 from llmdp.files import write_text_atomically
 
 SUFFIX_FORMATS = {".md": "markdown", ".markdown": "markdown", ".csv": "csv", ".tex": "latex",
-                  ".txt": "rich"}
+                  ".txt": "rich", ".json": "json"}
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -22,10 +22,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--format", choices=FORMATS, default=None,
                         help="table format (default: from --out's suffix, else rich)")
     parser.add_argument("--out", type=Path, default=None, metavar="FILE",
-                        help="write the tables to FILE instead of printing them")
+                        help="write the tables to FILE instead of printing them (default: print)")
     parser.add_argument("--html", type=Path, default=None, metavar="FILE",
                         help="also write a self-contained HTML report (tables, plots, "
-                        "episode viewer) to FILE, e.g. runs/NAME/report.html")
+                        "episode viewer) to FILE, e.g. runs/NAME/report.html (default: none)")
 
 
 def main(args: argparse.Namespace) -> int:
@@ -40,6 +40,9 @@ def main(args: argparse.Namespace) -> int:
         print_summary(summary, console)
     else:
         sys.stdout.write(render(summary, fmt))
+    if args.out is not None or fmt != "rich":  # the tables went elsewhere: warnings to stderr
+        for warning in summary.warnings:
+            print(f"llmdp: warning: {warning}", file=sys.stderr)
     if args.html is not None:
         from llmdp.eval.report import write_html
 

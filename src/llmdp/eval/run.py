@@ -3,24 +3,30 @@
 Re-running the same configuration resumes it: finished games (already in results.jsonl) are
 skipped, a line cut short by a crash is repaired, and a different configuration in the same
 folder is refused. `--retry-errors` re-runs only the episodes that ended in an error. Episodes
-are played by the configured executor; the tables are printed at the end and on Ctrl-C.
+are played by the configured executor; the tables are printed, and summary.json written, at the
+end and on Ctrl-C.
 """
 
 from __future__ import annotations
 
 import signal
 import threading
+import time
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from pathlib import Path
 
 from rich.console import Console
 
 from llmdp.config import RunConfig, check_resume
 from llmdp.envs.contract import Game
+from llmdp.eval.failures import RepeatedFailures
+from llmdp.eval.figures import Run
 from llmdp.eval.records import EpisodeResult
 from llmdp.eval.run_folder import RunFolder
+from llmdp.eval.selection import select_games
+from llmdp.eval.summary import run_context, run_summary
 from llmdp.registry import ENVIRONMENTS, EXECUTORS
 
 
@@ -47,54 +53,121 @@ def ctrl_c_deferred() -> Iterator[None]:
             raise KeyboardInterrupt
 
 
-def run(config: RunConfig, console: Console | None = None) -> int:
-    """Play the run (resuming it), print the tables; 0 when done, 130 when interrupted."""
-    from llmdp.eval.progress import Progress
-    from llmdp.eval.tables import print_table
+def check_endpoint_first(config: RunConfig, todo: list[Game], console: Console) -> None:
+    """One cheap request before any episode when a part of the run needs the LLM: a dead
+    endpoint stops here in seconds (LLMError, exit 2) instead of failing every game slowly."""
+    from llmdp.llm.probe import check_endpoint, needs_endpoint
 
-    console = console or Console(stderr=False)
-    executor_class = EXECUTORS.get(config.executor)
-    executor_class.check(config)
-    games = ENVIRONMENTS.get(config.env).list_games(config.split, config.data, config.settings)
-    if config.limit is not None:
-        games = games[: config.limit]
+    if todo and config.endpoint_check and needs_endpoint(config):
+        note = check_endpoint(config)
+        console.print(f"LLM: {note}", style="dim", markup=False, highlight=False)
+
+
+def open_folder(config: RunConfig, games: list[Game],
+                console: Console) -> tuple[RunFolder, list[EpisodeResult], list[Game]]:
+    """The run folder, its results and the games still to play; nothing is written before the
+    configuration is known to fit the folder and the endpoint answered."""
     folder = RunFolder(Path(config.out))
-    folder.prepare()
     check_resume(config, folder.path)
+    results = folder.load()
+    kept = [r for r in results if not r.error] if config.retry_errors else results
+    todo = pending_games(games, kept)
+    check_endpoint_first(config, todo, console)
+    folder.prepare()
     folder.config.write_text(config.to_json(), encoding="utf-8")
     dropped = folder.repair()
     if dropped:
         console.print(f"repaired {folder.results}: dropped {dropped} truncated line(s)")
-    results = folder.load()
-    if config.retry_errors:
-        kept = [r for r in results if not r.error]
-        if len(kept) != len(results):
-            folder.rewrite(kept)
-            console.print(f"retrying {len(results) - len(kept)} episode(s) that ended in an error")
-        results = kept
-    todo = pending_games(games, results)
+        results = folder.load()
+        kept = [r for r in results if not r.error] if config.retry_errors else results
+    if len(kept) != len(results):
+        folder.rewrite(kept)
+        console.print(f"retrying {len(results) - len(kept)} episode(s) that ended in an error")
+    return folder, kept, pending_games(games, kept)
+
+
+def run(config: RunConfig, console: Console | None = None) -> int:
+    """Play the run (resuming it) and print the tables. The exit code: 0 when every episode was
+    played, 1 when some failed or repeated failures stopped the run, 130 when interrupted."""
+    from llmdp.eval.provenance import now
+
+    started_at, clock = now(), time.monotonic()
+    console = console or Console(stderr=False)
+    executor_class = EXECUTORS.get(config.executor)
+    executor_class.check(config)
+    environment = ENVIRONMENTS.get(config.env)
+    # config.json says which data folder was used ("data" is no part of a run's identity).
+    config = replace(config, data=str(environment.data_folder(config.data)))
+    split = environment.list_games(config.split, config.data, config.settings)
+    games = select_games(split, environment.task_types, config.limit, config.first)
+    folder, results, todo = open_folder(config, games, console)
     names = {g.name for g in games}
     done = [r for r in results if r.game in names]
     if len(todo) < len(games):
         console.print(f"resuming {folder.path}: {len(games) - len(todo)} of {len(games)} "
                       "games done")
-    interrupted = False
+    ending = play(config, folder, todo, done, len(games), console)
+    with ctrl_c_deferred():
+        context = run_context(config, environment, len(split), games,
+                              _status(ending, done, games), started_at, time.monotonic() - clock)
+        folder.write_summary(run_summary(Run(folder.path, asdict(config), tuple(done)),
+                                         environment.task_types, context))
+    return close(config, folder, done, ending, console, len(split))
+
+
+def _status(ending: BaseException | None, done: list[EpisodeResult], games: list[Game]) -> str:
+    if isinstance(ending, KeyboardInterrupt):
+        return "interrupted"
+    if isinstance(ending, RepeatedFailures):
+        return "stopped"
+    return "finished" if len({r.game for r in done}) >= len(games) else "incomplete"
+
+
+def play(config: RunConfig, folder: RunFolder, todo: list[Game], done: list[EpisodeResult],
+         total: int, console: Console) -> BaseException | None:
+    """Play ``todo``, recording each episode as it ends (into ``done`` too); what ended the run
+    early (Ctrl-C, repeated failures), or None."""
+    from llmdp.eval.failures import FailureWatch
+    from llmdp.eval.progress import Progress
+
+    watch = FailureWatch(config.max_consecutive_errors, console)
     quiet = None if config.progress else True
-    with Progress(total=len(games), done=done, quiet=quiet, console=console) as bar:
+    with Progress(total=total, done=done, quiet=quiet, console=console) as bar:
 
         def on_result(result: EpisodeResult, trace: list[dict]) -> None:
             with ctrl_c_deferred():
                 folder.record(result, trace)
                 done.append(result)
                 bar.update(result)
+            watch.see(result)
 
         try:
-            executor_class(config, console).run(todo, on_result)
-        except KeyboardInterrupt:
-            interrupted = True
-    print_table(done, console, config=asdict(config), title=f"{folder.path}")
-    console.print(f"results: {folder.results}")
-    if interrupted:
+            EXECUTORS.get(config.executor)(config, console).run(todo, on_result)
+        except (KeyboardInterrupt, RepeatedFailures) as exc:
+            return exc
+    return None
+
+
+def close(config: RunConfig, folder: RunFolder, done: list[EpisodeResult],
+          ending: BaseException | None, console: Console, split_games: int) -> int:
+    """The tables, then why the run ended and what to do next; the exit code."""
+    from llmdp.eval.failures import closing_hint
+    from llmdp.eval.tables import print_table
+
+    print_table(done, console, config=asdict(config), title=f"{folder.path}",
+                split_games=split_games)
+    console.print(f"results: {folder.results} (summary: {folder.summary.name})", markup=False,
+                  highlight=False)
+    if isinstance(ending, KeyboardInterrupt):
         console.print("interrupted: re-run the same command to resume", style="yellow")
         return 130
+    if isinstance(ending, RepeatedFailures):
+        console.print(f"llmdp: {ending}", style="bold red", markup=False, highlight=False)
+        console.print("fix the cause, then re-run the same command with --retry-errors (or "
+                      "--max-consecutive-errors 0 to never stop)", style="yellow")
+        return 1
+    hint = closing_hint(done)
+    if hint:
+        console.print(hint, style="yellow", markup=False, highlight=False)
+        return 1
     return 0

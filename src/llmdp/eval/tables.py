@@ -27,8 +27,8 @@ from llmdp.eval.figures import (
 )
 from llmdp.eval.records import EpisodeResult
 
-FORMATS = ("rich", "markdown", "csv", "latex")
-Format = Literal["rich", "markdown", "csv", "latex"]
+FORMATS = ("rich", "markdown", "csv", "latex", "json")
+Format = Literal["rich", "markdown", "csv", "latex", "json"]
 
 __all__ = ["FORMATS", "ReportError", "Row", "Run", "RunFigures", "Stat", "Summary", "summarize"]
 
@@ -118,11 +118,12 @@ def paper_tables(summary: Summary) -> tuple[TableSpec, TableSpec]:
 
 
 def render(summary: Summary, fmt: Format = "rich") -> str:
-    """The two tables as text in one of FORMATS (rich = box-drawn plain text)."""
+    """The two tables as text in one of FORMATS (rich = box-drawn plain text; json = the
+    rows with every run's summary, `eval.summary.report_json`)."""
     if fmt == "rich":
         buffer = io.StringIO()
         console = Console(file=buffer, width=200, color_system=None, highlight=False)
-        print_summary(summary, console)
+        print_summary(summary, console, compact=False)
         return buffer.getvalue()
     if fmt == "markdown":
         return _markdown(summary)
@@ -130,6 +131,12 @@ def render(summary: Summary, fmt: Format = "rich") -> str:
         return _csv(summary)
     if fmt == "latex":
         return _latex(summary)
+    if fmt == "json":
+        import json
+
+        from llmdp.eval.summary import report_json
+
+        return json.dumps(report_json(summary), indent=1) + "\n"
     raise ReportError(f"unknown table format {fmt!r}: choose one of {', '.join(FORMATS)}")
 
 
@@ -153,10 +160,35 @@ def rich_tables(summary: Summary) -> list[RichTable]:
     return tables
 
 
-def print_summary(summary: Summary, console: Console) -> None:
-    """Print both tables to a rich console (colours where it supports them)."""
-    for table in rich_tables(summary):
-        console.print(table)
+def print_summary(summary: Summary, console: Console, compact: bool | None = None) -> None:
+    """Print both tables to a rich console (colours where it supports them), then any
+    warning about how runs were grouped. ``compact`` (default: when the console is not a
+    terminal or the full tables do not fit) numbers the rows and names them above the tables
+    (`eval.compact`)."""
+    from llmdp.eval.compact import fits
+
+    full = rich_tables(summary)
+    if compact is None:
+        compact = not console.is_terminal or not fits(full, console)
+    for renderable in compact_layout(summary, console) if compact else full:
+        console.print(renderable)
+    for warning in summary.warnings:
+        console.print(f"warning: {warning}", style="yellow", markup=False, highlight=False)
+
+
+def compact_layout(summary: Summary, console: Console) -> list:
+    """The compact layout's parts: every figure if they fit the console, else success per task
+    type and overall, LLM tokens and errors; and episode length per task type and overall."""
+    from rich.table import Table as RichTable
+
+    from llmdp.eval.compact import compact_renderables, fits
+
+    accuracy, length = paper_tables(summary)
+    n = len(summary.columns)
+    every = compact_renderables([accuracy, length], [list(range(n + 4)), list(range(n))])
+    if fits([r for r in every if isinstance(r, RichTable)], console):
+        return every
+    return compact_renderables([accuracy, length], [[*range(n), n, n + 3], list(range(n))])
 
 
 def print_table(
@@ -165,14 +197,16 @@ def print_table(
     *,
     config: dict | None = None,
     title: str | None = None,
+    split_games: int | None = None,
 ) -> None:
     """The paper's tables for one run in memory: the end of `llmdp eval`, or after Ctrl-C."""
     if title:
-        console.print(title, style="bold", highlight=False)
+        console.print(title, style="bold", highlight=False, markup=False)
     if not results:
         console.print("no finished episode yet: nothing to tabulate", highlight=False)
         return
-    summary = summarize_runs([Run(None, dict(config or {}), tuple(results))])
+    known = {"games": {"split": split_games}} if split_games else {}
+    summary = summarize_runs([Run(None, dict(config or {}), tuple(results), known)])
     print_summary(summary, console)
 
 
@@ -195,12 +229,13 @@ def _markdown(summary: Summary) -> str:
             name = _md_escape(f"{label} [{note}]")
             out.append("| " + " | ".join([name, *(_joined(c) for c in cells)]) + " |")
         out.append(f"\n{spec.caption}\n")
+    out += [f"**Warning:** {_md_escape(warning)}\n" for warning in summary.warnings]
     return "\n".join(out)
 
 
 def _csv(summary: Summary) -> str:
     """One line per row with every figure as a number (mean and sd columns), for scripts."""
-    header = ["label", "seeds", "runs", "errors_total"]
+    header = ["label", "seeds", "runs", "errors_total"]  # ..., then "games" last
     metrics: list[tuple[str, Callable[[Row], Stat]]] = []
     metrics.append(("episodes", lambda row: row.episodes))
     metrics += [(f"success_{c}", lambda row, c=c: row.success[c]) for c in summary.columns]
@@ -212,6 +247,7 @@ def _csv(summary: Summary) -> str:
     ]
     for name, _ in metrics:
         header += [name, f"{name}_sd"]
+    header.append("games")  # "12/134 games" for part of a split, else empty
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(header)
@@ -225,7 +261,7 @@ def _csv(summary: Summary) -> str:
         for _, get in metrics:
             stat = get(row)
             line += [_number(stat.mean), _number(stat.sd)]
-        writer.writerow(line)
+        writer.writerow([*line, row.coverage or ""])
     return buffer.getvalue()
 
 
@@ -270,4 +306,5 @@ def _latex(summary: Summary) -> str:
     out += [r"\caption{Summary of model performance" +
             (f" on {latex_escape(', '.join(summary.splits))}" if summary.splits else "") + ".}",
             r"\end{table*}", ""]
-    return "\n".join(out)
+    out += [f"% warning: {' '.join(w.split())}" for w in summary.warnings]
+    return "\n".join(out) + ("\n" if summary.warnings else "")
