@@ -56,8 +56,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     show.set_defaults(_parser=show)
 
 
-def check_split(split: str, force: bool) -> None:
-    """Refuse to learn from evaluation games unless told to."""
+def check_split(split: str, force: bool, env: str = "alfworld") -> None:
+    """Refuse to learn from evaluation games unless told to (tw-cooking: any seeds within
+    its train range are train games)."""
+    if env == "tw-cooking" and split != TRAIN:
+        from llmdp.envs.tw_cooking.settings import SPLITS as COOKING_SPLITS
+        from llmdp.envs.tw_cooking.settings import split_seeds
+
+        if set(split_seeds(split)) <= set(COOKING_SPLITS[TRAIN]):
+            return
     if split != TRAIN and not force:
         raise ConfigError(
             f"refusing to fit the prior on split {split!r}: its games are for evaluation, and "
@@ -93,7 +100,7 @@ def _write(out: Path, text: str) -> None:
 
 
 def fit_command(args: argparse.Namespace, console: Console) -> int:
-    check_split(args.split, args.force)
+    check_split(args.split, args.force, getattr(args, "env", "alfworld"))
     if getattr(args, "env", "alfworld") == "tw-cooking":
         return fit_cooking(args, console)
     if args.split not in SPLITS:

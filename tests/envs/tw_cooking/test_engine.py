@@ -10,7 +10,6 @@ from llmdp.envs.contract import check_env
 from llmdp.envs.tw_cooking.engine import (
     OBJECTIVE,
     CookingEnv,
-    is_refusal,
     split_status,
 )
 from tests.envs.tw_cooking.small_games import small_games
@@ -81,11 +80,15 @@ def test_the_contract_holds() -> None:
     check_env(CookingEnv(small_games()[1], step_limit=6))
 
 
-def test_status_lines_and_refusal_texts() -> None:
+def test_status_lines() -> None:
     text, room = split_status("\nYou drop the knife.\n\n\n>   -= Living Room =-3/17")
     assert (text, room) == ("You drop the knife.", "Living Room")
     assert split_status("  no status here ") == ("no status here", None)
-    assert is_refusal("You need to take the red potato first.")
-    assert is_refusal("You have to open the sliding patio door first.")
-    assert is_refusal("Which do you mean, the red potato or the purple potato?")
-    assert not is_refusal("You take the knife from the counter.")
+
+
+def test_a_refused_command_has_no_effect_and_says_what_the_parser_read(env) -> None:
+    env.reset()
+    refused = env.step("take the moon")
+    assert refused.no_effect and refused.info["kind"] == "unknown_object"
+    looked = env.step("look")
+    assert not looked.no_effect and looked.info["kind"] == "look"
