@@ -15,6 +15,10 @@ client does not retry, so a test that under-scripts fails fast. Usage is compute
 server itself with cl100k_base from ``bpe_openai``: prompt = tokens of all message contents,
 completion = tokens of the answer.
 
+Hostile replies, for the client's defences: ``Reply.drip(text, part)`` sends the headers or
+the body one byte at a time (``drip_s`` apart); ``echo_key=True`` puts the request's bearer
+token wherever the text says ``{key}``; ``usage=`` any JSON value sends that as ``usage``.
+
 It is bounded: it listens on 127.0.0.1 only, makes no outgoing traffic, stops itself after
 ``lifetime_s`` and refuses requests beyond ``max_requests``.
 """
@@ -28,7 +32,7 @@ import time
 import warnings
 from collections import deque
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cache
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
@@ -72,7 +76,10 @@ class Reply:
     body: bytes | None = None  # sent as is instead of a chat completion
     content_type: str = "application/json"
     drop: bool = False  # read the request, then close the socket without answering
-    usage: bool = True  # include a `usage` object
+    usage: Any = True  # True: the server's own counts; False: none; anything else: sent as is
+    drip: str = ""  # "headers" or "body": send that part one byte at a time
+    drip_s: float = 0.0  # seconds between dripped bytes
+    echo_key: bool = False  # replace "{key}" in the text by the request's bearer token
 
     @classmethod
     def error(
@@ -96,6 +103,11 @@ class Reply:
         return cls(drop=True)
 
     @classmethod
+    def dripped(cls, text: str, part: str, drip_s: float = 0.2) -> Reply:
+        """A correct answer whose headers or body come one byte every ``drip_s`` seconds."""
+        return cls(text=text, drip=part, drip_s=drip_s)
+
+    @classmethod
     def slow(cls, text: str, delay_s: float) -> Reply:
         """A correct answer that only starts after ``delay_s`` seconds."""
         return cls(text=text, delay_s=delay_s)
@@ -110,6 +122,11 @@ class Request:
     headers: dict[str, str]
     body: Any
     raw: bytes
+
+    @property
+    def route(self) -> str:
+        """The path without its query string or a trailing slash."""
+        return self.path.partition("?")[0].rstrip("/")
 
     @property
     def messages(self) -> list[dict[str, Any]]:
@@ -228,7 +245,7 @@ class ScriptedOpenAIServer:
     @property
     def chat_requests(self) -> list[Request]:
         """Only the chat completion requests."""
-        return [r for r in self.requests if r.path.rstrip("/").endswith("/chat/completions")]
+        return [r for r in self.requests if r.route.endswith("/chat/completions")]
 
     # -- serving (called from the handler thread) -------------------------------------------
     def _record(self, request: Request) -> int:
@@ -280,12 +297,29 @@ def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:
             except (BrokenPipeError, ConnectionResetError):
                 pass  # the client gave up (a timeout test): nothing to do
 
+        def _drip(self, reply: Reply, body: bytes) -> None:
+            """The whole response by hand, the chosen part one byte at a time."""
+            head = (f"HTTP/1.1 {reply.status} OK\r\nContent-Type: application/json\r\n"
+                    f"Content-Length: {len(body)}\r\nConnection: close\r\n\r\n").encode()
+            fast, slow = (b"", head + body) if reply.drip == "headers" else (head, body)
+            self.close_connection = True
+            try:
+                self.wfile.write(fast)
+                self.wfile.flush()
+                for i in range(len(slow)):
+                    if server._stopping.wait(reply.drip_s):
+                        return
+                    self.wfile.write(slow[i : i + 1])
+                    self.wfile.flush()
+            except (BrokenPipeError, ConnectionResetError, OSError):
+                pass  # the client gave up: what a deadline is for
+
         def _json(self, status: int, payload: Any) -> None:
             self._send(status, json.dumps(payload).encode(), "application/json", {})
 
         def do_GET(self) -> None:
             self._read()
-            if self.path.rstrip("/").endswith("/models"):
+            if self.path.partition("?")[0].rstrip("/").endswith("/models"):
                 data = [
                     {"id": m, "object": "model", "created": 0, "owned_by": "tests"}
                     for m in server.models
@@ -296,7 +330,7 @@ def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:
 
         def do_POST(self) -> None:
             request = self._read()
-            if not request.path.rstrip("/").endswith("/chat/completions"):
+            if not request.route.endswith("/chat/completions"):
                 self._json(404, {"error": {"message": f"no route {self.path}", "type": "scripted"}})
                 return
             if self._n > server.max_requests or server._stopping.is_set():
@@ -313,6 +347,13 @@ def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:
                     self.connection.shutdown(socket.SHUT_RDWR)
                 except OSError:
                     pass
+                return
+            if reply.echo_key:
+                auth = {k.lower(): v for k, v in request.headers.items()}.get("authorization", "")
+                token = auth.partition(" ")[2]
+                reply = replace(reply, text=reply.text.replace("{key}", token))
+            if reply.drip:
+                self._drip(reply, reply.body or self._completion(request, reply))
                 return
             if reply.body is not None:
                 self._send(reply.status, reply.body, reply.content_type, reply.headers)
@@ -335,7 +376,9 @@ def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:
                     }
                 ],
             }
-            if reply.usage:
+            if reply.usage is not True and reply.usage is not False:
+                payload["usage"] = reply.usage
+            elif reply.usage:
                 prompt, completion = prompt_tokens(request.messages), count_tokens(reply.text)
                 server._count_usage(prompt, completion)
                 payload["usage"] = {

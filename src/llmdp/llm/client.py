@@ -2,7 +2,9 @@
 
 The official ``openai`` package does the HTTP; its own retries are off (``max_retries=0``) so
 that every attempt is counted here and the final error names the endpoint, the status and the
-fix. The API key is held in memory only: it is never part of a message, a repr or a pickle.
+fix. Each attempt has a deadline on the whole request and a cap on the answer's size
+(`transport`). The API key is held in memory only: it is never part of a message, a repr or a
+pickle, and every text that leaves the client (answers, errors) is cleaned (`redact`).
 """
 
 from __future__ import annotations
@@ -11,17 +13,27 @@ import email.utils
 import json
 import os
 import random
+import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
-from urllib.parse import urlsplit, urlunsplit
+from urllib.parse import parse_qsl, urlsplit, urlunsplit
 
 from llmdp.errors import LLMError
-from llmdp.llm.usage import count_message_tokens, count_tokens
+from llmdp.llm.transport import (
+    MAX_ANSWER_BYTES,
+    AnswerTooLarge,
+    BoundedHTTP,
+    DeadlineExceeded,
+    call_with_deadline,
+)
+from llmdp.llm.usage import checked_usage, count_message_tokens, count_tokens
+from llmdp.redact import add_secret, clean_text, public_url, url_credentials
 
 DEFAULT_MODEL = "gpt-4o-mini"
-DEFAULT_TIMEOUT_S = 60.0  # seconds for one answer (`--llm-timeout`)
+DEFAULT_TIMEOUT_S = 60.0  # seconds for one whole request (`--llm-timeout`)
+MAX_TIMEOUT_S = 3600.0
 OPENAI_BASE_URL = "https://api.openai.com/v1"
 # Local servers (vLLM, Ollama, llama.cpp) accept any bearer token; the SDK insists on one.
 PLACEHOLDER_KEY = "no-key"
@@ -93,11 +105,15 @@ class _Retryable(Exception):
 
 def redact_url(url: str) -> str:
     """The URL without user info, query or fragment, so that errors never leak credentials."""
+    return public_url(url) or ""
+
+
+def request_url(url: str) -> tuple[str, dict[str, str]]:
+    """The base URL requests are built on (no query: the SDK appends paths to it) and the
+    query fields to send with every request (``?api_key=...`` stays a query field)."""
     parts = urlsplit(url)
-    host = parts.hostname or ""
-    if parts.port is not None:
-        host = f"{host}:{parts.port}"
-    return urlunsplit((parts.scheme, host, parts.path.rstrip("/"), "", ""))
+    base = urlunsplit((parts.scheme, parts.netloc, parts.path.rstrip("/"), "", ""))
+    return base, dict(parse_qsl(parts.query, keep_blank_values=True))
 
 
 def parse_retry_after(headers: Mapping[str, str] | None) -> float | None:
@@ -134,12 +150,18 @@ class ChatClient:
         retry: RetryPolicy | None = None,
         sleep: Callable[[float], None] = time.sleep,
         seed: int | None = None,
+        max_answer_bytes: int = MAX_ANSWER_BYTES,
     ) -> None:
         if not model:
             raise LLMError("no model name given: pass --model (e.g. --model gpt-4o-mini)")
+        if not 0 < timeout_s <= MAX_TIMEOUT_S:
+            raise LLMError(f"the LLM timeout must be above 0 and at most {MAX_TIMEOUT_S:g} s "
+                           f"(got {timeout_s:g}): pass --llm-timeout S within that range")
         self.model = model
         self.base_url = (base_url or OPENAI_BASE_URL).rstrip("/")
         self.endpoint = redact_url(self.base_url)
+        for secret in (api_key, *url_credentials(self.base_url)):
+            add_secret(secret)
         self.timeout_s = timeout_s
         self.temperature = temperature
         self.retry = retry or RetryPolicy()
@@ -147,6 +169,7 @@ class ChatClient:
         self._api_key = api_key or PLACEHOLDER_KEY
         self._sleep = sleep
         self._rng = random.Random(seed)
+        self._http = BoundedHTTP(max_answer_bytes)
         self._openai: Any = None
 
     def __repr__(self) -> str:
@@ -163,6 +186,7 @@ class ChatClient:
     def __setstate__(self, state: dict[str, Any]) -> None:
         self.__dict__.update(state)
         self._api_key = os.environ.get("OPENAI_API_KEY") or PLACEHOLDER_KEY
+        add_secret(self._api_key)
 
     def request_params(self, params: Mapping[str, Any]) -> dict[str, Any]:
         """The parameters actually sent (defaults filled in); the cache keys on these."""
@@ -202,13 +226,30 @@ class ChatClient:
         if self._openai is None:
             import openai
 
+            base, query = request_url(self.base_url)
             self._openai = openai.OpenAI(
-                base_url=self.base_url,
+                base_url=base,
                 api_key=self._api_key,
                 timeout=self.timeout_s,
                 max_retries=0,
+                default_query=query or None,
+                http_client=self._http.client(),
             )
         return self._openai
+
+    def _abandon(self) -> None:
+        """Close the HTTP client under a request past its deadline; the next one opens anew."""
+        stale, self._openai = self._openai, None
+        if stale is not None:  # closing waits for the stuck read's lock: not on this thread
+            threading.Thread(target=stale.close, name="llmdp-llm-close", daemon=True).start()
+
+    def _send(self, messages: list[dict[str, Any]], params: dict[str, Any]) -> Any:
+        """One request, whole or DeadlineExceeded: connect, headers and body within the timeout."""
+        client = self._client()
+        self._http.start(self.timeout_s)
+        return call_with_deadline(
+            lambda: client.chat.completions.create(model=self.model, messages=messages, **params),
+            self.timeout_s, self._abandon)
 
     def _attempt(
         self, messages: list[dict[str, Any]], params: dict[str, Any], n: int
@@ -216,14 +257,18 @@ class ChatClient:
         import openai
 
         try:
-            response = self._client().chat.completions.create(
-                model=self.model, messages=messages, **params
-            )
-        except openai.APITimeoutError as exc:
+            response = self._send(messages, params)
+        except (openai.APITimeoutError, DeadlineExceeded) as exc:
             raise _Retryable(
                 f"no answer within {self.timeout_s:g} s",
                 "raise the timeout (--llm-timeout), use a faster model, or check the server load",
             ) from exc
+        except AnswerTooLarge as exc:
+            self.stats.failures += 1
+            raise LLMError(
+                f"LLM endpoint {self.endpoint} (model {self.model}) sent {exc}: not a chat "
+                "answer. Fix: check --base-url; the server must answer with one chat completion"
+            ) from None
         except openai.APIConnectionError as exc:
             cause = exc.__cause__ or exc
             raise _Retryable(
@@ -289,11 +334,10 @@ class ChatClient:
             text = ""
         if not isinstance(text, str):
             raise self._malformed("message content is not text")
-        usage = getattr(response, "usage", None)
-        prompt = getattr(usage, "prompt_tokens", None)
-        completion = getattr(usage, "completion_tokens", None)
-        if isinstance(prompt, int) and isinstance(completion, int):
-            return Completion(text, prompt, completion, attempts=n)
+        text = clean_text(text)
+        usage = checked_usage(getattr(response, "usage", None))
+        if usage is not None:
+            return Completion(text, *usage, attempts=n)
         return Completion(
             text,
             count_message_tokens(messages),
@@ -313,14 +357,14 @@ class ChatClient:
         if not message:
             return ""
         text = message if isinstance(message, str) else json.dumps(message)
-        text = " ".join(text.split())
+        text = self._redact(" ".join(text.split()))  # before cutting: half a key is a key too
         return f" ({text[:200]})"
 
     def _redact(self, text: str) -> str:
         key = self._api_key
         if key and key != PLACEHOLDER_KEY and len(key) >= 4:
             text = text.replace(key, "[redacted]")
-        return text
+        return clean_text(text)
 
 
 def from_env(

@@ -43,3 +43,18 @@ def count_message_tokens(messages: Iterable[Mapping[str, Any]]) -> int:
     left out so the estimate is a reproducible lower bound.
     """
     return sum(count_tokens(message_text(m)) for m in messages)
+
+
+MAX_CALL_TOKENS = 10_000_000  # more than any context window: a count above it is garbage
+
+
+def checked_usage(usage: Any) -> tuple[int, int] | None:
+    """(prompt, completion) tokens if the server's ``usage`` holds two plausible counts
+    (whole numbers from 0 to MAX_CALL_TOKENS), else None: the caller estimates and marks it."""
+    if isinstance(usage, Mapping):
+        counts = (usage.get("prompt_tokens"), usage.get("completion_tokens"))
+    else:
+        counts = (getattr(usage, "prompt_tokens", None), getattr(usage, "completion_tokens", None))
+    if all(type(c) is int and 0 <= c <= MAX_CALL_TOKENS for c in counts):
+        return counts[0], counts[1]
+    return None
