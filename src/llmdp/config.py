@@ -187,6 +187,11 @@ def endpoint_configured(config: RunConfig) -> bool:
                 or os.environ.get("OPENAI_API_KEY"))
 
 
+def uses_llm(config: RunConfig) -> bool:
+    """Whether the run asks an LLM (its goals, its sampler, or the ReAct agent)."""
+    return config.agent == "react" or "llm" in (config.language, config.sampler)
+
+
 def check_combinations(config: RunConfig) -> None:
     """Options that contradict each other, or need something that is not there."""
     if config.ray_address is not None and config.executor != "ray":

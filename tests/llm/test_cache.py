@@ -155,3 +155,42 @@ def test_parallel_worker_processes_share_one_file(tmp_path):
     cache = ResponseCache(path)
     assert len(cache) == 180
     assert cache.get("2-59").text == "answer 2 59"
+
+
+def test_an_answer_from_one_endpoint_is_never_replayed_to_another(tmp_path):
+    from tests.support.openai_server import ScriptedOpenAIServer
+
+    with ScriptedOpenAIServer(["from A"]) as a, ScriptedOpenAIServer(["from B"]) as b:
+        assert cached_client(a, tmp_path / "c.sqlite").complete(ASK).text == "from A"
+        assert cached_client(b, tmp_path / "c.sqlite").complete(ASK).text == "from B"
+    assert cache_key("m", ASK, {}, "http://a/v1") != cache_key("m", ASK, {}, "http://b/v1")
+
+
+def test_echoed_keys_surrogates_and_huge_counts_are_stored_clean(tmp_path):
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    cache.put("k", "m", Completion(f"key {KEY}, half \udc80", 10**30, -4))
+    hit = cache.get("k")
+    assert hit.text == "key [redacted], half \ufffd"
+    assert (hit.prompt_tokens, hit.completion_tokens) == (10_000_000, 0)
+    cache.close()
+    assert KEY.encode() not in (tmp_path / "c.sqlite").read_bytes()
+
+
+@pytest.mark.parametrize("damage", ["garbage", "foreign"])
+def test_a_damaged_cache_stops_eval_before_any_episode(tmp_path, damage, capsys, monkeypatch):
+    import sqlite3
+
+    from llmdp.cli import main as llmdp
+
+    path = tmp_path / "c.sqlite"
+    if damage == "garbage":
+        path.write_bytes(b"SQLite format 3\x00" + b"\xff" * 5000)
+    else:
+        with sqlite3.connect(path) as conn:
+            conn.execute("CREATE TABLE responses (id INTEGER, body BLOB)")
+    monkeypatch.setenv("OPENAI_BASE_URL", "http://127.0.0.1:9/v1")
+    code = llmdp(["eval", "--split", "valid_train", "--limit", "2", "--workers", "1",
+                  "--no-progress", "--cache", str(path), "--out", str(tmp_path / "run")])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "--no-cache" in err, err
+    assert not (tmp_path / "run" / "results.jsonl").exists()

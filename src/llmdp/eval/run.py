@@ -21,6 +21,7 @@ from llmdp.config import RunConfig, check_resume
 from llmdp.envs.contract import Game
 from llmdp.eval.records import EpisodeResult
 from llmdp.eval.run_folder import RunFolder
+from llmdp.llm.factory import check_cache
 from llmdp.registry import ENVIRONMENTS, EXECUTORS
 
 
@@ -61,6 +62,7 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     folder = RunFolder(Path(config.out))
     folder.prepare()
     check_resume(config, folder.path)
+    check_cache(config)
     folder.config.write_text(config.to_json(), encoding="utf-8")
     dropped = folder.repair()
     if dropped:

@@ -1,8 +1,10 @@
 """A persistent response cache in SQLite, shared safely by parallel workers.
 
-Keyed by a sha256 of model, messages and request parameters (canonical JSON); it stores the
-answer's text and usage only, never a key, a header or the endpoint. WAL mode and a busy
-timeout let several worker processes read and write the same file at once.
+Keyed by a sha256 of the endpoint (its public URL), model, every message and the request
+parameters (canonical JSON), so an answer from one server is never replayed to a run against
+another; it stores the answer's text (cleaned of secrets, `redact`) and usage only, never a
+key or a header. WAL mode and a busy timeout let several worker processes read and write the
+same file at once. `check` finds a damaged or foreign file before a run starts.
 """
 
 from __future__ import annotations
@@ -22,10 +24,14 @@ from typing import Any
 from llmdp.cache_dirs import cache_root, make_private_dirs
 from llmdp.errors import ConfigError
 from llmdp.llm.client import ChatModel, Completion, Message
+from llmdp.llm.usage import MAX_CALL_TOKENS
+from llmdp.redact import clean_text
 
 log = logging.getLogger(__name__)
 
-KEY_VERSION = 1  # bump when the key's recipe changes, so old entries are not reused wrongly
+KEY_VERSION = 2  # bump when the key's recipe changes, so old entries are not reused wrongly
+COLUMNS = ("key", "model", "text", "prompt_tokens", "completion_tokens", "estimated",
+           "created_at")
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS responses (
@@ -45,16 +51,19 @@ def default_cache_path() -> Path:
     return cache_root() / "responses.sqlite"
 
 
-def cache_key(model: str, messages: Sequence[Message], params: Mapping[str, Any]) -> str:
-    """sha256 of the canonical JSON of everything that determines the answer."""
+def cache_key(model: str, messages: Sequence[Message], params: Mapping[str, Any],
+              endpoint: str = "") -> str:
+    """sha256 of the canonical JSON of everything that determines the answer: the endpoint
+    (public URL, no credentials), the model, every message and the parameters."""
     payload = {
         "v": KEY_VERSION,
+        "endpoint": endpoint,
         "model": model,
         "messages": [dict(m) for m in messages],
         "params": dict(params),
     }
     text = json.dumps(payload, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
-    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+    return hashlib.sha256(text.encode("utf-8", "surrogatepass")).hexdigest()
 
 
 @dataclass(frozen=True)
@@ -120,6 +129,23 @@ class ResponseCache:
         self._conn, self._pid = conn, os.getpid()
         return conn
 
+    def check(self) -> None:
+        """Open the cache and read it once: ConfigError naming the fix if it is damaged or
+        another program's file (called before a run's first episode, not inside each)."""
+        fix = ("Fix: delete or move the file, pass --cache PATH to another file, or use "
+               "--no-cache")
+        with self._lock:
+            conn = self._connect()
+            try:
+                names = tuple(row[1] for row in conn.execute("PRAGMA table_info(responses)"))
+                conn.execute("SELECT COUNT(*) FROM responses").fetchone()
+            except sqlite3.Error as exc:
+                raise ConfigError(f"the LLM response cache {self.path} is damaged ({exc}). "
+                                  f"{fix}") from None
+        if names != COLUMNS:
+            raise ConfigError(f"{self.path} is not an llmdp response cache (its responses table "
+                              f"has columns {', '.join(names)}). {fix}")
+
     def get(self, key: str) -> CachedResponse | None:
         """The stored answer for ``key``, or None."""
         with self._lock:
@@ -135,7 +161,12 @@ class ResponseCache:
                 return None
         if row is None:
             return None
-        return CachedResponse(row[0], int(row[1]), int(row[2]), bool(row[3]))
+        try:
+            return CachedResponse(clean_text(str(row[0])), _count(row[1]), _count(row[2]),
+                                  bool(row[3]))
+        except (TypeError, ValueError):
+            log.warning("LLM cache entry %s is damaged; asking the model instead", key[:12])
+            return None
 
     def put(self, key: str, model: str, completion: Completion) -> None:
         """Store an answer; a failed write costs a future call, so it warns instead of raising."""
@@ -146,10 +177,10 @@ class ResponseCache:
                     "INSERT OR REPLACE INTO responses VALUES (?, ?, ?, ?, ?, ?, ?)",
                     (
                         key,
-                        model,
-                        completion.text,
-                        completion.prompt_tokens,
-                        completion.completion_tokens,
+                        clean_text(model),
+                        clean_text(completion.text),  # the choke point: no key is stored
+                        _count(completion.prompt_tokens),
+                        _count(completion.completion_tokens),
                         int(completion.estimated),
                         time.time(),
                     ),
@@ -167,6 +198,11 @@ class ResponseCache:
             if self._conn is not None and self._pid == os.getpid():
                 self._conn.close()
             self._conn = None
+
+
+def _count(value: Any) -> int:
+    """A token count as stored: a whole number from 0 to MAX_CALL_TOKENS."""
+    return min(max(int(value), 0), MAX_CALL_TOKENS)
 
 
 class CachedChatClient:
@@ -196,7 +232,7 @@ class CachedChatClient:
         full = self.client.request_params(params)
         if self.cache is None or full.get("temperature") != 0:
             return self.client.complete(messages, **params)
-        key = cache_key(self.model, messages, full)
+        key = cache_key(self.model, messages, full, self.endpoint)
         hit = self.cache.get(key)
         if hit is not None:
             self.hits += 1

@@ -32,6 +32,20 @@ def build_chat(config: RunConfig) -> ChatModel:
     return with_cache(client, ResponseCache(config.cache))
 
 
+def check_cache(config: RunConfig) -> None:
+    """Read the run's response cache once, before any episode: a damaged file is one error
+    line (ConfigError) instead of an error in every episode."""
+    from llmdp.config import uses_llm
+
+    if config.no_cache or not uses_llm(config):
+        return
+    cache = ResponseCache(config.cache)
+    try:
+        cache.check()
+    finally:
+        cache.close()
+
+
 def describe(chat: ChatModel) -> str:
     """One line for the console: model, endpoint and cache (never the key)."""
     cache = getattr(chat, "cache", None)
