@@ -77,3 +77,5 @@ def test_planner_failures_end_the_episode_with_a_reason(tmp_path: Path, monkeypa
     (record,) = _records(out)
     assert record["error"].startswith("no plan") and record["planner_calls"] > 0
     assert f"injected {planner_status}" in record["error"] and planner_status in record["error"]
+    # No plan is no reason to move: a timeout is not "the goal already holds".
+    assert record["steps"] == 0

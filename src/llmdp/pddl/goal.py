@@ -1,7 +1,9 @@
 """Parse and validate PDDL goals (from the LLM or the offline translator) against a domain.
 
 Goals may use ``exists`` with typed variables, ``and``, ``not``, ``=`` and the domain's
-predicates, nothing else; every error names what is wrong and how to write it instead.
+predicates, nothing else; every error names what is wrong and how to write it instead. A goal
+is also bounded (characters, nesting, parts, variables), so that no answer, however hostile,
+costs more than a moment to read, print, pickle or plan for.
 """
 
 from __future__ import annotations
@@ -29,6 +31,10 @@ _FORBIDDEN_CONNECTIVES = {
 _FORMULA_HEADS = {"exists", "and", "not", "="} | set(_FORBIDDEN_CONNECTIVES)
 _FENCE = re.compile(r"^[ \t]*```[^\n]*$", re.MULTILINE)
 _EXAMPLE = "(:goal (exists (?t - plate ?r - microwave) (and (inReceptacle ?t ?r) (isClean ?t))))"
+MAX_CHARS = 8_000  # an answer of 200 tokens is under 1,000 characters
+MAX_DEPTH = 16  # nesting of parentheses, (:goal ...) included; ALFWorld's goals need 6
+MAX_PARTS = 400  # symbols and lists in the goal
+MAX_VARIABLES = 8  # ALFWorld's goals need at most 3
 
 
 @dataclass(frozen=True)
@@ -87,12 +93,16 @@ def _looks_like_formula(node: SList, domain: PlanningDomain) -> bool:
 
 def extract_goal_form(text: str, domain: PlanningDomain) -> Node:
     """The one goal formula in ``text``: inside ``(:goal ...)`` or bare, prose and fences around."""
+    if len(text) > MAX_CHARS:
+        raise GoalError(f"the answer is {len(text)} characters long, over the {MAX_CHARS} a goal "
+                        f"may take; answer with one short (:goal ...) such as {_EXAMPLE}")
     cleaned = strip_comments(_FENCE.sub(lambda m: " " * len(m.group()), text))
     try:
         nodes = read_all(cleaned)
     except SExprError as e:
         snippet = cleaned[max(0, e.pos - 30) : e.pos + 30].strip()
         raise GoalError(f"{e} near `{snippet}`; balance every '(' with a ')'") from None
+    _check_size(nodes)
     lists = [n for n in nodes if isinstance(n, SList)]
     for node in lists:
         head = node.head()
@@ -123,6 +133,24 @@ def extract_goal_form(text: str, domain: PlanningDomain) -> Node:
     raise GoalError(f"no goal found in the answer; write one such as {_EXAMPLE}")
 
 
+def _check_size(nodes: Iterable[Node]) -> None:
+    """Refuse answers nested deeper than MAX_DEPTH or with more than MAX_PARTS parts
+    (iteratively: a recursive walk is what a deep answer would break)."""
+    stack = [(node, 1) for node in nodes if isinstance(node, SList)]  # prose around is free
+    parts = 0
+    while stack:
+        node, depth = stack.pop()
+        parts += 1
+        if parts > MAX_PARTS:
+            raise GoalError(f"the goal has over {MAX_PARTS} symbols and lists; a goal needs "
+                            f"far fewer: write one such as {_EXAMPLE}")
+        if isinstance(node, SList):
+            if depth > MAX_DEPTH:
+                raise GoalError(f"the answer nests parentheses over {MAX_DEPTH} deep; a goal "
+                                f"needs a few levels: write one such as {_EXAMPLE}")
+            stack.extend((item, depth + 1) for item in node.items)
+
+
 TypeOf = Callable[[str], "str | None"]
 
 
@@ -134,6 +162,7 @@ class _FormulaParser:
         self.domain = domain
         self.types = types
         self.constant_type = constant_type
+        self.variables = 0
 
     def formula(self, node: Node, scope: Mapping[str, str]) -> Formula:
         if isinstance(node, Sym):
@@ -223,6 +252,10 @@ class _FormulaParser:
         if pending:
             raise GoalError(f"variable {' '.join(pending)} has no type; write "
                             f"({pending[0]} - mug) with the object's class")
+        self.variables += len(out)
+        if self.variables > MAX_VARIABLES:
+            raise GoalError(f"the goal declares over {MAX_VARIABLES} variables; declare only "
+                            "the objects the task names, each used by an atom")
         return out
 
     def term(self, node: Node, scope: Mapping[str, str], where: SList) -> tuple[str, str]:

@@ -55,59 +55,93 @@ def _free(f: Formula) -> set[str]:
     raise TypeError(f"not a formula: {f!r}")
 
 
-def _holds(f: Formula, state: State, types: Mapping[str, str], env: dict[str, str],
-           sub: Subtype) -> bool:
-    if isinstance(f, Atom):
-        return Atom(f.predicate, tuple(env.get(a, a) for a in f.args)) in state
-    if isinstance(f, Equals):
-        return env.get(f.left, f.left) == env.get(f.right, f.right)
-    if isinstance(f, Not):
-        return not _holds(f.arg, state, types, env, sub)
-    if isinstance(f, And):
-        return all(_holds(p, state, types, env, sub) for p in f.parts)
-    if isinstance(f, Exists):
-        return any(True for _ in _bindings(f, state, types, env, sub))
-    raise TypeError(f"not a formula: {f!r}")
+MAX_BINDINGS = 50_000  # candidate bindings one goal check may try (ALFWorld's: at most hundreds)
 
 
-def _bindings(f: Exists, state: State, types: Mapping[str, str], env: dict[str, str],
-              sub: Subtype) -> Iterator[dict[str, str]]:
-    """Satisfying bindings of ``f``'s variables, checking each conjunct once its vars are bound."""
-    variables = list(f.variables)
-    parts = _conjuncts(f.body)
-    if not variables:
-        if all(_holds(p, state, types, env, sub) for p in parts):
-            yield dict(env)
-        return
-    bound_after: list[list[Formula]] = []
-    seen: set[str] = set(env)
-    checked: set[int] = set()
-    for var, _ in variables:
-        seen.add(var)
-        ready = [i for i, p in enumerate(parts) if i not in checked and _free(p) <= seen]
-        checked.update(ready)
-        bound_after.append([parts[i] for i in ready])
+class GoalTooHard(PlannerError):
+    """Checking a goal would try more bindings than MAX_BINDINGS."""
 
-    def extend(i: int, current: dict[str, str]) -> Iterator[dict[str, str]]:
+
+class _GoalCheck:
+    """Evaluates one goal in one state, trying at most ``budget`` candidate bindings.
+
+    A variable the body never mentions only needs some object of its type, checked once, so
+    unused variables cost nothing; the others are bound in the order the conjuncts use them,
+    each conjunct checked as soon as its variables are bound.
+    """
+
+    def __init__(self, state: State, types: Mapping[str, str], sub: Subtype,
+                 budget: int = MAX_BINDINGS) -> None:
+        self.state, self.types, self.sub, self.budget = state, types, sub, budget
+        self._of_type: dict[str, list[str]] = {}
+
+    def holds(self, f: Formula, env: dict[str, str]) -> bool:
+        if isinstance(f, Atom):
+            return Atom(f.predicate, tuple(env.get(a, a) for a in f.args)) in self.state
+        if isinstance(f, Equals):
+            return env.get(f.left, f.left) == env.get(f.right, f.right)
+        if isinstance(f, Not):
+            return not self.holds(f.arg, env)
+        if isinstance(f, And):
+            return all(self.holds(p, env) for p in f.parts)
+        if isinstance(f, Exists):
+            return any(True for _ in self.bindings(f, env))
+        raise TypeError(f"not a formula: {f!r}")
+
+    def bindings(self, f: Exists, env: dict[str, str]) -> Iterator[dict[str, str]]:
+        """Satisfying bindings of ``f``'s used variables (unused ones only need an object)."""
+        parts = _conjuncts(f.body)
+        free = [_free(p) for p in parts]
+        mentioned = set().union(*free)
+        if not all(self._inhabited(t) for v, t in f.variables if v not in mentioned):
+            return
+        declared = dict(f.variables)
+        order = list(dict.fromkeys(v for p in free for v in sorted(p) if v in declared))
+        variables = [(v, declared[v]) for v in order]
+        seen: set[str] = set(env) - set(declared)
+        checked: set[int] = set()
+        bound_after: list[list[Formula]] = []
+        for var, _ in [("", ""), *variables]:
+            seen.add(var)
+            ready = [i for i, p in enumerate(parts) if i not in checked and free[i] <= seen]
+            checked.update(ready)
+            bound_after.append([parts[i] for i in ready])
+        current = {k: v for k, v in env.items() if k not in declared}
+        if all(self.holds(p, current) for p in bound_after[0]):
+            yield from self._extend(variables, bound_after[1:], 0, current)
+
+    def _extend(self, variables: list[tuple[str, str]], bound_after: list[list[Formula]],
+                i: int, current: dict[str, str]) -> Iterator[dict[str, str]]:
         if i == len(variables):
             yield current
             return
         var, type_ = variables[i]
-        for name, cls in types.items():
-            if not sub(cls, type_):
-                continue
+        for name in self._objects(type_):
+            self.budget -= 1
+            if self.budget < 0:
+                raise GoalTooHard(f"checking the goal would try over {MAX_BINDINGS} bindings of "
+                                  "its variables; a goal needs few variables, each used by an atom")
             current[var] = name
-            if all(_holds(p, state, types, current, sub) for p in bound_after[i]):
-                yield from extend(i + 1, current)
+            if all(self.holds(p, current) for p in bound_after[i]):
+                yield from self._extend(variables, bound_after, i + 1, current)
             del current[var]
 
-    yield from extend(0, dict(env))
+    def _objects(self, type_: str) -> list[str]:
+        """The objects of ``type_`` (or a subtype), in the problem's order; once per check."""
+        if type_ not in self._of_type:
+            self._of_type[type_] = [n for n, cls in self.types.items() if self.sub(cls, type_)]
+        return self._of_type[type_]
+
+    def _inhabited(self, type_: str) -> bool:
+        return bool(self._objects(type_))
 
 
 def satisfied(formula: Formula, state: State, objects: Objects, domain: PlanningDomain) -> bool:
     """Whether ``formula`` holds in ``state`` (closed world; exists ranges over ``objects``);
-    the domain's internal facts (ALFWorld's ``handEmpty``) are derived from the public ones."""
-    return _holds(formula, domain.derived_facts(state), _types(objects), {}, domain.is_subtype)
+    the domain's internal facts (ALFWorld's ``handEmpty``) are derived from the public ones.
+    GoalTooHard when checking it would take more than MAX_BINDINGS candidate bindings."""
+    check = _GoalCheck(domain.derived_facts(state), _types(objects), domain.is_subtype)
+    return check.holds(formula, {})
 
 
 def trajectory(state: State, plan: Sequence[Action], objects: Objects,

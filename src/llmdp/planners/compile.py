@@ -2,7 +2,9 @@
 
 Each disjunct becomes one hidden ``reach-goal`` action whose parameters are the existential
 variables and whose precondition is a conjunction of literals; the planners then aim at the
-nullary ``goal-reached``. Negated ``exists`` is expanded over the problem's objects.
+nullary ``goal-reached``. Negated ``exists`` is expanded over the problem's objects. The normal
+form can be exponential in the goal (every ``not (and ...)`` doubles it), so its size is counted
+first and a goal over MAX_DISJUNCTS is refused (`GoalTooHard`, an ERROR plan status).
 """
 
 from __future__ import annotations
@@ -12,9 +14,12 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not
+from llmdp.pddl.simulate import GoalTooHard
 
 Subtype = Callable[[str, str], bool]
 
+MAX_DISJUNCTS = 256  # one hidden goal action each: more is no goal anyone meant
+MAX_INSTANCES = 10_000  # objects^variables of one negated exists, expanded over the objects
 GOAL_ACTION = "reach-goal"
 GOAL_PREDICATE = "goal-reached"
 
@@ -104,6 +109,43 @@ class _Compiler:
         raise TypeError(f"not a formula: {f!r}")
 
 
+def _saturating(value: int) -> int:
+    return min(value, MAX_DISJUNCTS + 1)
+
+
+class _Size:
+    """How many disjuncts (and negated-exists instances) the normal form would have, counted
+    without building it, so that a goal that would blow up is refused in microseconds."""
+
+    def __init__(self, objects: Mapping[str, str], is_subtype: Subtype) -> None:
+        self.objects, self.is_subtype = objects, is_subtype
+
+    def disjuncts(self, f: Formula, positive: bool) -> int:
+        if isinstance(f, (Atom, Equals)):
+            return 1
+        if isinstance(f, Not):
+            return self.disjuncts(f.arg, not positive)
+        if isinstance(f, And):
+            counts = [self.disjuncts(p, positive) for p in f.parts]
+            total = 1 if positive else 0
+            for count in counts:
+                total = _saturating(total * count if positive else total + count)
+            return total
+        if isinstance(f, Exists):
+            if positive:
+                return self.disjuncts(f.body, True)
+            instances = 1
+            for _, type_ in f.variables:
+                size = sum(1 for t in self.objects.values() if self.is_subtype(t, type_))
+                instances = min(instances * size, MAX_INSTANCES + 1)
+            if instances > MAX_INSTANCES:
+                raise GoalTooHard(f"a negated exists of the goal stands for over {MAX_INSTANCES} "
+                                  "cases; negate single facts instead")
+            each = self.disjuncts(f.body, False)
+            return 1 if each == 1 or not instances else _saturating(each ** min(instances, 64))
+        raise TypeError(f"not a formula: {f!r}")
+
+
 def _simplify(literals: list[Literal]) -> list[Literal] | None:
     """Drop duplicates and ground equalities; None when the conjunction is contradictory."""
     out: list[Literal] = []
@@ -132,6 +174,9 @@ def goal_disjuncts(goal: Formula, objects: Mapping[str, str],
 
     ``is_subtype`` is the domain's type test (`PlanningDomain.is_subtype`).
     """
+    if _Size(objects, is_subtype).disjuncts(goal, True) > MAX_DISJUNCTS:
+        raise GoalTooHard(f"the goal has over {MAX_DISJUNCTS} ways to be true once its negations "
+                          "are spread out; state one conjunction of facts")
     result = []
     for variables, conjunction in _Compiler(objects, is_subtype).dnf(goal, True):
         literals = _simplify(conjunction)

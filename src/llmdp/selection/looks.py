@@ -32,10 +32,12 @@ def verify_choice(
 ) -> Choice | None:
     """When sampled worlds already satisfy the goal (empty plans), go and look where they say.
 
-    ``describe`` spells a place for the reason (the environment's own names).
+    Only a SOLVED empty plan means the goal holds: a timeout or an error also comes without a
+    plan, and reading it as "the goal holds" would send the agent wandering. ``describe``
+    spells a place for the reason (the environment's own names).
     """
     for index, (result, sample) in enumerate(zip(results, worlds, strict=True)):
-        if result.plan or not sample:
+        if not result.solved or result.plan or not sample:
             continue
         for obj, place in sorted(sample.items()):
             step = world.look_step(place)

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 
 from llmdp.pddl.domain import PlanningDomain
 from llmdp.pddl.model import Action, Problem
-from llmdp.pddl.simulate import satisfied, trajectory
+from llmdp.pddl.simulate import GoalTooHard, satisfied, trajectory
 
 
 def eliminate_actions(problem: Problem, plan: Sequence[Action],
@@ -20,9 +20,17 @@ def eliminate_actions(problem: Problem, plan: Sequence[Action],
     """The plan with every step removed whose removal keeps it valid (first to last, repeated).
 
     Each candidate is simulated from the state before the removed step (kept from the current
-    plan's trajectory), not from the start: most removals break the very next step.
+    plan's trajectory), not from the start: most removals break the very next step. A goal too
+    costly to check (`GoalTooHard`) leaves the plan as the planner gave it.
     """
-    current = tuple(plan)
+    try:
+        return _eliminate(problem, tuple(plan), domain)
+    except GoalTooHard:
+        return tuple(plan)
+
+
+def _eliminate(problem: Problem, current: tuple[Action, ...],
+               domain: PlanningDomain) -> tuple[Action, ...]:
     types = dict(problem.objects)
     states = trajectory(problem.init, current, types, domain) if current else None
     if states is None or not satisfied(problem.goal, states[-1], types, domain):

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 from llmdp.envs.alfworld.domain import derived_facts, is_receptacle_class, is_subtype
 from llmdp.pddl.model import Atom, Equals, Problem
+from llmdp.pddl.simulate import GoalTooHard
 from llmdp.planners.compile import GOAL_ACTION, GOAL_PREDICATE, Disjunct, Literal, goal_disjuncts
 from llmdp.planners.ground_task import Cond, Effect, GroundTask, Schema, Unreachable, fluent_name
 
@@ -55,6 +56,9 @@ def _move_schemas(movers: list[str], holdable: list[str], openable: set[str],
     return out
 
 
+MAX_GOAL_TRIES = 200_000  # candidate bindings of one goal disjunct (ALFWorld's: hundreds)
+
+
 def _goal_bindings(d: Disjunct, objects: Mapping[str, str], possible) -> Iterator[tuple]:
     """Bindings of the disjunct's variables under which no literal is impossible."""
     variables = list(d.variables)
@@ -72,12 +76,18 @@ def _goal_bindings(d: Disjunct, objects: Mapping[str, str], possible) -> Iterato
     if not all(possible(lit, env) for lit in ground_lits):
         return
     domains = [[o for o, t in objects.items() if is_subtype(t, type_)] for _, type_ in variables]
+    budget = [MAX_GOAL_TRIES]
 
     def extend(i: int) -> Iterator[tuple]:
         if i == len(variables):
             yield tuple(env[n] for n, _ in variables)
             return
         for value in domains[i]:
+            budget[0] -= 1
+            if budget[0] < 0:
+                raise GoalTooHard(f"grounding the goal would try over {MAX_GOAL_TRIES} bindings "
+                                  "of its variables; a goal needs few variables, each tied to "
+                                  "a fact it asks for")
             env[variables[i][0]] = value
             if all(possible(lit, env) for lit in ready[i]):
                 yield from extend(i + 1)
@@ -200,7 +210,7 @@ def ground(problem: Problem) -> GroundTask:
 
     found = False
     for k, d in enumerate(rel.disjuncts):
-        bindings = list(_goal_bindings(d, rel.objects, possible))
+        bindings = list(_goal_bindings(d, rel.objects, possible))  # bounded by MAX_GOAL_TRIES
         found = found or bool(bindings)
         pre = tuple(Cond(lit.atom.predicate, lit.atom.args, lit.positive) for lit in d.literals
                     if isinstance(lit.atom, Atom))
