@@ -15,7 +15,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from llmdp.envs.contract import Environment, GameEnv
-from llmdp.episode import Episode, EpisodeStart, LLMCall, PlanRecord, StepRecord
+from llmdp.episode import Episode, EpisodeStart, LLMCall, Pending, PlanRecord, StepRecord
 from llmdp.errors import GoalError, LLMDPError
 from llmdp.language.base import LanguageModel
 from llmdp.pddl.goal import Goal, parse_goal
@@ -72,11 +72,19 @@ class LLMDPAgent:
         try:
             goal = self._goal(start.task, episode)
         except LLMDPError as exc:
+            _count_failed_goal(exc, episode)
             episode.error = f"goal: {exc}"
             return episode
         position = Position(self.environment.new_world(start, goal), goal, start.admissible)
         self.sampler.start_episode(position.world, goal)
-        self._loop(env, position, rng, episode)
+        try:
+            self._loop(env, position, rng, episode)
+        except LLMDPError as exc:  # e.g. the LLM sampler's endpoint gave up: keep what was spent
+            calls = self.sampler.drain_calls()
+            episode.count(calls)
+            if calls:
+                episode.trace.append(Pending(llm_calls=calls))
+            episode.error = f"{type(exc).__name__}: {exc}".splitlines()[0][:300]
         return episode
 
     def _loop(self, env: GameEnv, position: Position, rng: random.Random,
@@ -189,6 +197,19 @@ class LLMDPAgent:
         if choice is not None:
             record.chosen = {"world": choice.world, "reason": choice.reason}
         return choice
+
+
+def _count_failed_goal(exc: LLMDPError, episode: Episode) -> None:
+    """The tokens of goals the LLM gave but the validator refused still count."""
+    prompt = getattr(exc, "prompt_tokens", 0)
+    completion = getattr(exc, "completion_tokens", 0)
+    if not (prompt or completion):
+        return
+    episode.prompt_tokens += prompt
+    episode.completion_tokens += completion
+    start = episode.trace[0]
+    assert isinstance(start, EpisodeStart)
+    start.llm_calls = [*(start.llm_calls or []), LLMCall("goal", prompt, completion)]
 
 
 def _plan_record(result: PlanResult) -> PlanRecord:

@@ -12,7 +12,16 @@ class DataError(LLMDPError):
 
 
 class GoalError(LLMDPError):
-    """A PDDL goal (from the LLM or the offline translator) is malformed or ill-typed."""
+    """A PDDL goal (from the LLM or the offline translator) is malformed or ill-typed.
+
+    An LLM's failed goals still cost tokens: they travel with the error, so the episode counts
+    them."""
+
+    def __init__(self, message: str = "", *, prompt_tokens: int = 0,
+                 completion_tokens: int = 0) -> None:
+        super().__init__(message)
+        self.prompt_tokens = prompt_tokens
+        self.completion_tokens = completion_tokens
 
 
 class TaskParseError(LLMDPError):

@@ -169,7 +169,9 @@ class LLMLanguage:
                     f"{task_line(task, self.prompt.task_prefix)!r}, even after one correction: "
                     f"{_one_line(again)} "
                     f"(answer: {_one_line(goal_text)[:160]!r}). Fix: use a stronger --model, "
-                    "or --language offline"
+                    "or --language offline",
+                    prompt_tokens=sum(c.prompt_tokens for c in completions),
+                    completion_tokens=sum(c.completion_tokens for c in completions),
                 ) from None
         return GoalAnswer(
             goal_text=goal_text,
