@@ -38,3 +38,7 @@ class LLMError(LLMDPError):
 
 class ConfigError(LLMDPError):
     """A command-line option or environment variable has a bad value."""
+
+
+class WriteError(LLMDPError):
+    """A file could not be written: a full disk, a read-only file system, a folder in the way."""

@@ -23,6 +23,7 @@ from rich.table import Table
 from llmdp.config import DEFAULTS, RunConfig, add_run_options
 from llmdp.errors import ConfigError
 from llmdp.eval.records import EpisodeResult, read_results
+from llmdp.files import write_text_atomically
 from llmdp.registry import ENVIRONMENTS, SAMPLERS, SELECTORS, Registry
 
 
@@ -196,7 +197,7 @@ def main(args: argparse.Namespace) -> int:
     if not rows:
         raise ConfigError(f"{out} holds no finished runs yet: run `llmdp ablate --out {out}`")
     text = markdown(rows, args.split, task_types)
-    (out / "ablation.md").write_text(text, encoding="utf-8")
+    write_text_atomically(out / "ablation.md", text)
     if args.markdown:
         print(text, end="")
     else:

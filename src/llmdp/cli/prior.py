@@ -20,6 +20,7 @@ from llmdp.envs.alfworld.games import SPLITS, list_games, read_game_file
 from llmdp.envs.alfworld.names import to_pddl
 from llmdp.envs.alfworld.vocabulary import class_of, receptacle_types
 from llmdp.errors import ConfigError
+from llmdp.files import write_text_atomically
 
 TRAIN = "train"
 
@@ -70,16 +71,12 @@ def fit_command(args: argparse.Namespace, console: Console) -> int:
     pairs = [(g.name, read_game_file(g.path)["pddl_problem"]) for g in games]
     prior = priors.fit(pairs, args.split, alpha=args.alpha)
     out = Path(args.out) if args.out else priors.default_path()
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(prior.to_json(), encoding="utf-8")
-    except OSError as exc:
-        raise ConfigError(f"cannot write {out} ({exc.strerror}): choose another --out") from None
+    write_text_atomically(out, prior.to_json())
     if prior.selection:
         scores = ", ".join(f"{a:g}: {v:.4f}" for a, v in sorted(prior.selection.items()))
         console.print(f"held-out log-likelihood per alpha (floor-plan folds): {scores}")
     console.print(f"wrote {out}: {len(prior.instances)} item classes from {len(games)} "
-                  f"{args.split} games, alpha {prior.alpha:g}")
+                  f"{args.split} games, alpha {prior.alpha:g}", markup=False, highlight=False)
     return 0
 
 
