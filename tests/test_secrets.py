@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import stat
 from pathlib import Path
@@ -40,3 +41,49 @@ def test_key_appears_in_no_file_of_a_run_and_the_cache_is_private(openai_server,
     os.umask(umask)
     results = out / "results.jsonl"
     assert stat.S_IMODE(results.stat().st_mode) == 0o666 & ~umask  # the user's default
+
+
+def _no_secret_anywhere(root: Path, printed: str, *secrets: str) -> None:
+    written = [p for p in root.rglob("*") if p.is_file()]
+    for secret in secrets:
+        assert secret not in printed
+        for path in written:
+            assert secret.encode() not in path.read_bytes(), f"{path} holds {secret}"
+
+
+def test_a_key_the_server_echoes_is_stored_nowhere(openai_server, monkeypatch, tmp_path: Path,
+                                                   capsys) -> None:
+    from tests.support.openai_server import Reply
+
+    monkeypatch.setenv("OPENAI_API_KEY", SECRET)
+    openai_server.handler = lambda messages: Reply(
+        text="(:goal (frobnicate {key})) ; Bearer {key} -- your key is {key}", echo_key=True)
+    out = tmp_path / "run"
+    assert llmdp(["eval", "--split", "valid_train", "--limit", "1", "--workers", "1",
+                  "--no-progress", "--language", "llm", "--base-url", openai_server.url,
+                  "--model", "scripted", "--cache", str(tmp_path / "c.sqlite"),
+                  "--out", str(out)]) == 0
+    assert "[redacted]" in (out / "results.jsonl").read_text()  # the echo, in the goal error
+    assert llmdp(["report", str(out), "--html", str(tmp_path / "report.html")]) == 0
+    printed = capsys.readouterr()
+    _no_secret_anywhere(tmp_path, printed.out + printed.err, SECRET, SECRET[:14])
+
+
+def test_credentials_in_the_base_url_are_stored_and_shown_nowhere(openai_server, monkeypatch,
+                                                                  tmp_path: Path,
+                                                                  capsys) -> None:
+    monkeypatch.delenv("OPENAI_API_KEY", raising=False)
+    openai_server.handler = KnowingModel(seed=3)
+    url = openai_server.url.replace("//", "//me:hunter2-PASSWORD@") + "?api_key=QUERY-KEY-99"
+    out = tmp_path / "run"
+    args = ["eval", "--split", "valid_train", "--limit", "1", "--workers", "1", "--no-progress",
+            "--language", "llm", "--base-url", url, "--model", "scripted", "--no-cache",
+            "--out", str(out)]
+    assert llmdp(args) == 0
+    assert all(r.route == "/v1/chat/completions" for r in openai_server.chat_requests)
+    config = json.loads((out / "config.json").read_text())
+    assert config["base_url"] == openai_server.url
+    assert llmdp(args) == 0  # the same command resumes: the stored URL is compared redacted
+    assert llmdp(["report", str(out), "--html", str(tmp_path / "report.html")]) == 0
+    printed = capsys.readouterr()
+    _no_secret_anywhere(tmp_path, printed.out + printed.err, "hunter2-PASSWORD", "QUERY-KEY-99")

@@ -2,9 +2,10 @@
 
 Each field of `RunConfig` carries its help text and flag in its metadata; `add_run_options`
 turns them into argparse options (choices from the registries), and `RunConfig.from_args`
-checks every value and resolves what depends on the environment (the split, the language when
-an endpoint is configured). The configuration is written to runs/NAME/config.json; secrets are
-never part of it.
+checks every value and resolves what depends on the environment
+(the split, the language when an endpoint is configured). The configuration is written to
+runs/NAME/config.json without secrets (`public`: no credentials in --base-url), and read back
+through `read_config`, which turns any damage into one error line.
 """
 
 from __future__ import annotations
@@ -18,9 +19,10 @@ from dataclasses import MISSING, asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
-from llmdp.errors import ConfigError
+from llmdp.errors import ConfigError, LLMDPError
 from llmdp.llm.client import DEFAULT_TIMEOUT_S as LLM_TIMEOUT_S
 from llmdp.planners.base import DEFAULT_TIMEOUT_S
+from llmdp.redact import public_url, scrub
 
 
 def option(default: Any, help: str, **kw: Any) -> Any:
@@ -98,16 +100,23 @@ class RunConfig:
         for name, value in resolved_fields(self).items():
             object.__setattr__(self, name, value)
 
+    def public(self) -> dict:
+        """The fields as they may be stored and shown: --base-url without credentials."""
+        data = asdict(self)
+        data["base_url"] = public_url(self.base_url)
+        return scrub(data)
+
     def identity(self) -> dict:
         """The fields two runs must share for one to resume the other."""
-        return {k: v for k, v in asdict(self).items() if k not in NOT_IDENTITY}
+        return {k: v for k, v in self.public().items() if k not in NOT_IDENTITY}
 
     def to_json(self) -> str:
-        return json.dumps(asdict(self), indent=1, sort_keys=True) + "\n"
+        return json.dumps(self.public(), indent=1, sort_keys=True) + "\n"
 
     @classmethod
     def from_file(cls, path: Path) -> RunConfig:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        """The configuration of a run folder's config.json (ConfigError if it is damaged)."""
+        data = read_config(path)
         known = {f.name for f in fields(cls)}
         return cls(**{k: v for k, v in data.items() if k in known})
 
@@ -238,16 +247,61 @@ def resolved_fields(config: RunConfig) -> dict[str, Any]:
     }
 
 
+_JSON_TYPES: dict[str, tuple[type, ...]] = {"str": (str,), "int": (int,),
+                                            "float": (int, float), "bool": (bool,)}
+
+
+def _fits(f: Any, value: Any) -> bool:
+    """Whether a config.json value has its RunConfig field's type (finite, for numbers)."""
+    names = [name.strip() for name in str(f.type).split("|")]
+    if value is None:
+        return "None" in names
+    if isinstance(value, bool):
+        return "bool" in names
+    if isinstance(value, float) and not math.isfinite(value):
+        return False
+    return any(isinstance(value, _JSON_TYPES.get(name, ())) for name in names)
+
+
+def read_config(path: Path) -> dict:
+    """A run folder's config.json as a dict whose RunConfig fields have their types, or a
+    ConfigError naming the damage (a folder, not UTF-8, not JSON, not an object, a bad field)."""
+    fix = "restore it, delete it, or choose another --out"
+    if path.is_dir():
+        raise ConfigError(f"{path} is a folder, not a run's config file: {fix}")
+    try:
+        data = json.loads(path.read_bytes().decode("utf-8"))
+    except OSError as exc:
+        raise ConfigError(f"cannot read {path} ({exc.strerror}): {fix}") from None
+    except UnicodeDecodeError:
+        raise ConfigError(f"{path} is not UTF-8 text: {fix}") from None
+    except (ValueError, RecursionError) as exc:
+        raise ConfigError(f"{path} is not valid JSON ({exc}): {fix}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path} holds {type(data).__name__ if data is not None else 'null'}, "
+                          f"not a JSON object: {fix}")
+    for f in fields(RunConfig):
+        if f.name in data and not _fits(f, data[f.name]):
+            shown = json.dumps(data[f.name], default=str)[:40]
+            raise ConfigError(f"{path}: {f.name} is {shown}, not a value of type {f.type}: {fix}")
+    if "base_url" in data:
+        data["base_url"] = public_url(data["base_url"])
+    return scrub(data)
+
+
 def check_resume(config: RunConfig, out: Path) -> None:
     """Refuse to mix two configurations in one results file; say how to proceed."""
     path = out / "config.json"
-    if not path.exists():
+    if not path.exists() and not path.is_symlink():
         return
     try:
         previous = RunConfig.from_file(path)
-    except (json.JSONDecodeError, TypeError) as exc:
+    except ConfigError:
+        raise
+    except (LLMDPError, TypeError, ValueError) as exc:
         raise ConfigError(
-            f"{path} is unreadable ({exc}): remove it or choose another --out"
+            f"{path} describes no run this llmdp can resume ({exc}): remove it or choose "
+            "another --out"
         ) from None
     old, new = previous.identity(), config.identity()
     changed = sorted(k for k in new if old.get(k) != new[k])

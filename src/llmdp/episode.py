@@ -10,10 +10,13 @@ unversioned traces written before it (the same fields), and skips what it cannot
 
 from __future__ import annotations
 
+import hashlib
 import json
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any, ClassVar
+
+from llmdp.redact import scrub
 
 TRACE_VERSION = 2
 
@@ -215,9 +218,30 @@ def failed_trace(game: str, reason: str, traceback: str | None = None) -> list[R
 
 
 def trace_lines(trace: list[Record] | list[dict]) -> list[str]:
-    """The trace as JSON lines (records, or dicts that crossed a process boundary)."""
-    return [json.dumps(r.to_dict() if isinstance(r, Record) else r, sort_keys=True, default=str)
+    """The trace as JSON lines (records, or dicts that crossed a process boundary), cleaned of
+    secrets and lone surrogates (`redact.scrub`)."""
+    return [json.dumps(scrub(r.to_dict() if isinstance(r, Record) else r), sort_keys=True,
+                       default=str)
             for r in trace]
+
+
+MAX_NAME_BYTES = 255  # what ext4, XFS, APFS and NTFS allow for one file name
+
+
+def trace_file_name(game: str) -> str:
+    """``<game with / as __>-<12 hex of its sha256>.jsonl``, the game part cut to fit 255 bytes:
+    unique per game (``a/b`` and ``a__b`` differ) and valid on every file system."""
+    encoded = game.encode("utf-8", "surrogatepass")
+    suffix = f"-{hashlib.sha256(encoded).hexdigest()[:12]}.jsonl"
+    stem = game.replace("/", "__").encode("utf-8", "replace")
+    stem = stem[: MAX_NAME_BYTES - len(suffix)].decode("utf-8", "ignore")
+    return stem.replace("\0", "") + suffix
+
+
+def legacy_trace_file_name(game: str) -> str | None:
+    """The name traces had before the hash (``<game with / as __>.jsonl``), if it was valid."""
+    name = game.replace("/", "__") + ".jsonl"
+    return name if len(name.encode("utf-8", "replace")) <= MAX_NAME_BYTES else None
 
 
 def read_trace(path: Path) -> dict | None:
@@ -232,8 +256,8 @@ def read_trace(path: Path) -> dict | None:
     for line in raw.splitlines():
         try:
             record = json.loads(line)
-        except json.JSONDecodeError:
-            continue  # a line cut short by a crash
+        except (ValueError, RecursionError):
+            continue  # a line cut short by a crash, or damaged
         if not isinstance(record, dict):
             continue
         kind = record.get("kind")
@@ -241,4 +265,4 @@ def read_trace(path: Path) -> dict | None:
             trace["steps"].append(record)
         elif kind in ("episode", "end"):
             trace[kind] = record
-    return trace
+    return scrub(trace)

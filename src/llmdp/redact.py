@@ -86,9 +86,11 @@ def known_secrets() -> list[str]:
 
 def redact(text: str) -> str:
     """``text`` without any known secret (whole, or a long enough head of one) or bearer token."""
-    for secret in known_secrets():
+    found = known_secrets()
+    for secret in found:  # whole secrets first: a head of one must not break up another
         if secret in text:
             text = text.replace(secret, REDACTED)
+    for secret in found:
         if len(secret) > MIN_PREFIX and secret[:MIN_PREFIX] in text:
             text = _redact_heads(text, secret)
     return _BEARER.sub(lambda m: m.group(1) + REDACTED, text) if "earer" in text else text

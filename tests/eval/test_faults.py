@@ -9,6 +9,7 @@ import pytest
 
 from llmdp.cli import main as llmdp
 from llmdp.envs.alfworld.engine import AlfworldEnv
+from llmdp.eval.run_folder import RunFolder
 
 ARGS = ["eval", "--split", "valid_train", "--limit", "3", "--workers", "1", "--no-progress"]
 
@@ -34,7 +35,7 @@ def test_environment_exception_is_contained_then_retried(tmp_path: Path, monkeyp
     assert len(records) == 3
     failed = [r for r in records if r["error"]]
     assert len(failed) == 1 and failed[0]["error"] == "RuntimeError: engine exploded"
-    trace = out / "traces" / (failed[0]["game"].replace("/", "__") + ".jsonl")
+    trace = RunFolder(out).trace(failed[0]["game"])
     assert "engine exploded" in trace.read_text()
 
     monkeypatch.setattr(AlfworldEnv, "step", real_step)

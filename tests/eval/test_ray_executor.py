@@ -17,6 +17,7 @@ from llmdp.cli import main as llmdp
 from llmdp.config import RunConfig
 from llmdp.envs.alfworld.games import list_games
 from llmdp.eval.executors.ray import locate, run_ray
+from llmdp.eval.run_folder import RunFolder
 
 SPLIT = ["--split", "valid_train"]
 RAY_DAEMONS = ("raylet", "gcs_server")
@@ -104,7 +105,7 @@ def test_ray_run_equals_sequential_and_leaves_no_ray_behind(sequential: Path,
     assert config["executor"] == "ray" and config["ray_address"] == "local"
     for line in (out / "results.jsonl").read_text().splitlines():
         game = json.loads(line)["game"]
-        assert (out / "traces" / (game.replace("/", "__") + ".jsonl")).exists()
+        assert RunFolder(out).trace(game).exists()
     assert not (_ray_daemons() - before), "Ray daemons outlived the run that started them"
     # Where episodes ran is not part of a run's identity: the sequential run resumes it.
     assert llmdp(["eval", *SPLIT, "--limit", "3", "--out", str(out), "--workers", "1",

@@ -10,6 +10,7 @@ import pytest
 
 from llmdp.cli import main as llmdp
 from llmdp.envs.alfworld.games import list_games
+from llmdp.eval.run_folder import RunFolder
 
 SPLIT = ["--split", "valid_train"]
 
@@ -39,7 +40,7 @@ def test_results_lines_and_config(first_run: Path) -> None:
         assert {"game", "task_type", "success", "steps", "llm_tokens", "planner_calls", "wall_s",
                 "error"} <= set(record)
         assert record["game"].startswith("valid_train/")
-        assert (first_run / "traces" / (record["game"].replace("/", "__") + ".jsonl")).exists()
+        assert RunFolder(first_run).trace(record["game"]).exists()
     config = json.loads((first_run / "config.json").read_text())
     assert config["sampler"] == "prior" and config["selector"] == "expected"
     assert config["n"] == 3 and config["seed"] == 1

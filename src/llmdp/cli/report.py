@@ -31,6 +31,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 def main(args: argparse.Namespace) -> int:
     """Print or write the tables, and the HTML report when asked."""
     summary = summarize(args.runs)
+    for row in summary.rows:
+        for figures in row.runs:
+            if figures.run.skipped:
+                print(f"llmdp: note: left out {figures.run.skipped} damaged or duplicate line(s) "
+                      f"of {figures.run.path}/results.jsonl", file=sys.stderr)
     console = Console()
     fmt = args.format or _format_of(args.out)
     if args.out is not None:

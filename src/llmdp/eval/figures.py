@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from llmdp.errors import LLMDPError
-from llmdp.eval.records import EpisodeResult, read_results
+from llmdp.eval.records import EpisodeResult, scan
 
 OVERALL = "overall"
 # Config keys that do not change what a run measures; runs differing only in these share a row
@@ -66,6 +66,7 @@ class Run:
     path: Path | None
     config: dict
     results: tuple[EpisodeResult, ...]
+    skipped: int = 0  # damaged or duplicate lines of its results.jsonl, left out
 
     @property
     def seed(self) -> int | None:
@@ -199,7 +200,11 @@ def load_run(path: Path) -> Run:
             f"run folder {path} has no {RESULTS_FILE}: is it a run folder? "
             f"(`llmdp eval --out {path}` writes one line there per finished episode)"
         )
-    results = read_results(results_file)
+    try:
+        found = scan(results_file)
+    except LLMDPError as exc:
+        raise ReportError(str(exc)) from None
+    results = found.results
     if not results:
         raise ReportError(
             f"{results_file} holds no finished episode yet: let `llmdp eval --out {path}` "
@@ -207,17 +212,15 @@ def load_run(path: Path) -> Run:
         )
     config: dict = {}
     config_file = path / CONFIG_FILE
-    if config_file.exists():
+    if config_file.exists() or config_file.is_symlink():
+        from llmdp.config import read_config
+
         try:
-            config = json.loads(config_file.read_text(encoding="utf-8"))
-        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-            raise ReportError(
-                f"{config_file} is not valid JSON ({exc}): restore it or delete it "
-                "(the run is then reported under its folder name)"
-            ) from None
-        if not isinstance(config, dict):
-            raise ReportError(f"{config_file} is not a JSON object: restore it or delete it")
-    return Run(path, config, tuple(results))
+            config = read_config(config_file)
+        except LLMDPError as exc:
+            raise ReportError(f"{exc} (without it the run is reported under its folder "
+                              "name)") from None
+    return Run(path, config, tuple(results), found.dropped)
 
 
 def group_key(run: Run) -> str:

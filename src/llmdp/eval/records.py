@@ -1,17 +1,25 @@
 """One JSON line per finished episode in ``runs/NAME/results.jsonl``, appended as each ends.
 
-The file is the run's source of truth: resuming skips games already recorded, and a line cut
-short by a crash (the only line that can be, since each is written with one flush) is dropped
-on read and repaired by `repair`.
+The file is the run's source of truth: resuming skips games already recorded. This module is
+its one reader, and it trusts nothing: a line cut short by a crash, a line that is not JSON,
+not an object, or has a field of the wrong type, and a second line for a game already recorded
+(two runs on one folder before the lock) are all skipped on read (`scan` counts them) and
+dropped by `repair`. A results path that is a folder or a device is one clear error.
 """
 
 from __future__ import annotations
 
 import json
-import os
-from collections.abc import Iterable, Iterator
+import math
+import stat
+from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
+from typing import Any
+
+from llmdp.errors import LLMDPError
+from llmdp.files import append_line, write_text_atomically
+from llmdp.redact import scrub
 
 
 @dataclass
@@ -34,7 +42,7 @@ class EpisodeResult:
     extra: dict = field(default_factory=dict)
 
     def to_json(self) -> str:
-        return json.dumps(asdict(self), sort_keys=True)
+        return json.dumps(scrub(asdict(self)), sort_keys=True)
 
     @classmethod
     def from_dict(cls, data: dict) -> EpisodeResult:
@@ -42,67 +50,110 @@ class EpisodeResult:
         return cls(**{k: v for k, v in data.items() if k in known})
 
 
+_REQUIRED = ("game", "task_type", "success", "steps")
+_COUNTS = ("steps", "llm_tokens", "prompt_tokens", "completion_tokens", "planner_calls")
+_SECONDS = ("planner_s", "wall_s")
+
+
+def checked_result(data: Any) -> EpisodeResult | None:
+    """The record a decoded line holds, or None when it is not one (wrong shape or types)."""
+    if not isinstance(data, dict) or not all(k in data for k in _REQUIRED):
+        return None
+    get = data.get
+    if not all(isinstance(get(k, ""), str) for k in ("game", "task_type", "agent")):
+        return None
+    if not isinstance(data["success"], bool) or not isinstance(get("extra", {}), dict):
+        return None
+    if not (get("error") is None or isinstance(get("error"), str)):
+        return None
+    if not all(type(get(k, 0)) is int and get(k, 0) >= 0 for k in _COUNTS):
+        return None
+    if type(get("seed", 1)) is not int:
+        return None
+    for k in _SECONDS:
+        value = get(k, 0.0)
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            return None
+        if not (math.isfinite(value) and value >= 0):
+            return None
+    return EpisodeResult.from_dict(scrub(data))
+
+
+@dataclass(frozen=True)
+class Scan:
+    """What a results file holds: its good records, and how many lines were not."""
+
+    results: list[EpisodeResult]
+    good_lines: list[bytes]  # the raw lines of ``results``, as written
+    damaged: int  # cut short, not JSON, not a record
+    duplicates: int  # a second line for a game already recorded
+
+    @property
+    def dropped(self) -> int:
+        return self.damaged + self.duplicates
+
+
+def _raw(path: Path) -> bytes:
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        return b""
+    except OSError as exc:
+        raise LLMDPError(f"cannot read {path} ({exc.strerror}): check the run folder") from None
+    if not stat.S_ISREG(mode):
+        raise LLMDPError(f"{path} is not a regular file: move it away (the run folder's "
+                         "results must be a plain file) or choose another --out")
+    try:
+        return path.read_bytes()
+    except OSError as exc:
+        raise LLMDPError(f"cannot read {path} ({exc.strerror}): check the run folder") from None
+
+
+def scan(path: Path) -> Scan:
+    """Read every line of a results file, keeping the first good record of each game."""
+    raw = _raw(Path(path))
+    lines = raw.split(b"\n")
+    if raw and not raw.endswith(b"\n"):
+        lines[-1] = lines[-1] + b"\0"  # cut short by a crash: never a record, even if it parses
+    results, good, seen = [], [], set()
+    damaged = duplicates = 0
+    for line in lines:
+        if not line.strip():
+            continue
+        try:
+            result = checked_result(json.loads(line.decode("utf-8")))
+        except (ValueError, UnicodeDecodeError, RecursionError):
+            result = None
+        if result is None:
+            damaged += 1
+        elif result.game in seen:
+            duplicates += 1
+        else:
+            seen.add(result.game)
+            results.append(result)
+            good.append(line)
+    return Scan(results, good, damaged, duplicates)
+
+
 def read_results(path: Path) -> list[EpisodeResult]:
-    """All complete records of a results file (a truncated last line is skipped)."""
-    return list(_iter_results(path))
-
-
-def _iter_results(path: Path) -> Iterator[EpisodeResult]:
-    if not path.exists():
-        return
-    with path.open(encoding="utf-8") as handle:
-        for line in handle:
-            if not line.endswith("\n"):
-                break  # cut short by a crash: `repair` drops it
-            line = line.strip()
-            if not line:
-                continue
-            try:
-                yield EpisodeResult.from_dict(json.loads(line))
-            except (json.JSONDecodeError, TypeError):
-                continue
+    """All good records of a results file (each game once; damaged lines skipped)."""
+    return scan(path).results
 
 
 def repair(path: Path) -> int:
-    """Drop truncated or unreadable lines so appends start clean; returns how many were dropped."""
-    if not path.exists():
-        return 0
-    raw = path.read_bytes()
-    lines = raw.split(b"\n")
-    tail_incomplete = not raw.endswith(b"\n") and raw != b""
-    good: list[bytes] = []
-    dropped = 0
-    for index, line in enumerate(lines):
-        if not line.strip():
-            continue
-        if index == len(lines) - 1 and tail_incomplete:
-            dropped += 1
-            continue
-        try:
-            json.loads(line)
-            good.append(line)
-        except json.JSONDecodeError:
-            dropped += 1
-    if dropped:
-        tmp = path.with_suffix(".jsonl.tmp")
-        tmp.write_bytes(b"".join(line + b"\n" for line in good))
-        os.replace(tmp, path)
-    return dropped
+    """Drop damaged and duplicate lines so appends start clean; how many were dropped."""
+    found = scan(path)
+    if found.dropped:
+        write_text_atomically(path, "".join(line.decode("utf-8") + "\n"
+                                            for line in found.good_lines))
+    return found.dropped
 
 
 def append_result(path: Path, result: EpisodeResult) -> None:
     """Append one record with a single write and fsync, so a crash leaves at most one bad line."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("a", encoding="utf-8") as handle:
-        handle.write(result.to_json() + "\n")
-        handle.flush()
-        os.fsync(handle.fileno())
+    append_line(path, result.to_json())
 
 
 def write_results(path: Path, results: Iterable[EpisodeResult]) -> None:
     """Rewrite a results file atomically (used by --retry-errors)."""
-    tmp = path.with_suffix(".jsonl.tmp")
-    with tmp.open("w", encoding="utf-8") as handle:
-        for result in results:
-            handle.write(result.to_json() + "\n")
-    os.replace(tmp, path)
+    write_text_atomically(path, "".join(result.to_json() + "\n" for result in results))

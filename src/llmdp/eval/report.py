@@ -43,9 +43,9 @@ PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e
 # ---------------------------------------------------------------- traces
 
 
-def trace_file(run_path: Path, game: str) -> Path:
-    """Where the runner writes a game's trace (docs/traces.md)."""
-    return RunFolder(run_path).trace(game)
+def trace_file(run_path: Path, game: str) -> Path | None:
+    """A game's trace as the runner wrote it (hashed name, or the older plain one), if any."""
+    return RunFolder(run_path).existing_trace(game)
 
 
 def _run_traces(run_path: Path | None, results: Sequence[EpisodeResult]) -> dict[str, dict]:
@@ -53,7 +53,8 @@ def _run_traces(run_path: Path | None, results: Sequence[EpisodeResult]) -> dict
         return {}
     traces: dict[str, dict] = {}
     for result in results:
-        trace = read_trace(trace_file(run_path, result.game))
+        path = trace_file(run_path, result.game)
+        trace = read_trace(path) if path is not None else None
         if trace is not None:
             traces[result.game] = trace
     return traces
