@@ -101,3 +101,29 @@ def test_numbers_must_be_finite_and_in_range() -> None:
                           (("--workers", "0"), "--workers must be at least 1")):
         with pytest.raises(ConfigError, match=message):
             config(*args)
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (("--llm-timeout", "1e308"), "--llm-timeout must be at most 3600"),
+    (("--llm-timeout", "inf"), "--llm-timeout must be a finite number"),
+    (("--planner-timeout", "1e308"), "--planner-timeout must be at most 86400"),
+    (("--planner-timeout", "nan"), "--planner-timeout must be a finite number"),
+    (("--react-max-context", "-1"), "--react-max-context must be at least 1"),
+    (("--react-max-context", "0"), "--react-max-context must be at least 1"),
+    (("--react-max-context", "99999999999"), "--react-max-context must be at most"),
+    (("--n", "1000000"), "--n must be at most 64"),
+    (("--llm-retries", "1000000"), "--llm-retries must be at most 100"),
+    (("--workers", "1000000"), "--workers must be at most 1024"),
+])
+def test_huge_and_non_finite_numbers_are_one_clear_line(args, message, capsys) -> None:
+    assert llmdp(["eval", "--limit", "1", *args]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0], err
+
+
+def test_the_client_refuses_a_timeout_it_cannot_keep() -> None:
+    from llmdp.errors import LLMError
+    from llmdp.llm.client import ChatClient
+
+    with pytest.raises(LLMError, match="at most 3600"):
+        ChatClient("m", "http://127.0.0.1:9/v1", timeout_s=1e308)

@@ -2,7 +2,7 @@
 
 Each field of `RunConfig` carries its help text and flag in its metadata; `add_run_options`
 turns them into argparse options (choices from the registries), and `RunConfig.from_args`
-checks every value and resolves what depends on the environment
+checks every value (finite, within its range) and resolves what depends on the environment
 (the split, the language when an endpoint is configured). The configuration is written to
 runs/NAME/config.json without secrets (`public`: no credentials in --base-url), and read back
 through `read_config`, which turns any damage into one error line.
@@ -21,6 +21,7 @@ from typing import Any
 
 from llmdp.errors import ConfigError, LLMDPError
 from llmdp.llm.client import DEFAULT_TIMEOUT_S as LLM_TIMEOUT_S
+from llmdp.llm.client import MAX_TIMEOUT_S as LLM_MAX_TIMEOUT_S
 from llmdp.planners.base import DEFAULT_TIMEOUT_S
 from llmdp.redact import public_url, scrub
 
@@ -52,33 +53,34 @@ class RunConfig:
                           choices="SAMPLERS")
     selector: str = option("expected", "action selector (expected: fewest expected search "
                            "steps; shortest: the paper's)", choices="SELECTORS")
-    n: int = option(3, "worlds sampled per replan", minimum=1)
+    n: int = option(3, "worlds sampled per replan", minimum=1, maximum=64)
     seed: int = option(1, "run seed (fixes every random choice)")
     fallback: bool = option(True, "no random resampling when no sampled world gives a plan",
                             flag="--no-fallback")
     step_limit: int | None = option(None, "actions per episode (default: the environment's, 50 "
-                                    "for ALFWorld)", minimum=1, type=int)
+                                    "for ALFWorld)", minimum=1, maximum=10_000, type=int)
     planner: str = option("bfsf", "bfsf: the domain's grounding fed to LAPKT's BFS(f) (fast); "
                           "bfsf-pddl: PDDL text through Tarski and clingo (the reference path)",
                           choices="PLANNERS")
     planner_timeout: float = option(DEFAULT_TIMEOUT_S, "seconds per planning problem",
-                                    positive=True)
+                                    positive=True, maximum=86_400)
     limit: int | None = option(None, "only the first K games", minimum=1, type=int)
     workers: int = option(os.cpu_count() or 1, "episodes played in parallel processes "
-                          "(default: number of cores)", minimum=1)
+                          "(default: number of cores)", minimum=1, maximum=1024)
     react_show_admissible: bool = option(False, "ReAct: append the admissible commands to each "
                                          "observation")
     react_max_context: int = option(16384, "ReAct: stop an episode whose conversation would "
-                                    "exceed this many tokens", minimum=1)
+                                    "exceed this many tokens", minimum=1, maximum=10_000_000)
     retry_errors: bool = option(False, "re-run only the episodes that ended in an error")
     progress: bool = option(True, "no progress bar", flag="--no-progress")
     cache: str | None = option(None, "LLM response cache file (default "
                                "~/.cache/llmdp/responses.sqlite)", metavar="PATH")
     no_cache: bool = option(False, "ask the LLM every time: no response cache")
-    llm_timeout: float = option(LLM_TIMEOUT_S, "seconds to wait for one LLM answer before retrying",
-                                positive=True, metavar="S")
+    llm_timeout: float = option(LLM_TIMEOUT_S, "seconds one LLM request may take, connecting "
+                                "and reading included, before it is retried", positive=True,
+                                maximum=LLM_MAX_TIMEOUT_S, metavar="S")
     llm_retries: int = option(5, "retries of an LLM call (rate limits, 5xx, dropped "
-                              "connections)", minimum=0, metavar="K")
+                              "connections)", minimum=0, maximum=100, metavar="K")
     resample_every_replan: bool = option(False, "--sampler llm: ask the LLM again at every "
                                          "replan (the paper's behaviour) instead of once per "
                                          "object and episode")
@@ -161,6 +163,16 @@ def _check_range(f: Any, value: Any) -> None:
         raise ConfigError(f"{flag} must be {least} (got {value})")
     if meta.get("positive") and value <= 0:
         raise ConfigError(f"{flag} must be positive (got {value})")
+    if "maximum" in meta and value > meta["maximum"]:
+        raise ConfigError(f"{flag} must be at most {meta['maximum']:g} (got {value:g})")
+
+
+def check_values(values: dict[str, Any]) -> None:
+    """Check options that do not go through `RunConfig.from_args` (play's) against their
+    fields' ranges; ConfigError naming the flag and the range."""
+    by_name = {f.name: f for f in fields(RunConfig)}
+    for name, value in values.items():
+        _check_range(by_name[name], value)
 
 
 def add_run_options(parser: argparse.ArgumentParser, names: Iterable[str] | None = None) -> None:
