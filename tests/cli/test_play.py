@@ -89,3 +89,39 @@ def test_unknown_game_names_the_fix(data_dir: Path) -> None:
     assert ENVIRONMENT.find_game(GAME, str(data_dir)).path.is_file()
     code, out = session(data_dir, [], "--step-limit", "2")  # a game by name plays
     assert code == 1 and "Playing valid_train/" in out
+
+
+def _odd_game(tmp_path: Path, content: bytes | dict | None) -> Path:
+    folder = tmp_path / "pick_and_place_simple-Mug-None-Desk-1" / "trial_T1"
+    folder.mkdir(parents=True)
+    game = folder / "game.tw-pddl"
+    if content is None:
+        game.mkdir()
+    elif isinstance(content, dict):
+        game.write_text(__import__("json").dumps(content))
+    else:
+        game.write_bytes(content)
+    return folder
+
+
+@pytest.mark.parametrize("content", [
+    b"", b"\xff\xfe", b"[1, 2]", b"[" * 100_000, {"pddl_problem": 5}, None,
+    {"pddl_domain": "(define (domain nothing))", "grammar": "", "pddl_problem": "(x",
+     "walkthrough": []},
+    {"pddl_domain": 5, "grammar": 5, "pddl_problem": 5},
+])
+def test_odd_game_files_are_one_line(tmp_path: Path, capsys, content) -> None:
+    from llmdp.cli import main as llmdp
+
+    assert llmdp(["play", str(_odd_game(tmp_path, content))]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("llmdp: error: "), err
+
+
+def test_odd_numbers_are_one_line(data_dir: Path, capsys) -> None:
+    from llmdp.cli import main as llmdp
+
+    for limit in ("0", "-3", "100000000"):
+        assert llmdp(["play", GAME, "--data", str(data_dir), "--step-limit", limit]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "--step-limit must be" in err, err

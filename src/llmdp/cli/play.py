@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
 
-from llmdp.config import DEFAULTS, add_run_options
+from llmdp.config import DEFAULTS, add_run_options, check_values
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
 from llmdp.errors import LLMDPError
 from llmdp.registry import ENVIRONMENTS
@@ -160,6 +160,7 @@ def main(
         from llmdp.hint import agent_suggestion
 
         suggest = agent_suggestion
+    check_values({"step_limit": getattr(args, "step_limit", None)})
     environment = ENVIRONMENTS.get(getattr(args, "env", None) or DEFAULTS.env)
     game = environment.find_game(args.game, getattr(args, "data", None))
     env = environment.make(game, step_limit=getattr(args, "step_limit", None))

@@ -55,24 +55,25 @@ class AlfworldEnv:
             textgen_cache.install()
 
         infos = textworld.EnvInfos(won=True, admissible_commands=True, command_templates=True)
+        return self._loading(lambda: textworld.start(
+            str(self.game.path), request_infos=infos, wrappers=[AlfredDemangler(), AlfredInfos]))
+
+    def _loading(self, load):
+        """``load()`` with TextWorld's output hidden and any failure one DataError line: a
+        broken game file raises many kinds, and Fast Downward's translator even exits."""
         try:
             with redirect_stdout(io.StringIO()):
-                return textworld.start(
-                    str(self.game.path), request_infos=infos,
-                    wrappers=[AlfredDemangler(), AlfredInfos],
-                )
-        except Exception as exc:  # TextWorld raises many kinds on a broken game file
-            raise DataError(
-                f"game file {self.game.path} failed to load in TextWorld "
-                f"({type(exc).__name__}: {exc}); restore it from the ALFWorld data"
-            ) from exc
+                return load()
+        except (Exception, SystemExit) as exc:
+            detail = " ".join(f"{type(exc).__name__}: {exc}".split())[:300]
+            raise DataError(f"game file {self.game.path} failed to load in TextWorld "
+                            f"({detail}); restore it from the ALFWorld data") from None
 
     def reset(self) -> Reset:
         """Start (or restart) the episode."""
         if self._env is None:
             self._env = self._start()
-        with redirect_stdout(io.StringIO()):
-            state = self._env.reset()
+        state = self._loading(self._env.reset)
         self._steps = 0
         self._done = False
         self.put_template = put_template(state.get("command_templates") or ())

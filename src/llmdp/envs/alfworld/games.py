@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import stat
 from pathlib import Path
 
 from llmdp.envs.contract import Game
@@ -90,13 +91,23 @@ def list_games(split: str, data: str | os.PathLike | None = None) -> list[Game]:
     return games
 
 
+MAX_GAME_BYTES = 50_000_000  # ALFWorld's game files are under 1 MB
+
+
 def read_game_file(path: Path) -> dict:
-    """The game's JSON, checked for the keys the engine needs, or a DataError naming the file."""
+    """The game's JSON, checked for the keys the engine needs, or a DataError naming the file
+    (a folder, a device or a file over MAX_GAME_BYTES is refused before it is read)."""
     try:
+        info = path.stat()
+        if not stat.S_ISREG(info.st_mode) or info.st_size > MAX_GAME_BYTES:
+            raise DataError(f"game file {path} is not a plain file of at most {MAX_GAME_BYTES} "
+                            "bytes: restore it from the ALFWorld data (alfworld-download)")
         data = json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise DataError(f"game file {path} does not exist: {FIX_DATA}") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+    except OSError as exc:
+        raise DataError(f"cannot read game file {path} ({exc.strerror}): {FIX_DATA}") from None
+    except (ValueError, RecursionError) as exc:
         raise DataError(
             f"game file {path} is not valid JSON ({exc}): restore it from the ALFWorld data "
             "(alfworld-download) or remove its folder"
