@@ -11,6 +11,7 @@ import time
 from dataclasses import dataclass
 
 from rich.console import Console
+from rich.markup import escape
 from rich.progress import track
 
 from llmdp.config import DEFAULTS, add_run_options
@@ -71,7 +72,7 @@ def main(args: argparse.Namespace) -> int:
     steps = sum(r.steps for r in results)
     for result in results:
         if not result.won:
-            console.print(f"[red]not won[/red] {result.game} after {result.steps} steps")
+            console.print(f"[red]not won[/red] {escape(result.game)} after {result.steps} steps")
     console.print(
         f"won {won}/{len(results)}  wall {wall:.1f} s  "
         f"reset {sum(r.reset_s for r in results) / len(results):.3f} s/game  "

@@ -60,6 +60,11 @@ def _run_traces(run_path: Path | None, results: Sequence[EpisodeResult]) -> dict
     return traces
 
 
+def _plain(text: str) -> str:
+    """Text matplotlib shows as written: a `$` would start mathtext (and `$\\foo$` fail)."""
+    return text.replace("$", r"\$")
+
+
 # ---------------------------------------------------------------- plots
 
 
@@ -107,7 +112,7 @@ def _grouped_bars(rows: Sequence[Row], columns: Sequence[str], metric: str, titl
         ax.bar(xs, means, width * 0.95, color=PALETTE[i % len(PALETTE)],
                yerr=sds if any(sds) else None,
                error_kw={"ecolor": "#333333", "elinewidth": 1, "capsize": 2})
-    ax.set_xticks(range(len(columns)), columns)
+    ax.set_xticks(range(len(columns)), [_plain(c) for c in columns])
     ax.set_title(title, fontsize=11)
     ax.set_ylabel(ylabel)
     if ylim:
@@ -141,7 +146,7 @@ def _tokens(rows: Sequence[Row]) -> str:
     ax.barh(ys, means, 0.6, color=[PALETTE[i % len(PALETTE)] for i in range(len(rows))],
             xerr=sds if any(sds) else None,
             error_kw={"ecolor": "#333333", "elinewidth": 1, "capsize": 2})
-    ax.set_yticks(ys, [textwrap.fill(row.label, 34) for row in rows], fontsize=8)
+    ax.set_yticks(ys, [_plain(textwrap.fill(row.label, 34)) for row in rows], fontsize=8)
     top = max(means, default=0.0)
     for y, mean, row in zip(ys, means, rows, strict=True):
         total = row.tokens.mean or 0.0

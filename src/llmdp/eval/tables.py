@@ -168,7 +168,7 @@ def print_table(
 ) -> None:
     """The paper's tables for one run in memory: the end of `llmdp eval`, or after Ctrl-C."""
     if title:
-        console.print(title, style="bold", highlight=False)
+        console.print(title, style="bold", highlight=False, markup=False)
     if not results:
         console.print("no finished episode yet: nothing to tabulate", highlight=False)
         return
