@@ -87,3 +87,32 @@ def test_credentials_in_the_base_url_are_stored_and_shown_nowhere(openai_server,
     assert llmdp(["report", str(out), "--html", str(tmp_path / "report.html")]) == 0
     printed = capsys.readouterr()
     _no_secret_anywhere(tmp_path, printed.out + printed.err, "hunter2-PASSWORD", "QUERY-KEY-99")
+
+
+def test_lone_surrogates_from_the_model_reach_every_file_as_replacement_characters(
+        openai_server, monkeypatch, tmp_path: Path) -> None:
+    monkeypatch.delenv("OPENAI_API_KEY", raising=False)
+    openai_server.handler = lambda messages: "(:goal (frobnicate \ud800 \udfff))"
+    out = tmp_path / "run"
+    assert llmdp(["eval", "--split", "valid_train", "--limit", "1", "--workers", "1",
+                  "--no-progress", "--language", "llm", "--base-url", openai_server.url,
+                  "--model", "scripted", "--cache", str(tmp_path / "c.sqlite"),
+                  "--out", str(out)]) == 0
+    assert "\\ufffd \\ufffd" in (out / "results.jsonl").read_text()
+    assert llmdp(["report", str(out), "--html", str(tmp_path / "report.html")]) == 0
+    assert "\ufffd" in (tmp_path / "report.html").read_text(encoding="utf-8")
+
+
+def test_redaction_covers_heads_bearers_and_url_credentials(monkeypatch) -> None:
+    from llmdp.redact import public_url, redact, scrub, url_credentials
+
+    monkeypatch.setenv("OPENAI_API_KEY", SECRET)
+    assert redact(f"a {SECRET} b") == "a [redacted] b"
+    assert redact(f"cut: {SECRET[:15]}") == "cut: [redacted]"  # a key cut short
+    assert redact("Authorization: Bearer abc.def-123") == "Authorization: Bearer [redacted]"
+    assert scrub({"k": [f"x{SECRET}", 3, None]}) == {"k": ["x[redacted]", 3, None]}
+    url = "https://me:p%40ss-word@[::1]:8443/v1/?api_key=QK-123456&api-version=2024"
+    assert public_url(url) == "https://[::1]:8443/v1"
+    assert set(url_credentials(url)) >= {"me", "p@ss-word", "QK-123456"}
+    assert "2024" not in url_credentials(url)
+    assert public_url("http://host:notaport/v1") == "[unreadable URL]"

@@ -24,6 +24,13 @@ HELP = {
 }
 
 
+def one_line(text: str) -> str:
+    """An error as one line, cleaned of secrets: what the terminal (and its logs) get."""
+    from llmdp.redact import clean_text
+
+    return clean_text(" ".join(text.split()))
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="llmdp", description="LLM Dynamic Planner: an LLM and a classical planner playing "
@@ -47,7 +54,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return importlib.import_module(args._module).main(args)
     except LLMDPError as exc:
-        print(f"llmdp: error: {exc}", file=sys.stderr)
+        print(f"llmdp: error: {one_line(str(exc))}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # a file or folder llmdp did not expect to fail on
+        where = f": {exc.filename}" if exc.filename else ""
+        print(f"llmdp: error: {one_line(exc.strerror or str(exc))}{where}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("llmdp: interrupted", file=sys.stderr)
