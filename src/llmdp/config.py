@@ -2,9 +2,10 @@
 
 Each field of `RunConfig` carries its help text and flag in its metadata; `add_run_options`
 turns them into argparse options (choices from the registries), and `RunConfig.from_args`
-checks every value and resolves what depends on the environment (the split, the language when
-an endpoint is configured). The configuration is written to runs/NAME/config.json; secrets are
-never part of it.
+checks every value (finite, within its range) and resolves what depends on the environment
+(the split, the language when an endpoint is configured). The configuration is written to
+runs/NAME/config.json without secrets (`public`: no credentials in --base-url), and read back
+through `read_config`, which turns any damage into one error line.
 """
 
 from __future__ import annotations
@@ -18,9 +19,11 @@ from dataclasses import MISSING, asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
-from llmdp.errors import ConfigError
+from llmdp.errors import ConfigError, LLMDPError
 from llmdp.llm.client import DEFAULT_TIMEOUT_S as LLM_TIMEOUT_S
+from llmdp.llm.client import MAX_TIMEOUT_S as LLM_MAX_TIMEOUT_S
 from llmdp.planners.base import DEFAULT_TIMEOUT_S
+from llmdp.redact import public_url, scrub
 
 
 def option(default: Any, help: str, **kw: Any) -> Any:
@@ -57,17 +60,17 @@ class RunConfig:
                           choices="SAMPLERS")
     selector: str = option("expected", "action selector (expected: fewest expected search "
                            "steps; shortest: the paper's)", choices="SELECTORS")
-    n: int = option(3, "worlds sampled per replan", minimum=1)
+    n: int = option(3, "worlds sampled per replan", minimum=1, maximum=64)
     seed: int = option(1, "run seed (fixes every random choice)")
     fallback: bool = option(True, "no random resampling when no sampled world gives a plan",
                             flag="--no-fallback")
     step_limit: int | None = option(None, "actions per episode (default: the environment's, 50 "
-                                    "for ALFWorld)", minimum=1, type=int)
+                                    "for ALFWorld)", minimum=1, maximum=10_000, type=int)
     planner: str = option("bfsf", "bfsf: the domain's grounding fed to LAPKT's BFS(f) (fast); "
                           "bfsf-pddl: PDDL text through Tarski and clingo (the reference path)",
                           choices="PLANNERS")
     planner_timeout: float = option(DEFAULT_TIMEOUT_S, "seconds per planning problem",
-                                    positive=True)
+                                    positive=True, maximum=86_400)
     limit: int | None = option(None, "only K games, spread over the task types (round-robin in "
                                "the table's order, the same games for every seed; default: "
                                "every game)", minimum=1, type=int, metavar="K")
@@ -75,11 +78,11 @@ class RunConfig:
                                "to resume such a run; default: every game)", minimum=1,
                                type=int, metavar="K")
     workers: int = option(os.cpu_count() or 1, "episodes played in parallel processes "
-                          "(default: number of cores)", minimum=1)
+                          "(default: number of cores)", minimum=1, maximum=1024)
     react_show_admissible: bool = option(False, "ReAct: append the admissible commands to each "
                                          "observation")
     react_max_context: int = option(16384, "ReAct: stop an episode whose conversation would "
-                                    "exceed this many tokens", minimum=1)
+                                    "exceed this many tokens", minimum=1, maximum=10_000_000)
     retry_errors: bool = option(False, "re-run only the episodes that ended in an error")
     max_consecutive_errors: int = option(3, "stop the run when this many episodes in a row fail "
                                          "with the same LLM or environment error (0: never)",
@@ -91,10 +94,11 @@ class RunConfig:
     cache: str | None = option(None, "LLM response cache file (default: "
                                "~/.cache/llmdp/responses.sqlite)", metavar="PATH")
     no_cache: bool = option(False, "ask the LLM every time: no response cache")
-    llm_timeout: float = option(LLM_TIMEOUT_S, "seconds to wait for one LLM answer before retrying",
-                                positive=True, metavar="S")
+    llm_timeout: float = option(LLM_TIMEOUT_S, "seconds one LLM request may take, connecting "
+                                "and reading included, before it is retried", positive=True,
+                                maximum=LLM_MAX_TIMEOUT_S, metavar="S")
     llm_retries: int = option(5, "retries of an LLM call (rate limits, 5xx, dropped "
-                              "connections)", minimum=0, metavar="K")
+                              "connections)", minimum=0, maximum=100, metavar="K")
     resample_every_replan: bool = option(False, "--sampler llm: ask the LLM again at every "
                                          "replan (the paper's behaviour) instead of once per "
                                          "object and episode")
@@ -116,16 +120,23 @@ class RunConfig:
         for name, value in resolved_fields(self).items():
             object.__setattr__(self, name, value)
 
+    def public(self) -> dict:
+        """The fields as they may be stored and shown: --base-url without credentials."""
+        data = asdict(self)
+        data["base_url"] = public_url(self.base_url)
+        return scrub(data)
+
     def identity(self) -> dict:
         """The fields two runs must share for one to resume the other."""
-        return {k: v for k, v in asdict(self).items() if k not in NOT_IDENTITY}
+        return {k: v for k, v in self.public().items() if k not in NOT_IDENTITY}
 
     def to_json(self) -> str:
-        return json.dumps(asdict(self), indent=1, sort_keys=True) + "\n"
+        return json.dumps(self.public(), indent=1, sort_keys=True) + "\n"
 
     @classmethod
     def from_file(cls, path: Path) -> RunConfig:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        """The configuration of a run folder's config.json (ConfigError if it is damaged)."""
+        data = read_config(path)
         known = {f.name for f in fields(cls)}
         return cls(**{k: v for k, v in data.items() if k in known})
 
@@ -171,6 +182,16 @@ def _check_range(f: Any, value: Any) -> None:
         raise ConfigError(f"{flag} must be {least} (got {value})")
     if meta.get("positive") and value <= 0:
         raise ConfigError(f"{flag} must be positive (got {value})")
+    if "maximum" in meta and value > meta["maximum"]:
+        raise ConfigError(f"{flag} must be at most {meta['maximum']:g} (got {value:g})")
+
+
+def check_values(values: dict[str, Any]) -> None:
+    """Check options that do not go through `RunConfig.from_args` (play's) against their
+    fields' ranges; ConfigError naming the flag and the range."""
+    by_name = {f.name: f for f in fields(RunConfig)}
+    for name, value in values.items():
+        _check_range(by_name[name], value)
 
 
 def add_run_options(parser: argparse.ArgumentParser, names: Iterable[str] | None = None) -> None:
@@ -211,6 +232,11 @@ def check_selection(limit: int | None, first: int | None) -> None:
     if limit is not None and first is not None:
         raise ConfigError("--limit K (spread over the task types) and --first K (the first by "
                           "name) choose games two ways: pass one of them")
+
+
+def uses_llm(config: RunConfig) -> bool:
+    """Whether the run asks an LLM (its goals, its sampler, or the ReAct agent)."""
+    return config.agent == "react" or "llm" in (config.language, config.sampler)
 
 
 def check_combinations(config: RunConfig) -> None:
@@ -260,16 +286,61 @@ def resolved_fields(config: RunConfig) -> dict[str, Any]:
     }
 
 
+_JSON_TYPES: dict[str, tuple[type, ...]] = {"str": (str,), "int": (int,),
+                                            "float": (int, float), "bool": (bool,)}
+
+
+def _fits(f: Any, value: Any) -> bool:
+    """Whether a config.json value has its RunConfig field's type (finite, for numbers)."""
+    names = [name.strip() for name in str(f.type).split("|")]
+    if value is None:
+        return "None" in names
+    if isinstance(value, bool):
+        return "bool" in names
+    if isinstance(value, float) and not math.isfinite(value):
+        return False
+    return any(isinstance(value, _JSON_TYPES.get(name, ())) for name in names)
+
+
+def read_config(path: Path) -> dict:
+    """A run folder's config.json as a dict whose RunConfig fields have their types, or a
+    ConfigError naming the damage (a folder, not UTF-8, not JSON, not an object, a bad field)."""
+    fix = "restore it, delete it, or choose another --out"
+    if path.is_dir():
+        raise ConfigError(f"{path} is a folder, not a run's config file: {fix}")
+    try:
+        data = json.loads(path.read_bytes().decode("utf-8"))
+    except OSError as exc:
+        raise ConfigError(f"cannot read {path} ({exc.strerror}): {fix}") from None
+    except UnicodeDecodeError:
+        raise ConfigError(f"{path} is not UTF-8 text: {fix}") from None
+    except (ValueError, RecursionError) as exc:
+        raise ConfigError(f"{path} is not valid JSON ({exc}): {fix}") from None
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path} holds {type(data).__name__ if data is not None else 'null'}, "
+                          f"not a JSON object: {fix}")
+    for f in fields(RunConfig):
+        if f.name in data and not _fits(f, data[f.name]):
+            shown = json.dumps(data[f.name], default=str)[:40]
+            raise ConfigError(f"{path}: {f.name} is {shown}, not a value of type {f.type}: {fix}")
+    if "base_url" in data:
+        data["base_url"] = public_url(data["base_url"])
+    return scrub(data)
+
+
 def check_resume(config: RunConfig, out: Path) -> None:
     """Refuse to mix two configurations in one results file; say how to proceed."""
     path = out / "config.json"
-    if not path.exists():
+    if not path.exists() and not path.is_symlink():
         return
     try:
         previous = RunConfig.from_file(path)
-    except (json.JSONDecodeError, TypeError) as exc:
+    except ConfigError:
+        raise
+    except (LLMDPError, TypeError, ValueError) as exc:
         raise ConfigError(
-            f"{path} is unreadable ({exc}): remove it or choose another --out"
+            f"{path} describes no run this llmdp can resume ({exc}): remove it or choose "
+            "another --out"
         ) from None
     old, new = previous.identity(), config.identity()
     changed = sorted(k for k in new if old.get(k) != new[k])

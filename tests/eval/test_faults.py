@@ -9,6 +9,7 @@ import pytest
 
 from llmdp.cli import main as llmdp
 from llmdp.envs.alfworld.engine import AlfworldEnv
+from llmdp.eval.run_folder import RunFolder
 
 ARGS = ["eval", "--split", "valid_train", "--limit", "3", "--workers", "1", "--no-progress"]
 
@@ -38,7 +39,7 @@ def test_environment_exception_is_contained_then_retried(tmp_path: Path, monkeyp
     assert len(records) == 3
     failed = [r for r in records if r["error"]]
     assert len(failed) == 1 and failed[0]["error"] == "RuntimeError: engine exploded"
-    trace = out / "traces" / (failed[0]["game"].replace("/", "__") + ".jsonl")
+    trace = RunFolder(out).trace(failed[0]["game"])
     assert "engine exploded" in trace.read_text()
 
     monkeypatch.setattr(AlfworldEnv, "step", real_step)
@@ -81,3 +82,5 @@ def test_planner_failures_end_the_episode_with_a_reason(tmp_path: Path, monkeypa
     (record,) = _records(out)
     assert record["error"].startswith("no plan") and record["planner_calls"] > 0
     assert f"injected {planner_status}" in record["error"] and planner_status in record["error"]
+    # No plan is no reason to move: a timeout is not "the goal already holds".
+    assert record["steps"] == 0

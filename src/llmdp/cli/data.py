@@ -27,16 +27,18 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
     parser.add_argument("--env", default=DEFAULTS.env, choices=ENVS, help="environment")
     parser.add_argument("--split", default=None,
-                        help=f"split to make (tw-cooking: {SPLIT_HELP}; default test) or check "
-                             "(alfworld; default: every split present)")
+                        help=f"split to make (tw-cooking: {SPLIT_HELP}) or check (alfworld) "
+                             "(default: tw-cooking's test; for alfworld every split present)")
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--preset", default=None, choices=list(PRESETS),
                        help=f"tw-cooking settings preset (default {DEFAULT_PRESET})")
     group.add_argument("--settings", default=None, metavar="SPEC",
-                       help=f"tw-cooking custom settings: {SETTINGS_HELP}")
+                       help=f"tw-cooking custom settings: {SETTINGS_HELP} (default: the "
+                            "preset's)")
     parser.add_argument("--data", default=None,
-                        help="data folder (tw-cooking: else $LLMDP_TW_COOKING, else "
-                             "~/.cache/llmdp/tw-cooking; alfworld: else $ALFWORLD_DATA)")
+                        help="data folder (default: for tw-cooking $LLMDP_TW_COOKING, else "
+                             "~/.cache/llmdp/tw-cooking; for alfworld $ALFWORLD_DATA, else "
+                             "~/.cache/alfworld)")
     parser.add_argument("--workers", type=int, default=None,
                         help="tw-cooking generation processes (default: min(2, cores))")
 

@@ -20,6 +20,7 @@ from llmdp.envs.alfworld.games import SPLITS, list_games, read_game_file
 from llmdp.envs.alfworld.names import to_pddl
 from llmdp.envs.alfworld.vocabulary import class_of, receptacle_types
 from llmdp.errors import ConfigError
+from llmdp.files import write_text_atomically
 
 TRAIN = "train"
 
@@ -33,11 +34,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     fit.add_argument("--split", default=TRAIN,
                      help=f"games to learn from (only train, unless --force; ALFWorld: one of "
                           f"{', '.join(SPLITS)}; tw-cooking: train or seeds:A-B)")
-    fit.add_argument("--settings", default="", help="tw-cooking: the games' settings preset")
+    fit.add_argument("--settings", default="",
+                     help="tw-cooking: the games' settings preset (default: hard)")
     fit.add_argument("--force", action="store_true",
                      help="allow a split other than train (leaks evaluation games: never ship it)")
     fit.add_argument("--data", default=None,
-                     help="ALFWorld data folder (default: $ALFWORLD_DATA, else ~/.cache/alfworld)")
+                     help="data folder (default: for alfworld $ALFWORLD_DATA, else "
+                          "~/.cache/alfworld; for tw-cooking $LLMDP_TW_COOKING, else "
+                          "~/.cache/llmdp/tw-cooking)")
     fit.add_argument("--out", default=None,
                      help=f"file to write (default: the shipped {priors.default_path()})")
     fit.add_argument("--alpha", type=float, default=None,
@@ -85,18 +89,10 @@ def fit_cooking(args: argparse.Namespace, console: Console) -> int:
         games = games[: args.limit]
     prior = fit_games((read_game_json(g.path.with_suffix(".json")) for g in games), args.split)
     out = Path(args.out) if args.out else default_path()
-    _write(out, prior.to_json())
+    write_text_atomically(out, prior.to_json())
     console.print(f"wrote {out}: {len(prior.counts)} things from {len(games)} {args.split} "
                   f"games", highlight=False)
     return 0
-
-
-def _write(out: Path, text: str) -> None:
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise ConfigError(f"cannot write {out} ({exc.strerror}): choose another --out") from None
 
 
 def fit_command(args: argparse.Namespace, console: Console) -> int:
@@ -116,12 +112,12 @@ def fit_command(args: argparse.Namespace, console: Console) -> int:
     pairs = [(g.name, read_game_file(g.path)["pddl_problem"]) for g in games]
     prior = priors.fit(pairs, args.split, alpha=args.alpha)
     out = Path(args.out) if args.out else priors.default_path()
-    _write(out, prior.to_json())
+    write_text_atomically(out, prior.to_json())
     if prior.selection:
         scores = ", ".join(f"{a:g}: {v:.4f}" for a, v in sorted(prior.selection.items()))
         console.print(f"held-out log-likelihood per alpha (floor-plan folds): {scores}")
     console.print(f"wrote {out}: {len(prior.instances)} item classes from {len(games)} "
-                  f"{args.split} games, alpha {prior.alpha:g}")
+                  f"{args.split} games, alpha {prior.alpha:g}", markup=False, highlight=False)
     return 0
 
 

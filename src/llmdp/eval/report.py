@@ -43,9 +43,9 @@ PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e
 # ---------------------------------------------------------------- traces
 
 
-def trace_file(run_path: Path, game: str) -> Path:
-    """Where the runner writes a game's trace (docs/traces.md)."""
-    return RunFolder(run_path).trace(game)
+def trace_file(run_path: Path, game: str) -> Path | None:
+    """A game's trace as the runner wrote it (hashed name, or the older plain one), if any."""
+    return RunFolder(run_path).existing_trace(game)
 
 
 def _run_traces(run_path: Path | None, results: Sequence[EpisodeResult]) -> dict[str, dict]:
@@ -53,10 +53,16 @@ def _run_traces(run_path: Path | None, results: Sequence[EpisodeResult]) -> dict
         return {}
     traces: dict[str, dict] = {}
     for result in results:
-        trace = read_trace(trace_file(run_path, result.game))
+        path = trace_file(run_path, result.game)
+        trace = read_trace(path) if path is not None else None
         if trace is not None:
             traces[result.game] = trace
     return traces
+
+
+def _plain(text: str) -> str:
+    """Text matplotlib shows as written: a `$` would start mathtext (and `$\\foo$` fail)."""
+    return text.replace("$", r"\$")
 
 
 # ---------------------------------------------------------------- plots
@@ -106,7 +112,7 @@ def _grouped_bars(rows: Sequence[Row], columns: Sequence[str], metric: str, titl
         ax.bar(xs, means, width * 0.95, color=PALETTE[i % len(PALETTE)],
                yerr=sds if any(sds) else None,
                error_kw={"ecolor": "#333333", "elinewidth": 1, "capsize": 2})
-    ax.set_xticks(range(len(columns)), columns)
+    ax.set_xticks(range(len(columns)), [_plain(c) for c in columns])
     ax.set_title(title, fontsize=11)
     ax.set_ylabel(ylabel)
     if ylim:
@@ -140,7 +146,7 @@ def _tokens(rows: Sequence[Row]) -> str:
     ax.barh(ys, means, 0.6, color=[PALETTE[i % len(PALETTE)] for i in range(len(rows))],
             xerr=sds if any(sds) else None,
             error_kw={"ecolor": "#333333", "elinewidth": 1, "capsize": 2})
-    ax.set_yticks(ys, [textwrap.fill(row.label, 34) for row in rows], fontsize=8)
+    ax.set_yticks(ys, [_plain(textwrap.fill(row.label, 34)) for row in rows], fontsize=8)
     top = max(means, default=0.0)
     for y, mean, row in zip(ys, means, rows, strict=True):
         total = row.tokens.mean or 0.0

@@ -1,32 +1,36 @@
 """The resumable run loop: every game of a split once, a result line as each episode ends.
 
 Re-running the same configuration resumes it: finished games (already in results.jsonl) are
-skipped, a line cut short by a crash is repaired, and a different configuration in the same
-folder is refused. `--retry-errors` re-runs only the episodes that ended in an error. Episodes
-are played by the configured executor; the tables are printed, and summary.json written, at the
-end and on Ctrl-C.
+skipped, damaged and duplicate lines are repaired away, and a different configuration in the
+same folder is refused; one eval holds the folder at a time (`RunFolder.lock`).
+`--retry-errors` re-runs only the episodes that ended in an error. Episodes are played by the
+configured executor; the tables are printed, and summary.json written, at the end, on Ctrl-C,
+when repeated failures stop the run and when a write fails.
 """
 
 from __future__ import annotations
 
 import signal
+import sys
 import threading
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import asdict, replace
+from dataclasses import replace
 from pathlib import Path
 
 from rich.console import Console
 
 from llmdp.config import RunConfig, check_resume
 from llmdp.envs.contract import Game
+from llmdp.errors import WriteError
 from llmdp.eval.failures import RepeatedFailures
 from llmdp.eval.figures import Run
 from llmdp.eval.records import EpisodeResult
 from llmdp.eval.run_folder import RunFolder
 from llmdp.eval.selection import select_games
 from llmdp.eval.summary import run_context, run_summary
+from llmdp.llm.factory import check_cache
 from llmdp.registry import ENVIRONMENTS, EXECUTORS
 
 
@@ -60,35 +64,13 @@ def check_endpoint_first(config: RunConfig, todo: list[Game], console: Console) 
 
     if todo and config.endpoint_check and needs_endpoint(config):
         note = check_endpoint(config)
-        console.print(f"LLM: {note}", style="dim", markup=False, highlight=False)
-
-
-def open_folder(config: RunConfig, games: list[Game],
-                console: Console) -> tuple[RunFolder, list[EpisodeResult], list[Game]]:
-    """The run folder, its results and the games still to play; nothing is written before the
-    configuration is known to fit the folder and the endpoint answered."""
-    folder = RunFolder(Path(config.out))
-    check_resume(config, folder.path)
-    results = folder.load()
-    kept = [r for r in results if not r.error] if config.retry_errors else results
-    todo = pending_games(games, kept)
-    check_endpoint_first(config, todo, console)
-    folder.prepare()
-    folder.config.write_text(config.to_json(), encoding="utf-8")
-    dropped = folder.repair()
-    if dropped:
-        console.print(f"repaired {folder.results}: dropped {dropped} truncated line(s)")
-        results = folder.load()
-        kept = [r for r in results if not r.error] if config.retry_errors else results
-    if len(kept) != len(results):
-        folder.rewrite(kept)
-        console.print(f"retrying {len(results) - len(kept)} episode(s) that ended in an error")
-    return folder, kept, pending_games(games, kept)
+        say(console, f"LLM: {note}", style="dim")
 
 
 def run(config: RunConfig, console: Console | None = None) -> int:
     """Play the run (resuming it) and print the tables. The exit code: 0 when every episode was
-    played, 1 when some failed or repeated failures stopped the run, 130 when interrupted."""
+    played, 1 when some failed, repeated failures stopped the run or a write failed (a full
+    disk, a read-only file system: after the partial table), 130 when interrupted."""
     from llmdp.eval.provenance import now
 
     started_at, clock = now(), time.monotonic()
@@ -100,25 +82,60 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     config = replace(config, data=str(environment.data_folder(config.data)))
     split = environment.list_games(config.split, config.data, config.settings)
     games = select_games(split, environment.task_types, config.limit, config.first)
-    folder, results, todo = open_folder(config, games, console)
+    folder = RunFolder(Path(config.out))
+    # Nothing is written before the configuration fits the folder and the endpoint answered.
+    check_resume(config, folder.path)
+    check_cache(config)
+    check_endpoint_first(config, pending_games(games, _readable_results(folder)), console)
+    folder.prepare()
+    with folder.lock():
+        check_resume(config, folder.path)  # again: another eval may have written meanwhile
+        folder.write_config(config.to_json())
+        done, todo = _resume(config, folder, games, console)
+        ending = play(config, folder, todo, done, len(games), console)
+        with ctrl_c_deferred():
+            context = run_context(config, environment, len(split), games,
+                                  _status(ending, done, games), started_at,
+                                  time.monotonic() - clock)
+            try:
+                folder.write_summary(run_summary(Run(folder.path, config.public(), tuple(done)),
+                                                 environment.task_types, context))
+            except WriteError as exc:
+                ending = ending or exc
+        return close(config, folder, done, ending, console, len(split))
+
+
+def _readable_results(folder: RunFolder) -> list[EpisodeResult]:
+    """The results already there, to know whether any game is left (none for a new folder)."""
+    return folder.load() if folder.results.is_file() else []
+
+
+def _resume(config: RunConfig, folder: RunFolder, games: list[Game],
+            console: Console) -> tuple[list[EpisodeResult], list[Game]]:
+    """What is done already (after repairing the results file) and what is left to play."""
+    dropped = folder.repair()
+    if dropped:
+        say(console, f"repaired {folder.results}: dropped {dropped} damaged or duplicate "
+                     "line(s); their games are played again")
+    results = folder.load()
+    if config.retry_errors:
+        kept = [r for r in results if not r.error]
+        if len(kept) != len(results):
+            folder.rewrite(kept)
+            say(console, f"retrying {len(results) - len(kept)} episode(s) that ended in an error")
+        results = kept
+    todo = pending_games(games, results)
     names = {g.name for g in games}
-    done = [r for r in results if r.game in names]
     if len(todo) < len(games):
-        console.print(f"resuming {folder.path}: {len(games) - len(todo)} of {len(games)} "
-                      "games done")
-    ending = play(config, folder, todo, done, len(games), console)
-    with ctrl_c_deferred():
-        context = run_context(config, environment, len(split), games,
-                              _status(ending, done, games), started_at, time.monotonic() - clock)
-        folder.write_summary(run_summary(Run(folder.path, asdict(config), tuple(done)),
-                                         environment.task_types, context))
-    return close(config, folder, done, ending, console, len(split))
+        say(console, f"resuming {folder.path}: {len(games) - len(todo)} of {len(games)} games "
+                     "done")
+    return [r for r in results if r.game in names], todo
 
 
 def _status(ending: BaseException | None, done: list[EpisodeResult], games: list[Game]) -> str:
     if isinstance(ending, KeyboardInterrupt):
         return "interrupted"
-    if isinstance(ending, RepeatedFailures):
+    if isinstance(ending, (RepeatedFailures, WriteError)):
         return "stopped"
     return "finished" if len({r.game for r in done}) >= len(games) else "incomplete"
 
@@ -126,7 +143,7 @@ def _status(ending: BaseException | None, done: list[EpisodeResult], games: list
 def play(config: RunConfig, folder: RunFolder, todo: list[Game], done: list[EpisodeResult],
          total: int, console: Console) -> BaseException | None:
     """Play ``todo``, recording each episode as it ends (into ``done`` too); what ended the run
-    early (Ctrl-C, repeated failures), or None."""
+    early (Ctrl-C, repeated failures, a failed write), or None."""
     from llmdp.eval.failures import FailureWatch
     from llmdp.eval.progress import Progress
 
@@ -143,7 +160,7 @@ def play(config: RunConfig, folder: RunFolder, todo: list[Game], done: list[Epis
 
         try:
             EXECUTORS.get(config.executor)(config, console).run(todo, on_result)
-        except (KeyboardInterrupt, RepeatedFailures) as exc:
+        except (KeyboardInterrupt, RepeatedFailures, WriteError) as exc:
             return exc
     return None
 
@@ -154,20 +171,27 @@ def close(config: RunConfig, folder: RunFolder, done: list[EpisodeResult],
     from llmdp.eval.failures import closing_hint
     from llmdp.eval.tables import print_table
 
-    print_table(done, console, config=asdict(config), title=f"{folder.path}",
+    print_table(done, console, config=config.public(), title=f"{folder.path}",
                 split_games=split_games)
-    console.print(f"results: {folder.results} (summary: {folder.summary.name})", markup=False,
-                  highlight=False)
+    say(console, f"results: {folder.results} (summary: {folder.summary.name})")
+    if isinstance(ending, WriteError):
+        print(f"llmdp: error: {ending} (the run stopped; re-run to resume)", file=sys.stderr)
+        return 1
     if isinstance(ending, KeyboardInterrupt):
         console.print("interrupted: re-run the same command to resume", style="yellow")
         return 130
     if isinstance(ending, RepeatedFailures):
-        console.print(f"llmdp: {ending}", style="bold red", markup=False, highlight=False)
+        say(console, f"llmdp: {ending}", style="bold red")
         console.print("fix the cause, then re-run the same command with --retry-errors (or "
                       "--max-consecutive-errors 0 to never stop)", style="yellow")
         return 1
     hint = closing_hint(done)
     if hint:
-        console.print(hint, style="yellow", markup=False, highlight=False)
+        say(console, hint, style="yellow")
         return 1
     return 0
+
+
+def say(console: Console, text: str, style: str | None = None) -> None:
+    """One plain line: paths and names may hold brackets that rich would read as markup."""
+    console.print(text, style=style, markup=False, highlight=False)

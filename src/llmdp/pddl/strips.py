@@ -3,8 +3,9 @@
 A domain defined with `StripsDomain` (typed action schemas whose preconditions are positive or
 negative literals and whose effects add and delete atoms) needs no hand-written simulator or
 grounder: `successor` applies a ground action, `pddl_text` prints the domain for the reference
-PDDL path (Tarski + clingo), and `ground` (in `strips_ground`) computes the reachable ground
-actions for LAPKT's C++ search directly, which is much faster than the PDDL path.
+PDDL path (Tarski + clingo), and `llmdp.planners.strips_ground.ground` computes the reachable
+ground actions for LAPKT's C++ search directly, which is much faster than the PDDL path (a
+domain's ``ground`` calls it: the planner layer sits above this one).
 """
 
 from __future__ import annotations
@@ -102,11 +103,6 @@ class StripsDomain(PlanningDomain):
         removed = {bind(lit, env) for lit in schema.delete}
         added = {bind(lit, env) for lit in schema.add}
         return frozenset((state - removed) | added)
-
-    def ground(self, problem: Problem) -> object:
-        from llmdp.pddl.strips_ground import ground
-
-        return ground(self, problem)
 
     def pddl_text(self, types: Iterable[str] = ()) -> str:
         from llmdp.pddl.strips_print import domain_text

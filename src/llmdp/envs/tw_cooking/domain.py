@@ -185,6 +185,12 @@ class CookingDomain(StripsDomain):
                  "item": "?i"}
         return tuple(names.get(t, f"?{t[0]}") for t in self.signatures[predicate])
 
+    def ground(self, problem: Problem) -> object:
+        """The fast grounding every STRIPS domain gets (`llmdp.planners.strips_ground`)."""
+        from llmdp.planners.strips_ground import ground
+
+        return ground(self, problem)
+
     def warm_up_problem(self) -> Problem:
         objects = (("book_1", "book"), ("kitchen", "room"))
         init = frozenset({Atom("at", ("kitchen",)), Atom("on-floor", ("book_1", "kitchen"))})
