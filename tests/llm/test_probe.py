@@ -113,3 +113,11 @@ def _data() -> str:
     import os
 
     return os.environ["ALFWORLD_DATA"]
+
+
+def test_the_models_request_drops_user_info_and_keeps_query_fields() -> None:
+    from llmdp.llm.probe import models_url
+
+    url = models_url("http://me:pw@127.0.0.1:8000/v1/?api_key=K&x=1")
+    assert url == "http://127.0.0.1:8000/v1/models?api_key=K&x=1"
+    assert models_url("https://api.example.com/v1") == "https://api.example.com/v1/models"

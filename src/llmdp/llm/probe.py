@@ -15,9 +15,10 @@ import os
 import urllib.error
 import urllib.request
 from typing import TYPE_CHECKING, Any
+from urllib.parse import urlencode, urlsplit, urlunsplit
 
 from llmdp.errors import ConfigError, LLMError
-from llmdp.llm.client import PLACEHOLDER_KEY, ChatClient, RetryPolicy, from_env
+from llmdp.llm.client import PLACEHOLDER_KEY, ChatClient, RetryPolicy, from_env, request_url
 
 if TYPE_CHECKING:
     from llmdp.config import RunConfig
@@ -62,7 +63,7 @@ def list_models(client: ChatClient, timeout: float) -> tuple[list[str] | None, i
     Plain urllib, not the `openai` SDK: importing the SDK alone takes ~2 s, and a dead
     endpoint should be told in well under 5."""
     key = os.environ.get("OPENAI_API_KEY") or PLACEHOLDER_KEY
-    request = urllib.request.Request(f"{client.base_url}/models",
+    request = urllib.request.Request(models_url(client.base_url),
                                      headers={"Authorization": f"Bearer {key}",
                                               "Accept": "application/json"})
     where = f"LLM endpoint {client.endpoint}"
@@ -91,6 +92,15 @@ def list_models(client: ChatClient, timeout: float) -> tuple[list[str] | None, i
     if not isinstance(data, list):
         return None, None
     return [str(m.get("id", "")) for m in data if isinstance(m, dict)], 200
+
+
+def models_url(base_url: str) -> str:
+    """GET /models on the base URL: user info dropped (urllib would take it for the host name),
+    query fields such as ``?api_key=`` kept, as the chat requests keep them."""
+    base, query = request_url(base_url)
+    parts = urlsplit(base)
+    host = parts.netloc.rpartition("@")[2]
+    return urlunsplit((parts.scheme, host, f"{parts.path}/models", urlencode(query), ""))
 
 
 def _detail(exc: urllib.error.HTTPError) -> str:
