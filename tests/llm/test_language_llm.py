@@ -78,8 +78,14 @@ def test_task_line_normalises_the_sentence():
         task_line("Your task is to:  put a mug in cabinet.", TASK_PREFIX)
         == "Your task is to: put a mug in cabinet."
     )
-    assert task_line(" put\na mug in cabinet. ", TASK_PREFIX) == \
+    assert task_line(" put a  mug in cabinet. \n", TASK_PREFIX) == \
         "Your task is to: put a mug in cabinet."
+
+
+def test_task_line_keeps_a_recipes_lines():
+    recipe = "Ingredients:\n  red potato\n\n  pork chop\nDirections:\n  slice the red potato"
+    assert task_line(recipe) == \
+        "Ingredients:\nred potato\npork chop\nDirections:\nslice the red potato"
 
 
 @pytest.mark.parametrize(

@@ -64,15 +64,17 @@ def goal_messages(task: str, prompt: GoalPrompt, domain: PlanningDomain,
     """System message, the few-shot turns, and the task as the last user message."""
     messages = [{"role": "system", "content": system_prompt(prompt, domain, predicates)}]
     for question, answer in prompt.few_shot:
-        messages.append({"role": "user", "content": question})
+        messages.append({"role": "user", "content": task_line(question, prompt.task_prefix)})
         messages.append({"role": "assistant", "content": answer})
     messages.append({"role": "user", "content": task_line(task, prompt.task_prefix)})
     return messages
 
 
 def task_line(task: str, prefix: str = "") -> str:
-    """The task as the few-shot turns phrase it: ``<prefix><sentence>``."""
-    sentence = " ".join(task.split())
+    """The task as the few-shot turns phrase it: ``<prefix><sentence>``, spaces collapsed and
+    blank lines dropped, but its lines kept (a recipe's ingredients and directions are lines)."""
+    lines = (" ".join(line.split()) for line in task.splitlines())
+    sentence = "\n".join(line for line in lines if line)
     head = prefix.strip().lower()
     if head and sentence.lower().startswith(head):
         sentence = sentence[len(head) :].strip()
