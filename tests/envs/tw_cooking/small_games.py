@@ -1,4 +1,5 @@
-"""Two games of the "small" preset (seeds 1 and 2), generated once per test process.
+"""Two games of the "small" preset (seeds 1 and 2) and one of each bigger preset, generated
+once per test process.
 
 Generation costs seconds per game, so every tw-cooking test shares these; tests that change
 files work on a copy (`copy_data`). The folder is removed when the process exits.
@@ -36,3 +37,18 @@ def copy_data(target: Path) -> Path:
     """A private copy of the data folder (for tests that damage or delete files)."""
     shutil.copytree(data_root(), target)
     return target
+
+
+# One train game of each bigger preset, for the tests that play a whole game per preset and
+# follow W and B through a house with doors (train seeds: test seeds are for measurements).
+PRESET_SEEDS = {"medium": 10001, "hard": 10004}
+
+
+@functools.cache
+def preset_game(preset: str) -> Game:
+    """The train game of ``preset`` (small: seed 1), generated once per test process."""
+    if preset == PRESET:
+        return small_games()[0]
+    (game,) = list_games(f"seeds:{PRESET_SEEDS[preset]}", data_root(), preset, workers=1,
+                         progress=False)
+    return game

@@ -59,9 +59,11 @@ FEW_SHOT: tuple[tuple[str, str], ...] = (
         READ_GOAL,
     ),
     (
-        "Ingredients:\nblock of cheese\n  purple potato\n\nDirections:\ndice the block of cheese"
-        "\n  fry the block of cheese\n  slice the purple potato\n  roast the purple potato\n"
-        "  prepare meal",
+        'You open the copy of "Cooking: A Modern Approach (3rd Ed.)" and start reading:\n\n'
+        "Recipe #1\n---------\nGather all following ingredients and follow the directions to "
+        "prepare this tasty meal.\n\nIngredients:\nblock of cheese\n  purple potato\n\n"
+        "Directions:\ndice the block of cheese\n  fry the block of cheese\n  slice the purple "
+        "potato\n  roast the purple potato\n  prepare meal",
         "(:goal (and (cut block_of_cheese diced) (cooked block_of_cheese fried) "
         "(cut purple_potato sliced) (cooked purple_potato roasted) (meal-eaten)))",
     ),
