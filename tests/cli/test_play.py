@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import io
+import json
 import os
 from pathlib import Path
 
@@ -151,3 +152,21 @@ def test_odd_numbers_are_one_line(data_dir: Path, capsys) -> None:
         assert llmdp(["play", GAME, "--data", str(data_dir), "--step-limit", limit]) == 2
         err = capsys.readouterr().err
         assert err.count("\n") == 1 and "--step-limit must be" in err, err
+
+
+def test_a_cooking_game_is_played_by_name_with_its_own_help() -> None:
+    from tests.envs.tw_cooking.small_games import PRESET, data_root, small_games
+
+    game = small_games()[0]
+    commands = json.loads(game.path.with_name("game.json").read_text())["metadata"]["walkthrough"]
+    parser = argparse.ArgumentParser()
+    play.add_arguments(parser)
+    args = parser.parse_args([f"{PRESET}/seed-1", "--env", "tw-cooking",
+                              "--data", str(data_root())])
+    out = io.StringIO()
+    code = play.main(args, stdin=io.StringIO("help\nhint\n" + "".join(f"{c}\n" for c in commands)),
+                     stdout=out)
+    assert code == 0, out.getvalue()[-400:]
+    text = out.getvalue()
+    assert "`examine cookbook`" in text and "go to fridge 1" not in text
+    assert "hint: " in text and f"You won in {len(commands)} steps." in text

@@ -65,10 +65,15 @@ def build_parser() -> argparse.ArgumentParser:
     from llmdp.cli.parser import Parser
 
     parser = Parser(prog="llmdp bench eval", description=__doc__.splitlines()[0])
-    parser.add_argument("--split", default="valid_unseen", help="split to measure on")
+    parser.add_argument("--env", default="alfworld", choices=("alfworld", "tw-cooking"),
+                        help="environment (default: alfworld)")
+    parser.add_argument("--split", default=None,
+                        help="split to measure on (default: the environment's test split)")
+    parser.add_argument("--settings", default=None,
+                        help="the environment's game settings, as `llmdp eval --settings` "
+                             "(default: the environment's)")
     parser.add_argument("--data", default=None,
-                        help="ALFWorld data folder (default: $ALFWORLD_DATA, else "
-                             "~/.cache/alfworld)")
+                        help="data folder, as `llmdp eval --data` (default: the environment's)")
     parser.add_argument("--limit", type=int, default=None,
                         help="only K games, as `llmdp eval --limit` picks them (default: all)")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
@@ -83,7 +88,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     llmdp = [sys.executable, "-m", "llmdp.cli"]
-    common = ["--split", args.split] + (["--data", args.data] if args.data else [])
+    common = ["--env", args.env]
+    for flag, value in (("--split", args.split), ("--settings", args.settings),
+                        ("--data", args.data)):
+        common += [flag, value] if value else []
     limit = ["--limit", str(args.limit)] if args.limit else []
     console = Console()
     rows: list[tuple[str, float, str]] = []
@@ -117,7 +125,8 @@ def main(argv: list[str] | None = None) -> int:
                         "--workers", str(args.workers), "--no-progress"], filled)
         rows.append((f"eval, {args.workers} workers, a repeat run", warm,
                      f"translations read from disk: {eval_n / warm:.2f}x"))
-    scope = f"{args.split}, {args.limit} games" if args.limit else args.split
+    split = args.split or "test split"
+    scope = f"{args.env} {split}" + (f", {args.limit} games" if args.limit else "")
     table = Table(title=f"llmdp bench eval ({scope})")
     table.add_column("what")
     table.add_column("wall s", justify="right")

@@ -21,9 +21,7 @@ from llmdp.errors import LLMDPError
 from llmdp.registry import ENVIRONMENTS
 
 HELP = """\
-Type a game command, e.g. `go to fridge 1`, `open fridge 1`, `take egg 1 from countertop 1`,
-`move egg 1 to garbagecan 1`, `heat egg 1 with microwave 1`, `use desklamp 1`, `look`,
-`inventory`. Besides those:
+Type a game command, e.g. {examples}. Besides those:
   commands   list the commands the game accepts right now
   hint       the agent's suggested next action
   restart    start the game again
@@ -52,9 +50,10 @@ Suggest = Callable[[PlayState], str]
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "game",
-        help="a game folder or its game.tw-pddl, or a game as results.jsonl names it (relative "
-        "to the data folder's json_2.1.1), e.g. valid_unseen/pick_heat_then_place_in_recep-"
-        "Egg-None-GarbageCan-10/trial_T20190908_113432_673307",
+        help="a game folder (or its game file), or a game as results.jsonl names it: for "
+        "ALFWorld relative to the data folder's json_2.1.1, e.g. valid_unseen/pick_heat_then_"
+        "place_in_recep-Egg-None-GarbageCan-10/trial_T20190908_113432_673307; for tw-cooking "
+        "<preset or settings>/seed-<N>, e.g. hard/seed-7 (generated if missing)",
     )
     add_run_options(parser, ["env", "data", "step_limit"])
 
@@ -118,7 +117,8 @@ class Session:
     def meta(self, word: str) -> bool:
         """The session's own commands (help, commands, restart, hint); True if it was one."""
         if word in ("help", "?"):
-            self.say(HELP)
+            examples = ", ".join(f"`{c}`" for c in self.environment.example_commands)
+            self.say(wrap(HELP.format(examples=examples or "`look`"), 96))
         elif word in ("commands", "admissible"):
             self.say("\n".join(f"  {c}" for c in self.admissible) or "  (none)")
         elif word == "restart":

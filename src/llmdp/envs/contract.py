@@ -104,6 +104,8 @@ class Environment(ABC):
     #: Task types in the order of the paper's table columns.
     task_types: tuple[str, ...] = ()
     default_step_limit: int = 0  # each environment's own (`--step-limit`)
+    #: A few commands in the game's own spelling, for `llmdp play`'s help.
+    example_commands: tuple[str, ...] = ()
     #: Distributions whose versions a run records in its summary.json (provenance).
     packages: tuple[str, ...] = ()
 

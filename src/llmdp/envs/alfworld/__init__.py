@@ -35,6 +35,9 @@ class Alfworld(Environment):
     default_split = "valid_unseen"
     task_types = ("clean", "cool", "examine", "heat", "put", "puttwo")
     default_step_limit = STEP_LIMIT
+    example_commands = ("go to fridge 1", "open fridge 1", "take egg 1 from countertop 1",
+                        "move egg 1 to garbagecan 1", "heat egg 1 with microwave 1",
+                        "use desklamp 1", "look", "inventory")
     packages = ("alfworld", "textworld", "tarski", "clingo")
 
     @property

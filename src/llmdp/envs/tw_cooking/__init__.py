@@ -35,6 +35,10 @@ class TwCooking(Environment):
     default_split = "test"
     task_types = ("kitchen", "1 room", "2 rooms", "3 rooms")
     default_step_limit = STEP_LIMIT
+    example_commands = ("go north", "open fiberglass door", "examine cookbook",
+                        "take red potato from fridge", "slice red potato with knife",
+                        "cook red potato with oven", "prepare meal", "eat meal", "look",
+                        "inventory")
 
     @property
     def domain(self) -> PlanningDomain:
