@@ -85,3 +85,17 @@ def test_a_search_past_the_memory_cap_ends_as_an_error(saved_problems) -> None:
         assert small.solve(room_problem(TASKS["put"]), 30.0).solved
     with pytest.raises(ConfigError, match="memory_mb"):
         PlannerPool(1, memory_mb=-1, domain="alfred")
+
+
+def test_a_pool_leaves_no_file_behind_even_if_its_process_is_killed(tmp_path, monkeypatch) -> None:
+    """The workers' socket is abstract on Linux: a pool in a process killed before `close`
+    (an episode worker killed mid-run) leaves nothing in the temp folder."""
+    import sys
+    import tempfile
+
+    if not sys.platform.startswith("linux"):
+        pytest.skip("abstract sockets are Linux's")
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    with PlannerPool(1, domain="alfred") as live:
+        assert live.solve(room_problem(TASKS["put"]), 30.0).solved
+        assert list(tmp_path.iterdir()) == []

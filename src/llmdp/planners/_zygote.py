@@ -42,6 +42,11 @@ def _limit_memory(megabytes: int) -> None:
             pass
 
 
+def socket_address(path: str) -> str:
+    """``@name`` is Linux's abstract socket namespace (no file to leave behind), else a path."""
+    return "\0" + path[1:] if path.startswith("@") else path
+
+
 def _run_worker(planner: str, domain: str, path: str, megabytes: int) -> None:
     from llmdp.planners import _worker
 
@@ -50,7 +55,7 @@ def _run_worker(planner: str, domain: str, path: str, megabytes: int) -> None:
     signal.signal(signal.SIGCHLD, signal.SIG_DFL)  # clingo's subprocess needs waitpid
     os.close(0)
     sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-    sock.connect(path)
+    sock.connect(socket_address(path))
     conn = Connection(sock.detach())
     conn.send(("hello", os.getpid()))
     _worker.main(conn, planner, domain)

@@ -32,6 +32,7 @@ from llmdp.errors import ConfigError, PlannerError
 from llmdp.pddl.model import Problem
 from llmdp.planners import DEFAULT_PLANNER
 from llmdp.planners._lapkt import remove_plan_file
+from llmdp.planners._zygote import socket_address
 from llmdp.planners.base import DEFAULT_TIMEOUT_S, PlanResult, PlanStatus
 from llmdp.registry import DOMAINS, PLANNERS
 
@@ -108,6 +109,15 @@ class _Worker:
     started: float = field(default=0.0)
 
 
+def _socket_name() -> tuple[str | None, str]:
+    """(temp folder or None, the workers' socket): on Linux an abstract socket, which leaves
+    no file behind a process killed before `close` (elsewhere a socket file in a temp folder)."""
+    if sys.platform.startswith("linux"):
+        return None, f"@llmdp-pool-{os.getpid()}-{os.urandom(8).hex()}"
+    folder = tempfile.mkdtemp(prefix="llmdp-pool-")
+    return folder, os.path.join(folder, "workers.sock")
+
+
 def _kill(pid: int) -> None:
     with contextlib.suppress(ProcessLookupError, PermissionError):
         os.kill(pid, signal.SIGKILL)
@@ -144,10 +154,9 @@ class PlannerPool:
             raise ConfigError(f"a planner pool needs at least one worker, got {workers}")
         self.planner = planner
         self._jobs = itertools.count()
-        self._dir = tempfile.mkdtemp(prefix="llmdp-pool-")
-        self._path = os.path.join(self._dir, "workers.sock")
+        self._dir, self._path = _socket_name()
         self._listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-        self._listener.bind(self._path)
+        self._listener.bind(socket_address(self._path))
         self._listener.listen(64)
         self._closed = False
         self._workers: list[_Worker] = []
@@ -273,7 +282,8 @@ class PlannerPool:
                 _kill(worker.pid)
         with contextlib.suppress(Exception):
             self._listener.close()
-        shutil.rmtree(self._dir, ignore_errors=True)
+        if self._dir:
+            shutil.rmtree(self._dir, ignore_errors=True)
 
     def __enter__(self) -> PlannerPool:
         return self

@@ -14,11 +14,11 @@ import warnings
 from pathlib import Path
 
 from llmdp.envs.contract import Game, Reset, Step
+from llmdp.envs.tw_cooking import STEP_LIMIT
 from llmdp.envs.tw_cooking.games import find_game, read_game_json
 from llmdp.envs.tw_cooking.observe import parse_observation
 from llmdp.errors import DataError
 
-STEP_LIMIT = 100  # the anchor's
 OBJECTIVE = ("You are hungry! Let's cook a delicious meal. Check the cookbook in the kitchen "
              "for the recipe. Once done, enjoy your meal!")
 _STATUS = re.compile(r"\s*>\s*-= (?P<room>.+?) =-(?P<score>-?\d+)/(?P<moves>\d+)\s*$")
