@@ -16,6 +16,7 @@ from llmdp.eval.failures import (
     closing_hint,
     error_kind,
     kinds,
+    not_won,
     signature,
 )
 from llmdp.eval.records import EpisodeResult
@@ -132,3 +133,25 @@ def test_a_broken_data_folder_stops_parallel_workers_too(tmp_path: Path, capsys)
     printed = " ".join(capsys.readouterr().out.split())
     assert "stopped after 3 episodes in a row failed with the same error: DataError: game file" \
         in printed
+
+
+def test_episodes_not_won_are_counted_by_how_they_ended() -> None:
+    results = [result(None, success=True), result("step limit (100) reached"),
+               result("lost: You burned the red potato!"), result("step limit (100) reached"),
+               result(LLM_DOWN), result(None)]
+    assert not_won(results) == ("not won: 5 of 6 (step limit 2, lost 1, llm 1, "
+                                "no reason recorded 1)")
+    assert not_won([result(None, success=True)]) is None
+
+
+def test_the_tables_say_how_the_lost_episodes_ended(tmp_path: Path) -> None:
+    from llmdp.eval.tables import print_summary, summarize
+
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "config.json").write_text(json.dumps({"split": "test", "seed": 1}))
+    lines = [result(None, "a", success=True), result("lost: You burned the red potato!", "b")]
+    (run / "results.jsonl").write_text("".join(r.to_json() + "\n" for r in lines))
+    console = Console(width=200, color_system=None, record=True)
+    print_summary(summarize([run]), console, compact=True)
+    assert "#1 not won: 1 of 2 (lost 1)" in console.export_text()

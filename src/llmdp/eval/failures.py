@@ -107,6 +107,18 @@ class FailureWatch:
                            style="red" if failure else "dim", markup=False, highlight=False)
 
 
+def not_won(results: Iterable[EpisodeResult]) -> str | None:
+    """"not won: 3 of 300 (step limit 2, lost 1)": how the episodes that were not won ended
+    (lost by the game, the step limit, no plan, a failure...); None when every one was won."""
+    results = list(results)
+    missed = [r for r in results if not r.success]
+    if not missed:
+        return None
+    counts = Counter(error_kind(r.error) or "no reason recorded" for r in missed)
+    how = ", ".join(f"{kind} {n}" for kind, n in counts.most_common())
+    return f"not won: {len(missed)} of {len(results)} ({how})"
+
+
 def closing_hint(results: Iterable[EpisodeResult]) -> str | None:
     """What to do about the run's failures, if it has any: fix the cause, then --retry-errors."""
     failed = failures(results)

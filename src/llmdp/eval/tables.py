@@ -15,6 +15,7 @@ from rich.console import Console
 from rich.table import Table as RichTable
 from rich.text import Text
 
+from llmdp.eval.failures import not_won
 from llmdp.eval.figures import (
     ReportError,
     Row,
@@ -172,6 +173,11 @@ def print_summary(summary: Summary, console: Console, compact: bool | None = Non
         compact = not console.is_terminal or not fits(full, console)
     for renderable in compact_layout(summary, console) if compact else full:
         console.print(renderable)
+    for number, row in enumerate(summary.rows, 1):
+        line = not_won(r for f in row.runs for r in f.run.results)
+        if line:
+            name = f"#{number}" if compact else row.label
+            console.print(f"{name} {line}", markup=False, highlight=False)
     for warning in summary.warnings:
         console.print(f"warning: {warning}", style="yellow", markup=False, highlight=False)
 
