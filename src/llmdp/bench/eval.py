@@ -60,6 +60,16 @@ def _planner_seconds(out: Path) -> tuple[float, int, int]:
     return total, calls, won
 
 
+def _table(title: str, rows: list[tuple[str, float, str]]) -> Table:
+    table = Table(title=title)
+    table.add_column("what")
+    table.add_column("wall s", justify="right")
+    table.add_column("notes")
+    for name, wall, note in rows:
+        table.add_row(name, f"{wall:.1f}", note)
+    return table
+
+
 def build_parser() -> argparse.ArgumentParser:
     """`llmdp bench eval`'s options."""
     from llmdp.cli.parser import Parser
@@ -99,9 +109,11 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--repeats must be at least 1")
     with tempfile.TemporaryDirectory(prefix="llmdp-bench-") as tmp:
         fresh = (Path(tmp, f"translations-{i}") for i in itertools.count())  # first runs: cold
-        replay_slow, _ = _run([*llmdp, "replay", *common, *limit, "--no-fast-engine"],
-                              next(fresh))
-        rows.append(("replay (TextWorld as shipped)", replay_slow, ""))
+        memoised = args.env == "alfworld"  # the engine memos and the translation memo
+        if memoised:
+            replay_slow, _ = _run([*llmdp, "replay", *common, *limit, "--no-fast-engine"],
+                                  next(fresh))
+            rows.append(("replay (TextWorld as shipped)", replay_slow, ""))
         replays, evals, peak1 = [], [], 0.0
         for attempt in range(args.repeats):
             replays.append(_run([*llmdp, "replay", *common, *limit], next(fresh))[0])
@@ -111,7 +123,8 @@ def main(argv: list[str] | None = None) -> int:
             evals.append(wall)
         replay, eval1 = min(replays), min(evals)
         rows.append(("replay (memoised engine)", replay,
-                     f"{replay_slow / replay:.2f}x{_tries(replays)}"))
+                     f"{replay_slow / replay:.2f}x{_tries(replays)}") if memoised
+                    else ("replay", replay, _tries(replays).strip()))
         plan1, calls1, won1 = _planner_seconds(out1)
         rows.append(("eval, 1 worker", eval1, f"won {won1}, planning {plan1:.1f} s in {calls1} "
                      f"problems{_tries(evals)}"))
@@ -121,19 +134,14 @@ def main(argv: list[str] | None = None) -> int:
                              "--workers", str(args.workers), "--no-progress"], filled)
         _, _, won_n = _planner_seconds(out_n)
         rows.append((f"eval, {args.workers} workers", eval_n, f"won {won_n}"))
-        warm, _ = _run([*llmdp, "eval", *common, *limit, "--out", str(out_w),
-                        "--workers", str(args.workers), "--no-progress"], filled)
-        rows.append((f"eval, {args.workers} workers, a repeat run", warm,
-                     f"translations read from disk: {eval_n / warm:.2f}x"))
+        if memoised:
+            warm, _ = _run([*llmdp, "eval", *common, *limit, "--out", str(out_w),
+                            "--workers", str(args.workers), "--no-progress"], filled)
+            rows.append((f"eval, {args.workers} workers, a repeat run", warm,
+                         f"translations read from disk: {eval_n / warm:.2f}x"))
     split = args.split or "test split"
     scope = f"{args.env} {split}" + (f", {args.limit} games" if args.limit else "")
-    table = Table(title=f"llmdp bench eval ({scope})")
-    table.add_column("what")
-    table.add_column("wall s", justify="right")
-    table.add_column("notes")
-    for name, wall, note in rows:
-        table.add_row(name, f"{wall:.1f}", note)
-    console.print(table)
+    console.print(_table(f"llmdp bench eval ({scope})", rows))
     overhead, speedup = eval1 / replay, eval1 / eval_n
     console.print(f"agent overhead over the environment: {overhead:.2f}x; "
                   f"parallel speed-up with {args.workers} workers: {speedup:.2f}x; "

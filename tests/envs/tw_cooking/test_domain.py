@@ -21,8 +21,9 @@ def atom(*words: str) -> Atom:
 
 
 def house(fridge_open: bool = False, capacity: int = 2, door: bool = False,
-          potato: str = "fridge") -> tuple[dict[str, str], set[Atom]]:
-    """A garden north of a kitchen (a closed door between them if ``door``)."""
+          potato: str = "fridge", apple: bool = False) -> tuple[dict[str, str], set[Atom]]:
+    """A garden north of a kitchen (a closed door between them if ``door``); the player in
+    the garden holds a green apple the recipe does not need if ``apple``."""
     objects = {"kitchen": "room", "garden": "room", "fridge": "container",
                "counter": "supporter", "oven": "container", "stove": "supporter",
                "red_potato": "food", "knife": "tool", "patio_door": "door",
@@ -49,6 +50,12 @@ def house(fridge_open: bool = False, capacity: int = 2, door: bool = False,
              else atom("on-floor", "red_potato", "garden"))
     if fridge_open:
         init.add(atom("container-open", "fridge"))
+    init |= {atom("drop-room", "garden"), atom("drop-room", "kitchen")}  # here, and the kitchen
+    if apple:
+        objects["green_apple"] = "food"
+        init -= {atom("holding", "n0")}
+        init |= {atom("held", "green_apple"), atom("spare", "green_apple"), atom("holding", "n1"),
+                 atom("cut", "green_apple", "uncut"), atom("cooked", "green_apple", "raw")}
     return objects, init
 
 
@@ -58,6 +65,7 @@ CASES = {
     "open-fridge-door": house(fridge_open=True, door=True),
     "on-the-floor": house(potato="garden"),
     "one-slot": house(capacity=1),  # the knife and the potato cannot both be held
+    "spare-apple": house(capacity=2, apple=True),  # the apple's slot is needed: drop it
 }
 
 
@@ -90,6 +98,21 @@ def test_both_paths_agree_and_plans_validate(case: str, planners) -> None:
     assert ours.plan[-1] == Action("eat-meal", ())
 
 
+def test_spare_items_are_dropped_anywhere_needed_ones_only_here_or_in_the_kitchen() -> None:
+    task = DOMAIN.ground(problem("spare-apple"))
+    bindings = {s.name: s.bindings for s in task.schemas}
+    assert {b[0] for b in bindings["drop-spare"]} == {"green_apple"}
+    assert all(item != "green_apple" for item, *_ in bindings.get("drop", []))
+    objects, init = house(fridge_open=True)
+    init -= {atom("drop-room", "garden")}
+    objects["shed"] = "room"
+    init |= {atom("connects", "garden", "west", "shed"), atom("no-door", "garden", "west")}
+    far = Problem("far", tuple(sorted(objects.items())), frozenset(init),
+                  parse_goal(RECIPE, DOMAIN).formula)
+    drops = next(s for s in DOMAIN.ground(far).schemas if s.name == "drop").bindings
+    assert {room for _, room, *_ in drops} == {"kitchen"}
+
+
 def test_losing_actions_do_not_exist() -> None:
     """Cooking twice, cooking or cutting the wrong way: the simulator refuses them."""
     p = problem("on-the-floor")
@@ -114,6 +137,21 @@ def test_the_grounding_keeps_only_reachable_actions() -> None:
     assert "go-through" not in names and "prepare-meal-2" not in names  # no door, one item
     cook = next(s for s in task.schemas if s.name == "cook")
     assert cook.bindings == [("red_potato", "roasted", "oven", "kitchen")]
+
+
+def test_the_grounding_memo_changes_no_task() -> None:
+    """Static bindings are kept between problems (the N worlds of a replan share most facts):
+    grounding the cases in a row, each after the others, gives what a fresh process gives."""
+    from llmdp.planners import strips_ground
+
+    def fresh(case: str):
+        strips_ground._schema_candidates.cache_clear()
+        strips_ground._by_type.cache_clear()
+        return DOMAIN.ground(problem(case))
+
+    alone = {case: fresh(case) for case in CASES}
+    for case in [*sorted(CASES), *reversed(sorted(CASES))]:
+        assert DOMAIN.ground(problem(case)) == alone[case]
 
 
 def test_an_unreachable_goal_is_said_at_grounding() -> None:

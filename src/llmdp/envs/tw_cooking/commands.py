@@ -33,7 +33,7 @@ def to_command(action: Action) -> str:
         return f"take {to_game(args[0])}"
     if name in ("take-supporter", "take-container"):
         return f"take {to_game(args[0])} from {to_game(args[1])}"
-    if name == "drop":
+    if name in ("drop", "drop-spare"):
         return f"drop {to_game(args[0])}"
     if name.startswith("read-"):
         return f"examine {to_game(args[0])}"

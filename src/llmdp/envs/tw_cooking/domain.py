@@ -46,6 +46,8 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     "inside": ("item", "holder"),
     "held": ("item",),
     "sharp": ("item",),
+    "spare": ("item",),
+    "drop-room": ("room",),
     "holding": ("count",),
     "succ": ("count", "count"),
     "within-capacity": ("count",),
@@ -84,8 +86,15 @@ def _takes() -> tuple[Schema, ...]:
                lits("at ?r", "holder-in ?c ?r", "container-open ?c", "inside ?i ?c", *full),
                delete=lits("inside ?i ?c", *_STEP), **move),
         Schema("drop", (("?i", "item"), ("?r", "room"), ("?n", "count"), ("?m", "count")),
-               lits("inventory-known", "at ?r", "held ?i", "holding ?n", "succ ?m ?n"),
+               lits("inventory-known", "at ?r", "drop-room ?r", "held ?i", "not spare ?i",
+                    "holding ?n", "succ ?m ?n"),
                add=lits("on-floor ?i ?r", "holding ?m"), delete=lits("held ?i", *_STEP)),
+        # A needed item is dropped only where the agent stands or in the kitchen (elsewhere it
+        # would have to be fetched again, and every room would multiply the take and drop
+        # actions); one the goal never needs is dropped anywhere and forgotten.
+        Schema("drop-spare", (("?i", "item"), ("?n", "count"), ("?m", "count")),
+               lits("inventory-known", "held ?i", "spare ?i", "holding ?n", "succ ?m ?n"),
+               add=lits("holding ?m"), delete=lits("held ?i", *_STEP)),
     )
 
 

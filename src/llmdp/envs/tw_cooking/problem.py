@@ -57,6 +57,8 @@ class _Builder:
             self.objects[room] = "room"
             if room == "kitchen":
                 self.add("cooking-room", room)
+            if room in (world.location, "kitchen"):
+                self.add("drop-room", room)
             for d, exit_ in house.exits.get(room, {}).items():
                 target = house.neighbour(room, d) or frontier_name(room, d)
                 self.objects[target] = "room"
@@ -87,10 +89,15 @@ class _Builder:
     def items(self, world: KitchenWorld, names: Mapping[str, str]) -> None:
         from llmdp.envs.tw_cooking.object_types import item_type
 
+        wanted = set(world.needed())
+        if all(world.cut.get(food, UNCUT) == cut for food, cut, _ in world.goal.recipe):
+            wanted.discard("knife")  # every cut is done: the knife only fills a slot now
         for item in world.relevant_items():
             self.objects[item] = item_type(item)
             if item in world.held:
                 self.add("held", item)
+                if item not in wanted and item != "meal":
+                    self.add("spare", item)
             elif item in world.where:
                 kind, place = world.where[item]
                 self.add("on-floor" if kind == "floor" else "inside", item, place)

@@ -82,9 +82,9 @@ class WorldUpdates:
             self.where.pop(args[0], None)
             if args[0] not in self.held:
                 self.held.append(args[0])
-        elif name == "drop" and args[0] in self.held:
+        elif name in ("drop", "drop-spare") and args[0] in self.held:
             self.held.remove(args[0])
-            self.where[args[0]] = ("floor", args[1])
+            self.where[args[0]] = ("floor", args[1] if name == "drop" else self.location)
         elif name == "cut":
             self.cut[args[0]] = args[1]
         elif name == "cook":
