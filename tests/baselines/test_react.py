@@ -231,15 +231,26 @@ def test_a_rerun_is_answered_from_the_cache(games, client, openai_server, tmp_pa
     # Temperature 0 and a fixed prompt: resuming a run costs no tokens for episodes seen before.
     from llmdp.llm.cache import CachedChatClient, ResponseCache
 
-    openai_server.handler = lambda messages: "> look"
+    # The answer depends on the whole conversation: the third request ends with the same
+    # observation as the second (that of a look) but is answered otherwise, so a cache that
+    # keyed on less than every message would replay "look" to it.
+    opening: list[int] = []  # the first request's length: the prompt before any turn
+
+    def by_turns(messages):
+        opening.append(opening[0] if opening else len(messages))
+        turns = (len(messages) - opening[0]) // 2
+        return "> look" if turns < 2 else "> inventory"
+
+    openai_server.handler = by_turns
     cached = CachedChatClient(client, ResponseCache(tmp_path / "responses.sqlite"))
     episodes = []
     for _ in range(2):
-        with AlfworldEnv(games["puttwo"], step_limit=2) as env:
+        with AlfworldEnv(games["puttwo"], step_limit=3) as env:
             episodes.append(ReactAgent(cached, ENVIRONMENT).run(env, None))
     first, again = episodes
     assert first.llm_tokens > 0 and again.llm_tokens == 0
     actions = [[s["action"] for s in e.trace_dicts()[1:]] for e in (first, again)]
-    assert actions[0] == actions[1]
+    assert actions[0] == ["look", "look", "inventory"]
+    assert actions[1] == actions[0]
     assert all(c["cached"] for s in again.trace_dicts()[1:] for c in s["llm_calls"])
-    assert len(openai_server.chat_requests) == 2
+    assert len(openai_server.chat_requests) == 3

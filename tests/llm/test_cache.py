@@ -194,3 +194,37 @@ def test_a_damaged_cache_stops_eval_before_any_episode(tmp_path, damage, capsys,
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and "--no-cache" in err, err
     assert not (tmp_path / "run" / "results.jsonl").exists()
+
+
+CONVERSATIONS = {
+    "system A": [{"role": "system", "content": "You find mugs."},
+                 {"role": "user", "content": "Where is it?"}],
+    "system B": [{"role": "system", "content": "You find plates."},
+                 {"role": "user", "content": "Where is it?"}],
+    "earlier turn": [{"role": "user", "content": "I lost a plate."},
+                     {"role": "assistant", "content": "Look around."},
+                     {"role": "user", "content": "Where is it?"}],
+    "other earlier turn": [{"role": "user", "content": "I lost a mug."},
+                           {"role": "assistant", "content": "Look around."},
+                           {"role": "user", "content": "Where is it?"}],
+    "other role": [{"role": "user", "content": "I lost a mug."},
+                   {"role": "user", "content": "Look around."},
+                   {"role": "user", "content": "Where is it?"}],
+    "last only": [{"role": "user", "content": "Where is it?"}],
+}
+
+
+def test_every_message_of_a_conversation_is_in_the_key(openai_server, tmp_path):
+    # Conversations that end alike but differ earlier are other questions: each is asked once
+    # and answered for itself, never with another's cached answer.
+    openai_server.handler = lambda messages: " | ".join(
+        f"{m['role']}: {m['content']}" for m in messages)
+    llm = cached_client(openai_server, tmp_path / "c.sqlite")
+    answers = {name: llm.complete(messages).text for name, messages in CONVERSATIONS.items()}
+    assert len(openai_server.chat_requests) == len(CONVERSATIONS)
+    assert len(set(answers.values())) == len(CONVERSATIONS)
+    again = {name: llm.complete(messages).text for name, messages in CONVERSATIONS.items()}
+    assert again == answers and len(openai_server.chat_requests) == len(CONVERSATIONS)
+    assert llm.hits == len(CONVERSATIONS)
+    keys = {cache_key("m", messages, {}) for messages in CONVERSATIONS.values()}
+    assert len(keys) == len(CONVERSATIONS)
