@@ -4,7 +4,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from llmdp.eval.records import EpisodeResult, append_result, read_results, repair, write_results
+import pytest
+
+from llmdp.eval.records import (
+    EpisodeResult,
+    append_result,
+    checked_result,
+    read_results,
+    repair,
+    scan,
+    write_results,
+)
 
 
 def _result(i: int, **kw) -> EpisodeResult:
@@ -40,3 +50,67 @@ def test_repair_drops_garbage_lines_and_keeps_good_ones(tmp_path: Path) -> None:
     assert repair(path) == 1
     assert [r.steps for r in read_results(path)] == [1, 2]
     assert repair(tmp_path / "absent.jsonl") == 0
+
+
+def test_a_whole_record_without_its_newline_is_a_cut_line(tmp_path: Path) -> None:
+    # A crash between the record and its newline leaves valid JSON: it is still cut short
+    # (the next append would glue onto it), so it is not read and repair drops it.
+    path = tmp_path / "results.jsonl"
+    append_result(path, _result(1))
+    good = path.read_bytes()
+    path.write_bytes(good + _result(2).to_json().encode())
+    found = scan(path)
+    assert [r.steps for r in found.results] == [1]
+    assert (found.damaged, found.duplicates) == (1, 0)
+    assert repair(path) == 1
+    assert path.read_bytes() == good
+    append_result(path, _result(2))
+    assert [r.steps for r in read_results(path)] == [1, 2]
+    assert path.read_bytes().endswith(b"\n") and path.read_bytes().count(b"\n") == 2
+
+
+def test_a_second_line_for_a_game_is_a_duplicate_and_the_first_is_kept(tmp_path: Path) -> None:
+    path = tmp_path / "results.jsonl"
+    second = EpisodeResult(game="valid_unseen/t/2", task_type="put", success=False, steps=2)
+    write_results(path, [_result(1), second])
+    append_result(path, EpisodeResult(game=_result(1).game, task_type="put", success=False,
+                                      steps=9))
+    found = scan(path)
+    assert (found.damaged, found.duplicates, found.dropped) == (0, 1, 1)
+    assert [(r.steps, r.success) for r in found.results] == [(1, True), (2, False)]
+    assert found.good_lines == path.read_bytes().split(b"\n")[:2]
+    assert repair(path) == 1 and repair(path) == 0
+    assert [r.steps for r in read_results(path)] == [1, 2]
+
+
+GOOD = {"game": "g", "task_type": "put", "success": True, "steps": 3}
+
+
+@pytest.mark.parametrize("change", [
+    {"game": None}, {"task_type": 7}, {"agent": 1}, {"success": 1}, {"success": "true"},
+    {"extra": []}, {"error": 5}, {"steps": -1}, {"steps": 2.0}, {"steps": True},
+    {"llm_tokens": -3}, {"prompt_tokens": "9"}, {"completion_tokens": 1.5},
+    {"planner_calls": -1}, {"seed": "1"}, {"seed": 1.0}, {"planner_s": True},
+    {"planner_s": "0.5"}, {"wall_s": -0.1}, {"wall_s": float("inf")},
+    {"planner_s": float("nan")},
+], ids=lambda change: "-".join(f"{k}={v!r}" for k, v in change.items()))
+def test_a_field_of_the_wrong_type_or_range_is_no_record(change: dict) -> None:
+    assert checked_result(GOOD) is not None
+    assert checked_result({**GOOD, **change}) is None
+
+
+@pytest.mark.parametrize("missing", ["game", "task_type", "success", "steps"])
+def test_each_required_field_is_required(missing: str) -> None:
+    assert checked_result({k: v for k, v in GOOD.items() if k != missing}) is None
+
+
+def test_optional_fields_in_range_are_kept() -> None:
+    data = {**GOOD, "llm_tokens": 0, "prompt_tokens": 5, "completion_tokens": 2,
+            "planner_calls": 4, "planner_s": 0, "wall_s": 1.5, "error": "boom", "seed": -2,
+            "agent": "react", "extra": {"k": 1}, "unknown_field": "ignored"}
+    result = checked_result(data)
+    assert result == EpisodeResult(game="g", task_type="put", success=True, steps=3,
+                                   prompt_tokens=5, completion_tokens=2, planner_calls=4,
+                                   planner_s=0, wall_s=1.5, error="boom", seed=-2,
+                                   agent="react", extra={"k": 1})
+    assert checked_result([GOOD]) is None and checked_result("g") is None
