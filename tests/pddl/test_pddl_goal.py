@@ -107,6 +107,15 @@ BAD_GOALS = {
     "(:goal (holds ?t))": ("free variable ?t",),
     "(:goal (exists (?t) (holds ?t)))": ("?t has no type",),
     "(:goal (exists (?t - mug ?t - cup) (holds ?t)))": ("declared twice",),
+    # every argument is type-checked, not only the first: an apple is not a receptacle
+    "(:goal (exists (?t - mug ?r - apple) (inReceptacle ?t ?r)))":
+        ("wrong type", "argument 2 of inReceptacle", "?r is an apple"),
+    "(:goal (exists (?t - mug ?d - desk) (examined ?t ?d)))":
+        ("wrong type", "argument 2 of examined", "?d is a desk"),
+    # a nested exists may not reuse a name the outer one bound (the inner mug would shadow it)
+    "(:goal (exists (?t - mug) (exists (?t - cup) (holds ?t))))": ("declared twice", "?t"),
+    # a variable is bound only inside its exists
+    "(:goal (and (exists (?t - mug) (holds ?t)) (isHot ?t)))": ("free variable ?t",),
     "(:goal (or (exists (?t - mug) (holds ?t))))": ("`or` is not allowed",),
     "(:goal (forall (?t - mug) (isClean ?t)))": ("`forall` is not allowed",),
     "(:goal (exists (?t - mug) (imply (holds ?t) (isHot ?t))))": ("`imply` is not allowed",),
