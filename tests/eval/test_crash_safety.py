@@ -1,17 +1,18 @@
-"""Nothing is lost: kill -9 at random moments then resume; Ctrl-C; a line cut short by a crash."""
+"""Nothing is lost: kill -9 mid-run (proven: each kill cuts a live run that has recorded games)
+then resume; Ctrl-C; a line cut short by a crash."""
 
 from __future__ import annotations
 
 import json
 import os
-import random
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
-GAMES = 6
+from tests.support.processes import kill_all, new_tag, survivors, tagged_env, wait_until
+
+GAMES = 8
 
 
 def _cmd(out: Path, workers: int = 2, limit: int = GAMES) -> list[str]:
@@ -23,28 +24,54 @@ def _games(out: Path) -> list[str]:
     path = out / "results.jsonl"
     if not path.exists():
         return []
-    lines = path.read_text().splitlines()
-    return [json.loads(line)["game"] for line in lines if line.endswith("}")]
+    whole = path.read_bytes().split(b"\n")[:-1]  # a tail without its newline is cut short
+    return [json.loads(line)["game"] for line in whole]
 
 
-def test_kill9_at_random_moments_then_resume_records_each_episode_once(tmp_path: Path) -> None:
-    out = tmp_path / "run"
-    rng = random.Random(7)
+def _kill_once_it_has_recorded(out: Path, env: dict[str, str]) -> tuple[int, int, int]:
+    """Start the run, wait until it recorded a game more than before (polling results.jsonl
+    and the process) and kill -9 it then: (games before, games when killed, its exit code)."""
+    before = len(_games(out))
+    proc = subprocess.Popen(_cmd(out), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env=env, start_new_session=True)
     try:
-        for _ in range(3):
-            proc = subprocess.Popen(_cmd(out), stdout=subprocess.DEVNULL,
-                                    stderr=subprocess.DEVNULL, start_new_session=True)
-            time.sleep(rng.uniform(3.0, 9.0))
-            proc.send_signal(signal.SIGKILL)  # the parent only, as `kill -9 PID` does
-            proc.wait()
-        done = subprocess.run(_cmd(out), capture_output=True, text=True, timeout=300)
-        assert done.returncode == 0, done.stderr
+        wait_until(lambda: len(_games(out)) > before or proc.poll() is not None, 240)
+        killed_at = len(_games(out))
+        proc.send_signal(signal.SIGKILL)  # the parent only, as `kill -9 PID` does
+        proc.wait(timeout=60)
     finally:
-        with _ignore():
-            os.killpg(proc.pid, signal.SIGKILL)  # any orphan left behind by the test's kills
+        if proc.poll() is None:
+            proc.kill()
+    return before, killed_at, proc.returncode
+
+
+def test_kill9_mid_run_then_resume_records_each_episode_once(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    tag = new_tag()
+    env = tagged_env(tag)
+    try:
+        for attempt in range(3):
+            before, killed_at, code = _kill_once_it_has_recorded(out, env)
+            # The kill must cut a run short: one that had already ended exits 0, not -9.
+            assert code == -signal.SIGKILL, (
+                f"kill {attempt + 1}: the run had ended (exit code {code}) before the kill "
+                f"landed; it had recorded {killed_at} of {GAMES} games")
+            assert before < killed_at < GAMES, (attempt, before, killed_at)
+            lines = (out / "results.jsonl").read_bytes().split(b"\n")
+            assert len(set(_games(out))) == len(_games(out)), "a game recorded twice"
+            assert all(json.loads(line) for line in lines[:-1])  # whole lines, a cut tail at most
+        done = subprocess.run(_cmd(out), capture_output=True, text=True, timeout=300, env=env)
+        assert done.returncode == 0, done.stderr
+        assert "resuming" in done.stdout and f"of {GAMES} games done" in done.stdout
+        left = survivors(tag)
+        assert not left, f"processes of the killed runs outlived them: {left}"
+    finally:
+        kill_all(tag)  # whatever a failure left behind
     games = _games(out)
     assert len(games) == GAMES and len(set(games)) == GAMES
-    for line in (out / "results.jsonl").read_text().splitlines():
+    raw = (out / "results.jsonl").read_bytes()
+    assert raw.endswith(b"\n")
+    for line in raw.splitlines():
         json.loads(line)  # every line whole
 
 
@@ -67,9 +94,7 @@ def test_ctrl_c_stops_with_the_partial_table(tmp_path: Path) -> None:
     out = tmp_path / "run"
     proc = subprocess.Popen(_cmd(out), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True, start_new_session=True)
-    deadline = time.monotonic() + 120
-    while not _games(out) and time.monotonic() < deadline:
-        time.sleep(0.2)
+    wait_until(lambda: _games(out) or proc.poll() is not None, 120)
     os.killpg(proc.pid, signal.SIGINT)  # the terminal sends SIGINT to the whole group
     stdout, _ = proc.communicate(timeout=60)
     assert proc.returncode == 130
@@ -77,12 +102,5 @@ def test_ctrl_c_stops_with_the_partial_table(tmp_path: Path) -> None:
     assert 1 <= len(_games(out)) <= GAMES
     summary = json.loads((out / "summary.json").read_text())  # written on Ctrl-C too
     assert summary["status"] == "interrupted"
-    assert summary["games"]["finished"] == len(_games(out)) and summary["games"]["selected"] == 6
-
-
-class _ignore:
-    def __enter__(self) -> None:
-        return None
-
-    def __exit__(self, *exc) -> bool:
-        return True
+    assert summary["games"]["finished"] == len(_games(out))
+    assert summary["games"]["selected"] == GAMES
