@@ -5,6 +5,11 @@ the parent alone writes results, so each line stays whole. A worker that dies mi
 segfault in native code, an OOM kill) is replaced, and its game is recorded as an error rather
 than lost. Results equal a sequential run's: each episode's randomness derives from the run seed
 and the game (`episodes.episode_rng`), not from which worker played it or when.
+
+No worker outlives the run: the parent stops every worker it started before it returns (asking,
+then SIGTERM, then SIGKILL), a worker whose parent dies (even while it is still starting) is
+sent SIGTERM by the kernel, and SIGTERM closes a worker's agent (its planner pool and zygote)
+on the way out; a worker never waits at exit for its events to be read.
 """
 
 from __future__ import annotations
@@ -28,6 +33,7 @@ from llmdp.registry import ENVIRONMENTS
 
 POLL_S = 0.5
 MAX_FAILED_STARTS = 3
+STOP_WAIT_S = 5.0  # how long a worker has for each way of being stopped
 
 
 class LocalExecutor(Executor):
@@ -50,13 +56,33 @@ class LocalExecutor(Executor):
                 on_result(*plain(*play_episode(agent, environment, game, config)))
 
 
-def _worker(config_dict: dict, tasks, events, worker_id: int) -> None:
+def _exit_on_sigterm(signum, frame) -> None:
+    raise SystemExit(128 + signum)  # unwinds: the agent's planner pool and zygote are closed
+
+
+def _die_with(parent: int) -> None:
+    """SIGTERM this worker when ``parent`` (the run) dies, and exit now if it already has."""
+    try:
+        import ctypes
+
+        ctypes.CDLL(None).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG (Linux)
+    except Exception:  # noqa: BLE001 - elsewhere the polling below still notices
+        pass
+    if os.getppid() != parent:
+        raise SystemExit(0)
+
+
+def _worker(config_dict: dict, tasks, events, worker_id: int, parent: int) -> None:
     from llmdp.build import build_agent
     from llmdp.eval.episodes import play_episode
 
+    signal.signal(signal.SIGTERM, _exit_on_sigterm)
+    _die_with(parent)
+    # Exit never waits for the parent to read our events: it may be gone, and a full pipe
+    # would hold this process (and its planner zygote) forever.
+    events.cancel_join_thread()
     silence_stdout_for_good()
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
-    parent = os.getppid()
     config = RunConfig(**config_dict)
     environment = ENVIRONMENTS.get(config.env)
     with build_agent(config, console=None) as agent:
@@ -120,7 +146,8 @@ class _WorkerPool:
     def start_worker(self) -> None:
         tasks = self.ctx.Queue()
         proc = self.ctx.Process(target=_worker, daemon=True,
-                                args=(self.config_dict, tasks, self.events, self.next_id))
+                                args=(self.config_dict, tasks, self.events, self.next_id,
+                                      os.getpid()))
         proc.start()
         self.procs[self.next_id], self.current[self.next_id] = (proc, tasks), None
         self.next_id += 1
@@ -163,9 +190,17 @@ class _WorkerPool:
                 self.start_worker()
 
     def stop(self) -> None:
+        """End every worker before the run goes on: asked (a ready one finishes), then
+        SIGTERM (one still starting, or stuck), then SIGKILL; each one reaped."""
+        procs = [proc for proc, _tasks in self.procs.values()]
         for _proc, tasks in self.procs.values():
             tasks.put(None)
-        for proc, _tasks in self.procs.values():
-            proc.join(timeout=5)
-            if proc.is_alive():
-                proc.terminate()
+        for ending in (None, "terminate", "kill"):
+            for proc in procs:
+                if ending is not None and proc.is_alive():
+                    getattr(proc, ending)()
+            for proc in procs:
+                proc.join(timeout=STOP_WAIT_S)
+            procs = [proc for proc in procs if proc.is_alive()]
+            if not procs:
+                return
