@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from llmdp.pddl.domain import PlanningDomain, State
-from llmdp.pddl.model import Action, Atom, Problem
+from llmdp.pddl.model import Action, Atom
 
 
 @dataclass(frozen=True)
