@@ -1,0 +1,185 @@
+"""The agent loop (Algorithm 1) on a real ALFWorld game and its safeguards, each on its own:
+the random fallback when no sampled world gives a plan, the stop after actions that keep doing
+nothing, and the look where the sampled worlds say the goal already holds.
+
+Everything is real (the game engine, the offline language module, the prior sampler, the
+selector, LAPKT in planner processes); where a safeguard needs a failure, the failure is put in
+front of the real part (a planner that refuses its first problems, a game that refuses some
+commands), as a broken planner or a stuck game would.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+
+import pytest
+
+from llmdp.agent import MAX_REPLANS_WITHOUT_PROGRESS, LLMDPAgent
+from llmdp.envs.alfworld import ENVIRONMENT
+from llmdp.envs.alfworld.games import list_games
+from llmdp.episode import EpisodeStart, StepRecord
+from llmdp.language.offline import OfflineLanguage
+from llmdp.planners.base import PlanResult, PlanStatus
+from llmdp.sampling.prior import PriorSampler
+from llmdp.selection.expected import ExpectedStepsSelector
+
+N = 3
+REFUSED = "fly to the moon"  # a command the game answers with "Nothing happens."
+
+
+@pytest.fixture(scope="module")
+def pool() -> Iterator[object]:
+    from llmdp.planners.pool import PlannerPool
+
+    with PlannerPool(workers=2, domain="alfred") as p:
+        yield p
+
+
+@pytest.fixture(scope="module")
+def game():
+    """A put task of the train split: the object is to be found, then placed."""
+    return next(g for g in list_games("valid_train") if g.task_type == "put")
+
+
+@dataclass
+class Planner:
+    """The pool's solve_all, but the first ``refuse`` problems come back as planner errors."""
+
+    pool: object
+    refuse: int = 0
+    calls: list[int] = field(default_factory=list)
+
+    def __call__(self, problems):
+        self.calls.append(len(problems))
+        results = self.pool.solve_all(problems, timeout=10.0)
+        out = []
+        for result in results:
+            if self.refuse > 0:
+                self.refuse -= 1
+                result = PlanResult(PlanStatus.ERROR, message="refused by the test")
+            out.append(result)
+        return out
+
+
+def agent(solve_all, fallback: bool = True) -> LLMDPAgent:
+    return LLMDPAgent(ENVIRONMENT, OfflineLanguage(ENVIRONMENT),
+                      PriorSampler(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                      solve_all=solve_all, n=N, fallback=fallback)
+
+
+class Refusing:
+    """The real game, but the commands numbered in ``refused`` (1-based) are replaced by one
+    it refuses, as a stuck game would answer them."""
+
+    def __init__(self, env, refused) -> None:
+        self.env, self.refused, self.sent = env, refused, 0
+
+    def __getattr__(self, name):
+        return getattr(self.env, name)
+
+    def step(self, command: str):
+        self.sent += 1
+        return self.env.step(REFUSED if self.refused(self.sent) else command)
+
+
+def steps(episode) -> list[StepRecord]:
+    return [r for r in episode.trace if isinstance(r, StepRecord)]
+
+
+def test_the_loop_plays_a_game_to_the_win(pool, game) -> None:
+    planner = Planner(pool)
+    with ENVIRONMENT.make(game) as env:
+        episode = agent(planner).run(env, random.Random(1))
+    assert episode.success and episode.error is None
+    start, records = episode.trace[0], steps(episode)
+    assert isinstance(start, EpisodeStart) and start.task and start.goal == episode.goal
+    assert [r.step for r in records] == list(range(1, episode.steps + 1))  # one per action
+    assert all(r.action and r.observation for r in records)
+    replans = [r for r in records if r.replanned]
+    assert records[0].replanned and len(replans) < len(records)  # plans are followed too
+    # every replan asked the planner once, for one problem per sampled world (at most N)
+    assert planner.calls == [len(r.worlds) for r in replans] and planner.calls[0] == N
+    assert episode.planner_calls == sum(planner.calls)
+    assert all(len(r.plans) == len(r.worlds) and r.chosen for r in replans)
+    assert not any(r.fallback for r in records)
+    assert episode.planner_s > 0
+
+
+def test_no_plan_from_the_sampled_worlds_falls_back_to_random_worlds(pool, game) -> None:
+    planner = Planner(pool, refuse=N)  # the sampler's worlds of the first replan: no plan
+    with ENVIRONMENT.make(game) as env:
+        episode = agent(planner).run(env, random.Random(1))
+    first = steps(episode)[0]
+    assert first.fallback and first.chosen  # a random world's plan was taken
+    assert planner.calls[0] == N and planner.calls[1] >= 1  # then the random worlds, planned
+    assert len(first.worlds) == len(first.plans) == N + planner.calls[1]
+    assert [p.status for p in first.plans[:N]] == ["error"] * N
+    assert episode.success and episode.error is None
+    assert episode.planner_calls == sum(planner.calls)
+
+
+def test_without_the_fallback_no_plan_ends_the_episode(pool, game) -> None:
+    planner = Planner(pool, refuse=N)
+    with ENVIRONMENT.make(game) as env:
+        episode = agent(planner, fallback=False).run(env, random.Random(1))
+    assert not episode.success and episode.steps == 0
+    assert episode.error == ("no plan: none of 3 sampled worlds gave a plan (3 error): "
+                             "refused by the test")
+    assert planner.calls == [N]
+    (record,) = steps(episode)
+    assert not record.fallback and record.chosen is None and len(record.plans) == N
+
+
+def test_actions_that_keep_doing_nothing_stop_the_episode(pool, game) -> None:
+    with ENVIRONMENT.make(game) as raw:
+        env = Refusing(raw, lambda sent: True)
+        episode = agent(Planner(pool)).run(env, random.Random(1))
+    assert episode.steps == MAX_REPLANS_WITHOUT_PROGRESS
+    assert episode.error == (f"{MAX_REPLANS_WITHOUT_PROGRESS} actions in a row did nothing "
+                             f"(last: {steps(episode)[-1].action})")
+    records = steps(episode)
+    assert all(r.observation == "Nothing happens." for r in records)
+    assert all(r.replanned for r in records)  # a broken plan is replanned after every refusal
+
+
+def test_one_action_that_works_starts_the_count_again(pool, game) -> None:
+    stuck = MAX_REPLANS_WITHOUT_PROGRESS - 1
+    with ENVIRONMENT.make(game) as raw:  # refused but for action `stuck + 1`
+        env = Refusing(raw, lambda sent: sent != stuck + 1)
+        episode = agent(Planner(pool)).run(env, random.Random(1))
+    assert episode.steps == stuck + 1 + MAX_REPLANS_WITHOUT_PROGRESS
+    assert episode.error.startswith(f"{MAX_REPLANS_WITHOUT_PROGRESS} actions in a row did")
+
+
+def test_worlds_that_already_hold_the_goal_make_the_agent_look_there(pool, game) -> None:
+    # Every sampled world puts the object where the goal wants it: the plans are empty and the
+    # agent goes to look at that place (it must see the object before it can act on it).
+    class GoalHolds(PriorSampler):
+        def sample(self, beliefs, n, rng):
+            return [{obj: self.target for obj in beliefs} for _ in range(n)]
+
+    with ENVIRONMENT.make(game) as env:
+        start = env.reset()
+        goal = ENVIRONMENT.offline_goal(start.task)
+        target = next(r for r in ENVIRONMENT.new_world(start, _parse(goal)).receptacles
+                      if r.split("_")[0] in goal)
+        sampler = GoalHolds(ENVIRONMENT.location_prior())
+        sampler.target = target
+        look = LLMDPAgent(ENVIRONMENT, OfflineLanguage(ENVIRONMENT), sampler,
+                          ExpectedStepsSelector(), solve_all=Planner(pool), n=N)
+        episode = look.run(env, random.Random(1))
+    first = steps(episode)[0]
+    assert [p.length for p in first.plans] == [0] * N and [p.status for p in first.plans] == [
+        "solved"] * N
+    assert first.chosen["world"] == 0
+    assert first.chosen["reason"].startswith("look for ") and first.chosen["reason"].endswith(
+        f"at {ENVIRONMENT.spell(target)}")
+    assert first.action == f"go to {ENVIRONMENT.spell(target)}"
+
+
+def _parse(goal_text: str):
+    from llmdp.pddl.goal import parse_goal
+
+    return parse_goal(goal_text, ENVIRONMENT.domain)
