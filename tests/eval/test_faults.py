@@ -43,6 +43,13 @@ def test_environment_exception_is_contained_then_retried(tmp_path: Path, monkeyp
     assert "engine exploded" in trace.read_text()
 
     monkeypatch.setattr(AlfworldEnv, "step", real_step)
+    # A plain resume keeps the error: nothing is played again, no line is added or changed
+    # (the game would now succeed, so a replay would show).
+    before = (out / "results.jsonl").read_bytes()
+    capsys.readouterr()
+    assert llmdp([*ARGS, "--out", str(out)]) == 1
+    assert (out / "results.jsonl").read_bytes() == before
+    assert "3 of 3 games done" in " ".join(capsys.readouterr().out.split())
     assert llmdp([*ARGS, "--out", str(out), "--retry-errors"]) == 0
     retried = _records(out)
     assert len(retried) == 3 and not any(r["error"] for r in retried)

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
 
+from llmdp.errors import LLMDPError
 from llmdp.eval.records import (
     EpisodeResult,
     append_result,
@@ -114,3 +116,40 @@ def test_optional_fields_in_range_are_kept() -> None:
                                    planner_s=0, wall_s=1.5, error="boom", seed=-2,
                                    agent="react", extra={"k": 1})
     assert checked_result([GOOD]) is None and checked_result("g") is None
+
+
+def test_a_file_that_is_only_a_cut_line_holds_no_record(tmp_path: Path) -> None:
+    path = tmp_path / "results.jsonl"
+    path.write_bytes(_result(1).to_json().encode())  # the first append, cut before its newline
+    found = scan(path)
+    assert (found.results, found.damaged, found.duplicates) == ([], 1, 0)
+    assert repair(path) == 1 and path.read_bytes() == b""
+
+
+def test_blank_lines_are_passed_over_not_the_end(tmp_path: Path) -> None:
+    path = tmp_path / "results.jsonl"
+    path.write_text(_result(1).to_json() + "\n\n   \n" + _result(2).to_json() + "\n")
+    found = scan(path)
+    assert [r.steps for r in found.results] == [1, 2] and found.dropped == 0
+
+
+def test_a_result_line_is_canonical_json(tmp_path: Path) -> None:
+    # Sorted keys: the same result is the same bytes, so run folders compare and diff cleanly.
+    line = _result(1).to_json()
+    assert list(json.loads(line)) == sorted(json.loads(line))
+    assert line == json.dumps(json.loads(line), sort_keys=True)
+
+
+def test_a_results_path_that_is_no_file_is_one_clear_error(tmp_path: Path) -> None:
+    folder = tmp_path / "results.jsonl"
+    folder.mkdir()
+    with pytest.raises(LLMDPError) as caught:
+        scan(folder)
+    assert str(caught.value) == (f"{folder} is not a regular file: move it away (the run "
+                                 "folder's results must be a plain file) or choose another --out")
+    blocked = tmp_path / "a-file"
+    blocked.write_text("")
+    with pytest.raises(LLMDPError) as caught:
+        scan(blocked / "results.jsonl")  # its folder is a file
+    assert str(caught.value) == (f"cannot read {blocked / 'results.jsonl'} (Not a directory): "
+                                 "check the run folder")
