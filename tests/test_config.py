@@ -127,3 +127,24 @@ def test_the_client_refuses_a_timeout_it_cannot_keep() -> None:
 
     with pytest.raises(LLMError, match="at most 3600"):
         ChatClient("m", "http://127.0.0.1:9/v1", timeout_s=1e308)
+
+
+@pytest.mark.parametrize(
+    ("env", "args", "language"),
+    [
+        ({}, (), "offline"),
+        ({"OPENAI_BASE_URL": "http://127.0.0.1:9/v1"}, (), "llm"),
+        ({"OPENAI_API_KEY": "sk-test"}, (), "llm"),
+        ({}, ("--base-url", "http://127.0.0.1:9/v1"), "llm"),
+        ({"OPENAI_API_KEY": "sk-test"}, ("--language", "offline"), "offline"),
+        ({"OPENAI_BASE_URL": ""}, (), "offline"),  # set but empty: no endpoint
+    ],
+    ids=["nothing", "base-url-env", "api-key", "base-url-flag", "offline-chosen", "empty-url"],
+)
+def test_the_language_is_the_llm_when_an_endpoint_is_configured(env, args, language,
+                                                                monkeypatch) -> None:
+    for name, value in env.items():
+        monkeypatch.setenv(name, value)
+    c = config(*args)
+    assert c.language == language
+    assert c.out == f"runs/valid_unseen-{language}-prior-expected-n3-s1"
