@@ -238,3 +238,30 @@ def test_a_lamp_assumed_in_a_closed_drawer_is_looked_for_by_opening_it() -> None
     assert choice is not None
     assert choice.plan == (go("drawer_2"), Action("OpenReceptacle", ("drawer_2",)), use)
     assert "2 to look" in choice.reason
+
+
+def test_shortest_ties_go_to_the_earliest_world(world: WorldState) -> None:
+    two = (go("drawer_1"), go("countertop_1"))
+    results = [PlanResult(PlanStatus.TIMEOUT), *solved((go("coffeemachine_1"), *two), two, two)]
+    choice = ShortestPlanSelector().choose(results, [{}, {}, {}, {}])
+    assert choice is not None and (choice.world, choice.plan) == (2, two)
+    assert choice.reason == "shortest of 3 plans (2 steps)"
+
+
+def test_expected_ties_go_to_the_shorter_plan_then_the_earliest_world(world: WorldState) -> None:
+    # No search in any plan: each costs its length; equal costs, then equal lengths.
+    context = SelectionContext(world, None)
+    one, other = (go("countertop_1"),), (go("drawer_1"),)
+    choice = ExpectedStepsSelector().choose(solved((go("drawer_1"), go("countertop_1")), one,
+                                                   other), [{}, {}, {}], context=context)
+    assert choice is not None and (choice.world, choice.plan) == (1, one)
+    assert choice.reason == "expected 1.00 steps of 3 plans: no search"
+    # The same expected search cost, found through plans of different length: the shorter
+    # plan wins however the worlds are ordered.
+    worlds = [{"mug_h1": "drawer_1"}, {"mug_h1": "drawer_1"}]
+    look = (go("drawer_1"), Action("OpenReceptacle", ("drawer_1",)),
+            Action("PickupObjectFromReceptacle", ("mug_h1", "drawer_1")))
+    longer = (*look, go("coffeemachine_1"))
+    for results, shorter_world in ((solved(longer, look), 1), (solved(look, longer), 0)):
+        choice = ExpectedStepsSelector().choose(results, worlds, context=context)
+        assert choice is not None and choice.world == shorter_world
