@@ -289,3 +289,26 @@ def test_live_game_observations_parse(live_game) -> None:
             truth = sorted(o for o, r in game.facts("inreceptacle") if r == obs.receptacle)
             assert sorted(obs.contents) == truth
     assert game.won
+
+
+@pytest.mark.parametrize(("word", "state"), [("hot", "hot"), ("cool", "cool"), ("cold", "cool"),
+                                             ("clean", "clean"), ("sliced", "sliced")])
+def test_examining_an_object_reads_each_state_alone_and_with_the_others(word, state) -> None:
+    text = f"This is a {word} mug 3."
+    assert parse_observation(text) == Observation(
+        Kind.EXAMINE_OBJECT, text, obj="mug 3", states=frozenset({state}))
+    others = [w for w in ("hot", "cold", "clean", "sliced") if w != word]
+    both = parse_observation(f"This is a {others[0]} and {word} mug 3.")
+    assert both.obj == "mug 3" and both.states == frozenset({state, "cool" if others[0] == "cold"
+                                                            else others[0]})
+
+
+@pytest.mark.parametrize("switch", ["on", "off"])
+def test_examining_a_lamp_reads_whether_it_is_on(switch) -> None:
+    text = f"This floorlamp 2 is {switch}."
+    assert parse_observation(text) == Observation(
+        Kind.EXAMINE_OBJECT, text, obj="floorlamp 2", states=frozenset({switch}))
+
+
+def test_an_unknown_state_word_is_no_examine_answer() -> None:
+    assert parse_observation("This is a dirty mug 3.").kind is Kind.UNKNOWN
