@@ -9,6 +9,7 @@ import pytest
 
 from llmdp.envs.alfworld.games import Game, list_games
 from llmdp.llm.client import ChatClient, RetryPolicy
+from tests.support.data import missing
 
 REPO = Path(__file__).parents[2]
 
@@ -17,7 +18,7 @@ REPO = Path(__file__).parents[2]
 def data_dir() -> Path:
     data = Path(os.environ.get("ALFWORLD_DATA") or REPO.parent / "shared" / "alfworld")
     if not (data / "json_2.1.1" / "valid_train").is_dir():
-        pytest.skip(f"ALFWorld games not found under {data}; set ALFWORLD_DATA")
+        missing(f"ALFWorld games not found under {data}; set ALFWORLD_DATA")
     return data
 
 

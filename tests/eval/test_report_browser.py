@@ -171,6 +171,14 @@ def test_a_link_opens_the_episode_at_its_step(report_file: Path, tmp_path: Path)
     assert f'<code class="action">{steps[4]["action"]}</code>' in result.stdout
 
 
+HANDLERS_FIRED = """new Promise(done => {
+    const control = document.createElement("img");
+    control.addEventListener("error", () => { control.remove(); done(true); });
+    control.src = "data:image/png;base64,AAAA";  // allowed by the CSP, not an image
+    document.body.appendChild(control);
+})"""
+
+
 def test_hostile_trace_text_stays_text(chromium, run_copy, tmp_path: Path) -> None:
     run = hostile_run(run_copy)
     out = tmp_path / "hostile.html"
@@ -178,7 +186,9 @@ def test_hostile_trace_text_stays_text(chromium, run_copy, tmp_path: Path) -> No
     game = json.loads((run / "results.jsonl").read_text().splitlines()[0])["game"]
     page = chromium.open(url(out, run=0, game=game, step=1))
     try:
-        page.eval("new Promise(done => setTimeout(done, 300))")  # let any handler fire
+        # Wait until the handler of an image that fails to load, added now, has fired: a
+        # payload's handler (an image, queued at load, earlier) would have run by then.
+        assert page.eval(HANDLERS_FIRED) is True
         assert page.eval("typeof window.pwned") == "undefined"
         view = page.eval("document.getElementById('step-view').textContent")
         assert PAYLOAD in view and "<img src=x onerror" in view and "<iframe src=" in view

@@ -127,8 +127,10 @@ def test_shipped_prior_samples_a_real_world_state() -> None:
                        goal.required_items())
     sampler = PriorSampler(ENVIRONMENT.location_prior())
     samples = sampler.sample(world.beliefs(), 3, random.Random(5))
-    assert samples
+    # 15 placements of two cellphones in 5 places: room for 3 distinct worlds
+    assert len(samples) == 3 and len({tuple(sorted(s.items())) for s in samples}) == 3
     for sample in samples:
+        assert set(sample) == {"cellphone_h1", "cellphone_h2"}
         world.facts(sample)  # accepted: every placeholder placed among its candidates
 
 
