@@ -8,8 +8,9 @@ export ALFWORLD_DATA
 SPLIT ?= valid_unseen
 EVAL_ARGS ?=
 PYTEST_ARGS ?=
+MUTATE_ARGS ?=
 
-.PHONY: setup eval replay test lint clean
+.PHONY: setup eval replay test lint mutate clean
 
 $(BIN)/.installed: pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -27,6 +28,12 @@ replay: setup
 
 test: setup
 	$(BIN)/python -m pytest -q $(PYTEST_ARGS)
+
+# Mutation testing of the core (docs/mutation.md): slow, so not part of `make test`.
+# MUTATE_ARGS: groups (world goal records selection cache agent run) and --children N.
+mutate: setup
+	$(BIN)/python -m pip install --quiet -e '.[mutation]'
+	$(BIN)/python scripts/mutate.py $(MUTATE_ARGS)
 
 lint: setup
 	$(BIN)/ruff check src tests benchmarks scripts
