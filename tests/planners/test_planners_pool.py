@@ -99,3 +99,16 @@ def test_a_pool_leaves_no_file_behind_even_if_its_process_is_killed(tmp_path, mo
     with PlannerPool(1, domain="alfred") as live:
         assert live.solve(room_problem(TASKS["put"]), 30.0).solved
         assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("value", ["abc", "-5", "1e3", "9999999999"])
+def test_a_bad_memory_cap_in_the_environment_stops_the_run_in_one_line(value, monkeypatch, capsys,
+                                                                       tmp_path) -> None:
+    from llmdp.cli import main as llmdp
+
+    monkeypatch.setenv("LLMDP_PLANNER_MEMORY_MB", value)
+    code = llmdp(["eval", "--split", "valid_train", "--limit", "1", "--workers", "1",
+                  "--no-progress", "--out", str(tmp_path / "run")])
+    err = capsys.readouterr().err
+    assert code == 2 and "LLMDP_PLANNER_MEMORY_MB" in err and "Traceback" not in err
+    assert not (tmp_path / "run").exists()

@@ -31,6 +31,7 @@ from llmdp.eval.run_folder import RunFolder
 from llmdp.eval.selection import select_games
 from llmdp.eval.summary import run_context, run_summary
 from llmdp.llm.factory import check_cache
+from llmdp.planners.pool import memory_from_env
 from llmdp.registry import ENVIRONMENTS, EXECUTORS
 
 
@@ -86,6 +87,7 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     # Nothing is written before the configuration fits the folder and the endpoint answered.
     check_resume(config, folder.path)
     check_cache(config)
+    memory_from_env()  # a bad $LLMDP_PLANNER_MEMORY_MB would kill every worker as it starts
     check_endpoint_first(config, pending_games(games, _readable_results(folder)), console)
     folder.prepare()
     with folder.lock():

@@ -109,6 +109,18 @@ class _Worker:
     started: float = field(default=0.0)
 
 
+def memory_from_env() -> int:
+    """$LLMDP_PLANNER_MEMORY_MB as a whole number of MB, else the default; ConfigError (named,
+    with the fix) for anything else, before any worker starts."""
+    text = os.environ.get("LLMDP_PLANNER_MEMORY_MB", "").strip()
+    if not text:
+        return DEFAULT_MEMORY_MB
+    if not text.isdigit() or len(text) > 9:
+        raise ConfigError(f"LLMDP_PLANNER_MEMORY_MB={text[:40]!r} is not a whole number of MB: "
+                          f"set it to e.g. {DEFAULT_MEMORY_MB} (0 for no cap) or unset it")
+    return int(text)
+
+
 def _socket_name() -> tuple[str | None, str]:
     """(temp folder or None, the workers' socket): on Linux an abstract socket, which leaves
     no file behind a process killed before `close` (elsewhere a socket file in a temp folder)."""
@@ -144,7 +156,7 @@ class PlannerPool:
                  domain: str, memory_mb: int | None = None) -> None:
         self._closed = True
         if memory_mb is None:
-            memory_mb = int(os.environ.get("LLMDP_PLANNER_MEMORY_MB", DEFAULT_MEMORY_MB))
+            memory_mb = memory_from_env()
         if memory_mb < 0:
             raise ConfigError(f"memory_mb must be 0 (no cap) or positive, got {memory_mb}")
         self.memory_mb = memory_mb
