@@ -16,7 +16,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol, Self
 
 if TYPE_CHECKING:
     from llmdp.language.base import GoalPrompt
@@ -92,6 +92,32 @@ class GameEnv(Protocol):
     def step(self, command: str) -> Step: ...
 
     def close(self) -> None: ...
+
+
+class EngineBase:
+    """What every TextWorld-backed `GameEnv` shares: the step count, and a `close` that
+    releases the engine once (also as a context manager). Subclasses set ``_env``."""
+
+    _env: Any = None
+    _done: bool = True
+    _steps: int = 0
+
+    @property
+    def steps(self) -> int:
+        return self._steps
+
+    def close(self) -> None:
+        """Release the engine; safe to call twice."""
+        if self._env is not None:
+            self._env.close()
+            self._env = None
+        self._done = True
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
 
 class Environment(ABC):

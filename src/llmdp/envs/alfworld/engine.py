@@ -16,13 +16,13 @@ from llmdp.envs.alfworld import STEP_LIMIT, textgen_cache, translate_cache
 from llmdp.envs.alfworld.commands import MOVE_TEMPLATE, put_template
 from llmdp.envs.alfworld.games import Game, find_game, read_game_file
 from llmdp.envs.alfworld.observe import NOTHING_HAPPENS, split_intro
-from llmdp.envs.contract import Reset, Step
+from llmdp.envs.contract import EngineBase, Reset, Step
 from llmdp.errors import DataError
 
 DEFAULT_STEP_LIMIT = STEP_LIMIT
 
 
-class AlfworldEnv:
+class AlfworldEnv(EngineBase):
     """One ALFWorld game (a `GameEnv`): `reset()`, then `step(command)` until it is done.
 
     `Reset.info` holds the scene sentence (``scene``) and `put_template`, the game's own
@@ -97,20 +97,3 @@ class AlfworldEnv:
         return Step(observation, terminated, truncated,
                     tuple(state.get("admissible_commands") or ()), self._steps,
                     {"won": won, "no_effect": observation == NOTHING_HAPPENS})
-
-    @property
-    def steps(self) -> int:
-        return self._steps
-
-    def close(self) -> None:
-        """Release the engine; safe to call twice."""
-        if self._env is not None:
-            self._env.close()
-            self._env = None
-        self._done = True
-
-    def __enter__(self) -> AlfworldEnv:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()

@@ -13,7 +13,7 @@ import re
 import warnings
 from pathlib import Path
 
-from llmdp.envs.contract import Game, Reset, Step
+from llmdp.envs.contract import EngineBase, Game, Reset, Step
 from llmdp.envs.tw_cooking import STEP_LIMIT
 from llmdp.envs.tw_cooking.games import find_game, read_game_json
 from llmdp.envs.tw_cooking.observe import parse_observation
@@ -45,7 +45,7 @@ def strip_banner(text: str) -> str:
     return text[at:] if at >= 0 else text
 
 
-class CookingEnv:
+class CookingEnv(EngineBase):
     """One CookingWorld game (a `GameEnv`): `reset()`, then `step(command)` until done.
 
     ``Step.info`` holds won, lost, no_effect, score, max_score and the status line's room.
@@ -117,20 +117,3 @@ class CookingEnv:
             info["lost_reason"] = said.lost_reason or "the game was lost"
         return Step(observation, terminated, truncated,
                     tuple(state.admissible_commands or ()), self._steps, info)
-
-    @property
-    def steps(self) -> int:
-        return self._steps
-
-    def close(self) -> None:
-        """Release the engine; safe to call twice."""
-        if self._env is not None:
-            self._env.close()
-            self._env = None
-        self._done = True
-
-    def __enter__(self) -> CookingEnv:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
