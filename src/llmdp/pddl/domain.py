@@ -69,6 +69,8 @@ class PlanningDomain:
 
     def public_facts(self, state: Iterable[Atom]) -> State:
         """``state`` without the internal facts, as callers keep it."""
+        if not self.internal_predicates and isinstance(state, frozenset):
+            return state  # nothing to drop: no copy (the simulator asks at every step)
         return frozenset(a for a in state if a.predicate not in self.internal_predicates)
 
     def param_names(self, predicate: str) -> tuple[str, ...]:
