@@ -102,6 +102,17 @@ def test_a_run_without_traces_still_reports(tmp_path: Path, run_copy) -> None:
     assert all(ep["trace"] is None for ep in json.loads(_data_block(text))["runs"][0]["episodes"])
 
 
+def test_the_subtitle_names_the_environment_the_runs_played(run_copy) -> None:
+    alfworld = report.build_html(summarize([LLMDP_RUNS[0]]))
+    assert "LLM Dynamic Planner on ALFWorld" in alfworld
+    run = run_copy(REACT_RUN, "cooking")
+    config = json.loads((run / "config.json").read_text())
+    (run / "config.json").write_text(json.dumps({**config, "env": "tw-cooking"}))
+    cooking = report.build_html(summarize([run]))
+    assert "LLM Dynamic Planner on TextWorld&#x27;s CookingWorld" in cooking or \
+        "LLM Dynamic Planner on TextWorld's CookingWorld" in cooking
+
+
 def _data_block(text: str) -> str:
     return re.search(r'<script type="application/json" id="llmdp-data">(.*?)</script>', text,
                      re.S).group(1)

@@ -233,6 +233,11 @@ class Summary:
         found = {str(r.config["split"]) for r in self.rows if r.config.get("split")}
         return tuple(sorted(found))
 
+    @property
+    def envs(self) -> tuple[str, ...]:
+        """The environments the rows' runs played (runs from before --env: alfworld)."""
+        return tuple(sorted({str(r.config.get("env") or "alfworld") for r in self.rows}))
+
 
 # ---------------------------------------------------------------- reading and grouping
 
