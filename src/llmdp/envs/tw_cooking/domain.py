@@ -89,9 +89,10 @@ def _takes() -> tuple[Schema, ...]:
                lits("inventory-known", "at ?r", "drop-room ?r", "held ?i", "not spare ?i",
                     "holding ?n", "succ ?m ?n"),
                add=lits("on-floor ?i ?r", "holding ?m"), delete=lits("held ?i", *_STEP)),
-        # A needed item is dropped only where the agent stands or in the kitchen (elsewhere it
-        # would have to be fetched again, and every room would multiply the take and drop
-        # actions); one the goal never needs is dropped anywhere and forgotten.
+        # A needed item is dropped only where the agent stands, in the kitchen, or where this
+        # world puts something still to be found (to free a slot for it): elsewhere it would
+        # have to be fetched again, and every room would multiply the take and drop actions.
+        # One the goal never needs is dropped anywhere and forgotten.
         Schema("drop-spare", (("?i", "item"), ("?n", "count"), ("?m", "count")),
                lits("inventory-known", "held ?i", "spare ?i", "holding ?n", "succ ?m ?n"),
                add=lits("holding ?m"), delete=lits("held ?i", *_STEP)),

@@ -101,6 +101,9 @@ class _Builder:
             elif item in world.where:
                 kind, place = world.where[item]
                 self.add("on-floor" if kind == "floor" else "inside", item, place)
+                room = place if kind == "floor" else world.holders.get(place)
+                if room is not None and item in wanted:
+                    self.add("drop-room", room)  # a slot may have to be freed to take it
             if item == "knife":
                 self.add("sharp", item)
             if item == "meal":
@@ -127,6 +130,10 @@ class _Builder:
                 self.add("held", placeholder)
             elif place is not None:
                 self.add("on-floor" if is_frontier(place) else "inside", placeholder, place)
+                # where it is taken, a slot may have to be freed first
+                room = place if is_frontier(place) else world.holders.get(place)
+                if room is not None:
+                    self.add("drop-room", room)
             if thing == "knife":
                 self.add("sharp", placeholder)
             if self.objects[placeholder] == "food":
