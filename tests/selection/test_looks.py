@@ -55,3 +55,36 @@ def test_worlds_that_already_hold_the_goal_send_the_agent_to_look() -> None:
     assert choice.plan == (Action("GotoReceptacle", ("shelf_1",)),)
     assert choice.reason == "look for book_h1 at shelf 1"
     assert verify_choice(world, results[:1], worlds[:1], str) is None
+
+
+def test_a_placeholder_the_world_does_not_place_is_looked_for_where_the_step_acts() -> None:
+    world = _world()
+    step = Action("examineObjectInLight", ("book_h1", "desklamp_h1", "drawer_1"))
+    assert look_for(step, world, {"desklamp_h1": "shelf_1"}) == Action(
+        "GotoReceptacle", ("drawer_1",))
+
+
+def test_only_a_solved_empty_plan_sends_the_agent_to_look() -> None:
+    """A plan still to follow, or a planner that gave up, says nothing about the goal holding."""
+    from llmdp.planners.base import PlanResult, PlanStatus
+
+    world = _world()
+    worlds = [{"book_h1": "shelf_1"}]
+    walk = (Action("GotoReceptacle", ("shelf_1",)),)
+    for result in (PlanResult(PlanStatus.SOLVED, walk), PlanResult(PlanStatus.TIMEOUT),
+                   PlanResult(PlanStatus.UNSOLVABLE)):
+        assert verify_choice(world, [result], worlds, str) is None
+
+
+def test_plans_and_worlds_must_pair_up() -> None:
+    """One plan per sampled world: a mismatch is a bug to report, not pairs to drop."""
+    import pytest
+
+    from llmdp.planners.base import PlanResult, PlanStatus
+
+    world = _world()
+    results = [PlanResult(PlanStatus.SOLVED, ()), PlanResult(PlanStatus.SOLVED, ())]
+    with pytest.raises(ValueError):
+        verify_choice(world, results, [{}], str)
+    with pytest.raises(ValueError):
+        verify_choice(world, results[:1], [{}, {"book_h1": "shelf_1"}], str)

@@ -89,3 +89,18 @@ def test_the_incremental_simulation_gives_the_definitions_result() -> None:
         detours += validate_plan(problem, plan)
         assert eliminate_actions(problem, plan) == _naive(problem, plan), plan
     assert detours > 50
+
+
+def test_a_goal_too_costly_to_check_leaves_the_plan_as_given() -> None:
+    """Checking this goal would try 16**4 bindings (over the simulator's budget): the plan, detour
+    and all, is returned as the planner gave it."""
+    from llmdp.pddl.model import And, Equals, Exists, Not
+
+    problem = _problem()
+    mugs = tuple((f"mug_{i}", "mug") for i in range(2, 18))
+    names = ("?a", "?b", "?c", "?d")
+    never = Not(And(tuple(Equals(v, v) for v in names)))  # one conjunct over all four
+    hard = Problem("p", problem.objects + mugs, problem.init,
+                   Exists(tuple((v, "mug") for v in names), never))
+    detour = [Action("GotoReceptacle", ("microwave_1",)), Action("GotoReceptacle", ("cabinet_1",))]
+    assert eliminate_actions(hard, detour) == tuple(detour)

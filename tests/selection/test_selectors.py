@@ -265,3 +265,101 @@ def test_expected_ties_go_to_the_shorter_plan_then_the_earliest_world(world: Wor
     for results, shorter_world in ((solved(longer, look), 1), (solved(look, longer), 0)):
         choice = ExpectedStepsSelector().choose(results, worlds, context=context)
         assert choice is not None and choice.world == shorter_world
+
+
+def _open(r: str) -> Action:
+    return Action("OpenReceptacle", (r,))
+
+
+def _take(obj: str, r: str) -> Action:
+    return Action("PickupObjectFromReceptacle", (obj, r))
+
+
+def _chosen(world: WorldState, plan: tuple[Action, ...], sample: dict[str, str]):
+    choice = ExpectedStepsSelector().choose(solved(plan), [sample],
+                                            context=SelectionContext(world, None))
+    assert choice is not None
+    return choice
+
+
+def test_without_a_sampler_beliefs_are_uniform(world: WorldState) -> None:
+    third = 1 / 3
+    assert SelectionContext(world, None).marginals() == {
+        "mug_h1": {"countertop_1": third, "drawer_1": third, "coffeemachine_1": third}}
+
+
+def test_expected_steps_with_two_sought_objects_by_hand() -> None:
+    """Two objects, each with its own beliefs (one never on the countertop): after an empty
+    countertop, the coffeemachine (p 0.7, 1 step), the shelf (1 - 0.5 * 0.9, 1 step), the
+    closed drawer (1 - 0.5 * 0.8, 2 steps), in that order."""
+    world = WorldState([*SCENE, "shelf 1"], {"mug": 1})
+    marginals = {"mug_h1": {"countertop_1": 0.5, "drawer_1": 0.25, "shelf_1": 0.25},
+                 "cup_h1": {"drawer_1": 0.2, "coffeemachine_1": 0.7, "shelf_1": 0.1}}
+    plan = (go("countertop_1"), _take("mug_h1", "countertop_1"))
+    cost, why = ExpectedStepsSelector().expected_steps(
+        plan, {"mug_h1": "countertop_1"}, marginals, SelectionContext(world, None))
+    # p(found on the countertop) = 0.5; then, conditioned on that: mug {drawer .5, shelf .5},
+    # cup {drawer .2, coffeemachine .7, shelf .1}; later = 1 + 0.3 * 1 + (0.5 * 0.2) * 2.
+    assert cost == pytest.approx(1 + 0.5 * (1 + 0.3 + 0.2))
+    assert why == "look in countertop_1 (p=0.50, 1 to look)"
+
+
+def test_a_place_sharing_the_looked_ones_spot_costs_no_walk() -> None:
+    """drawer 2 turned out to stand where drawer 1 does: after drawer 1, opening drawer 2 is one
+    step, so it comes before the shelf (same chance, one step too)."""
+    world = WorldState(["drawer 1", "drawer 2", "shelf 1"], {"mug": 1})
+    world.apply(go("drawer_1"), "You arrive at drawer 1. The drawer 1 is closed.")
+    world.apply(go("drawer_2"), "Nothing happens.")  # already here: the same spot
+    world.apply(go("shelf_1"), "You arrive at shelf 1. On the shelf 1, you see nothing.")
+    assert world.spot("drawer_1") == {"drawer_1", "drawer_2"}
+    marginals = {"mug_h1": {"drawer_1": 0.5, "drawer_2": 0.25, "shelf_1": 0.25}}
+    plan = (go("drawer_1"), _open("drawer_1"), _take("mug_h1", "drawer_1"))
+    cost, _ = ExpectedStepsSelector().expected_steps(
+        plan, {"mug_h1": "drawer_1"}, marginals, SelectionContext(world, None))
+    assert cost == pytest.approx(2 + 0.5 * (1 + 0.5 * 1))
+    # Going to drawer 2 brings the agent to drawer 1: that walk is the look, not a detour.
+    walk = (go("drawer_2"), _open("drawer_1"), _take("mug_h1", "drawer_1"))
+    choice = _chosen(world, walk, {"mug_h1": "drawer_1"})
+    assert choice.plan == walk
+    assert choice.reason == "expected 2.50 steps of 1 plans: look in drawer_1 (p=0.50, 2 to look)"
+
+
+def test_the_reason_gives_the_expected_cost_to_the_hundredth(world: WorldState) -> None:
+    plan = (go("countertop_1"), _take("mug_h1", "countertop_1"), go("coffeemachine_1"),
+            Action("PutObject", ("mug_h1", "coffeemachine_1")))
+    choice = _chosen(world, plan, {"mug_h1": "countertop_1"})
+    # 1 step, p 1/3; then the coffeemachine (1 step) before the closed drawer (2): 1 + 0.5 * 2.
+    assert choice.reason == ("expected 2.33 steps of 1 plans: "
+                             "look in countertop_1 (p=0.33, 1 to look)")
+
+
+def test_a_one_move_detour_before_the_look_is_deferred(world: WorldState) -> None:
+    look = (go("drawer_1"), _open("drawer_1"), _take("mug_h1", "drawer_1"))
+    choice = _chosen(world, (go("coffeemachine_1"), *look), {"mug_h1": "drawer_1"})
+    assert choice.plan == look
+    assert choice.reason == ("expected 3.00 steps of 1 plans: "
+                             "look in drawer_1 (p=0.33, 2 to look), 1 moves deferred")
+
+
+def test_what_is_not_a_bare_move_or_is_the_look_itself_is_not_deferred() -> None:
+    # Standing at the closed drawer: opening it is the look.
+    world = WorldState(SCENE, {"mug": 1})
+    world.apply(go("drawer_1"), "You arrive at drawer 1. The drawer 1 is closed.")
+    plan = (_open("drawer_1"), _take("mug_h1", "drawer_1"))
+    choice = _chosen(world, plan, {"mug_h1": "drawer_1"})
+    assert choice.plan == plan
+    assert choice.reason == "expected 2.00 steps of 1 plans: look in drawer_1 (p=0.33, 1 to look)"
+    # Taking the book first is no bare move: the plan keeps its order.
+    world = WorldState(SCENE, {"mug": 1, "book": 1})
+    world.observe("You arrive at countertop 1. On the countertop 1, you see a book 1.")
+    plan = (_take("book_1", "countertop_1"), go("drawer_1"), _open("drawer_1"),
+            _take("mug_h1", "drawer_1"))
+    choice = _chosen(world, plan, {"mug_h1": "drawer_1"})
+    assert choice.plan == plan and "deferred" not in choice.reason
+
+
+def test_a_step_on_an_object_the_world_does_not_place_is_no_search(world: WorldState) -> None:
+    plan = (go("drawer_1"), _open("drawer_1"), _take("mug_h1", "drawer_1"))
+    choice = _chosen(world, plan, {})
+    assert choice.plan == plan
+    assert choice.reason == "expected 3.00 steps of 1 plans: no search"
