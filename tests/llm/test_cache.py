@@ -228,3 +228,32 @@ def test_every_message_of_a_conversation_is_in_the_key(openai_server, tmp_path):
     assert llm.hits == len(CONVERSATIONS)
     keys = {cache_key("m", messages, {}) for messages in CONVERSATIONS.values()}
     assert len(keys) == len(CONVERSATIONS)
+
+
+def test_the_key_recipe_is_fixed_so_an_existing_cache_file_stays_valid():
+    """The key is the sha256 of the canonical JSON written out here (sorted keys, no spaces,
+    UTF-8 as is, the endpoint empty unless given): a cache file filled by one run keeps
+    answering the next until KEY_VERSION is bumped."""
+    import hashlib
+
+    messages = [{"role": "system", "content": "Réponds."}, {"role": "user", "content": "où?"}]
+    canonical = ('{"endpoint":"%s","messages":[{"content":"Réponds.","role":"system"},'
+                 '{"content":"où?","role":"user"}],"model":"m","params":{"max_tokens":20,'
+                 '"temperature":0},"v":2}')
+    params = {"temperature": 0, "max_tokens": 20}
+    for endpoint in ("", "http://a/v1"):
+        expected = hashlib.sha256((canonical % endpoint).encode("utf-8")).hexdigest()
+        assert cache_key("m", messages, params, endpoint) == expected
+    assert cache_key("m", messages, params) == cache_key("m", messages, params, "")
+
+
+def test_a_message_with_a_lone_surrogate_still_has_a_key():
+    """Text decoded with errors="surrogateescape" (a game's stray byte) is asked and cached like
+    any other; its key is that of the same canonical JSON with the surrogate passed through."""
+    import hashlib
+
+    messages = [{"role": "user", "content": "bad byte \udcff"}]
+    canonical = ('{"endpoint":"","messages":[{"content":"bad byte \udcff","role":"user"}],'
+                 '"model":"m","params":{},"v":2}')
+    expected = hashlib.sha256(canonical.encode("utf-8", "surrogatepass")).hexdigest()
+    assert cache_key("m", messages, {}) == expected
