@@ -43,7 +43,10 @@ GROUPS: dict[str, tuple[list[str], list[str]]] = {
                 ["tests/eval/test_records.py", "tests/eval/test_damaged_run_folders.py"]),
     "selection": (["src/llmdp/selection/*"], ["tests/selection"]),
     "cache": (["src/llmdp/llm/cache.py"], ["tests/llm/test_cache.py"]),
-    "agent": (["src/llmdp/agent.py"], ["tests/test_agent.py"]),
+    "agent": (["src/llmdp/agent.py"],
+              ["tests/test_agent.py", "tests/test_hint.py", "tests/llm/test_failed_call_tokens.py",
+               "tests/eval/test_failures.py",
+               "tests/envs/tw_cooking/test_end_to_end.py::test_the_llm_reads_the_recipe_into_the_goal"]),
     "run": (["src/llmdp/eval/run.py"],
             ["tests/eval/test_runner.py", "tests/eval/test_faults.py",
              "tests/eval/test_damaged_run_folders.py"]),
@@ -110,16 +113,19 @@ def table(statuses: dict[str, str]) -> str:
         by_module[module_of(name)][status] += 1
         if ".x_cache_key__" in name:  # the cache key on its own: the part of cache.py in scope
             by_module["llmdp.llm.cache (cache_key)"][status] += 1
-    rows = ["| module | mutants | killed | survived | other | score |",
-            "| --- | ---: | ---: | ---: | ---: | ---: |"]
+    rows = ["| module | mutants | killed | survived | no tests | other | score |",
+            "| --- | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for module in sorted(by_module):
         counts = by_module[module]
         total = sum(counts.values())
         killed = sum(counts[s] for s in KILLED)
         survived = counts["survived"]
-        other = total - killed - survived
-        score = killed / (killed + survived) if killed + survived else 1.0
-        rows.append(f"| {module} | {total} | {killed} | {survived} | {other} | {score:.1%} |")
+        untested = counts["no tests"]  # no test of the group reaches it: a survivor too
+        other = total - killed - survived - untested
+        missed = survived + untested
+        score = killed / (killed + missed) if killed + missed else 1.0
+        rows.append(f"| {module} | {total} | {killed} | {survived} | {untested} | {other} "
+                    f"| {score:.1%} |")
     return "\n".join(rows)
 
 

@@ -183,3 +183,120 @@ def _parse(goal_text: str):
     from llmdp.pddl.goal import parse_goal
 
     return parse_goal(goal_text, ENVIRONMENT.domain)
+
+
+class Answering:
+    """The offline language module, but it answers ``text`` with the given token counts, as an
+    LLM writing the goal would (a goal the validator refuses, or one that costs tokens)."""
+
+    name = "answering"
+
+    def __init__(self, text: str | None = None, prompt: int = 0, completion: int = 0) -> None:
+        self.inner, self.text = OfflineLanguage(ENVIRONMENT), text
+        self.prompt, self.completion = prompt, completion
+
+    def goal(self, task: str):
+        from llmdp.language.base import GoalAnswer
+
+        text = self.text if self.text is not None else self.inner.goal(task).goal_text
+        return GoalAnswer(text, self.prompt, self.completion)
+
+
+def test_a_goal_the_validator_refuses_ends_the_episode_before_any_step(pool, game) -> None:
+    bad = "(:goal (flies mug_1))"
+    planner = Planner(pool)
+    player = LLMDPAgent(ENVIRONMENT, Answering(bad, 11, 4),
+                        PriorSampler(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                        solve_all=planner, n=N)
+    with ENVIRONMENT.make(game) as env:
+        episode = player.run(env, random.Random(1))
+    assert not episode.success and episode.steps == 0 and planner.calls == []
+    assert episode.error.startswith("goal: ") and episode.error.endswith(f"(goal text: {bad!r})")
+    assert "flies" in episode.error
+    (start,) = episode.trace
+    assert start.goal == episode.goal == bad
+    assert (episode.prompt_tokens, episode.completion_tokens) == (11, 4)
+    assert [(c.purpose, c.prompt_tokens, c.completion_tokens) for c in start.llm_calls] == [
+        ("goal", 11, 4)]
+
+
+def test_the_goals_tokens_are_counted_and_an_offline_goal_records_no_call(pool, game) -> None:
+    for prompt, completion, calls in ((5, 2, [("goal", 5, 2)]), (0, 3, [("goal", 0, 3)]),
+                                      (0, 0, None)):
+        player = LLMDPAgent(ENVIRONMENT, Answering(None, prompt, completion),
+                            PriorSampler(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                            solve_all=Planner(pool), n=N)
+        with ENVIRONMENT.make(game, step_limit=1) as env:
+            episode = player.run(env, random.Random(1))
+        start = episode.trace[0]
+        assert (episode.prompt_tokens, episode.completion_tokens) == (prompt, completion)
+        got = start.llm_calls and [(c.purpose, c.prompt_tokens, c.completion_tokens)
+                                   for c in start.llm_calls]
+        assert got == calls
+
+
+def test_the_step_limit_ends_the_episode_with_its_reason(pool, game) -> None:
+    with ENVIRONMENT.make(game, step_limit=2) as env:
+        episode = agent(Planner(pool)).run(env, random.Random(1))
+    assert not episode.success and episode.steps == 2
+    assert episode.error == "step limit (2) reached"
+    assert [r.step for r in steps(episode)] == [1, 2]
+
+
+def test_a_sampler_that_gives_up_ends_the_episode_keeping_its_calls(pool, game) -> None:
+    """An LLM sampler whose endpoint gave up: the error's first line is the episode's, and the
+    calls it made before are counted and recorded after the last action."""
+    from llmdp.episode import LLMCall, Pending
+    from llmdp.errors import LLMDPError
+
+    class GivesUp(PriorSampler):
+        replans = 0
+
+        def sample(self, beliefs, n, rng):
+            self.replans += 1
+            if self.replans == 2:
+                self.spent = [LLMCall("sample", 30, 2)]
+                raise LLMDPError("the endpoint gave up\nafter 3 attempts")
+            return super().sample(beliefs, n, rng)
+
+        def drain_calls(self):
+            calls, self.spent = getattr(self, "spent", []), []
+            return calls
+
+    player = LLMDPAgent(ENVIRONMENT, OfflineLanguage(ENVIRONMENT),
+                        GivesUp(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                        solve_all=Planner(pool), n=N)
+    with ENVIRONMENT.make(game) as env:
+        episode = player.run(env, random.Random(1))
+    assert not episode.success and episode.steps >= 1
+    assert episode.error == "LLMDPError: the endpoint gave up"
+    assert isinstance(episode.trace[-1], Pending)
+    assert [(c.purpose, c.prompt_tokens) for c in episode.trace[-1].llm_calls] == [("sample", 30)]
+    assert (episode.prompt_tokens, episode.completion_tokens) == (30, 2)
+
+
+def test_the_suggestion_is_the_command_the_agent_sends_first(pool, game) -> None:
+    with ENVIRONMENT.make(game) as env:
+        start = env.reset()
+    goal = _parse(ENVIRONMENT.offline_goal(start.task))
+    world = ENVIRONMENT.new_world(start, goal)
+    player = agent(Planner(pool))
+    player.sampler.start_episode(world, goal)
+    hint = player.suggest(world, goal, start.admissible, random.Random(1))
+    with ENVIRONMENT.make(game) as env:
+        episode = agent(Planner(pool)).run(env, random.Random(1))
+    assert hint is not None and hint in start.admissible
+    assert hint == steps(episode)[0].action
+
+
+def test_each_sampled_worlds_plan_is_recorded(pool, game) -> None:
+    planner = Planner(pool, refuse=1)
+    with ENVIRONMENT.make(game, step_limit=1) as env:
+        episode = agent(planner).run(env, random.Random(1))
+    (first,) = steps(episode)
+    refused, *rest = first.plans
+    assert (refused.status, refused.length, refused.plan, refused.message) == (
+        "error", 0, [], "refused by the test")
+    assert rest and all(p.status == "solved" and p.length == len(p.plan) > 0 and p.ms > 0
+                        and p.message is None for p in rest)
+    assert all(p.ms == round(p.ms, 2) for p in first.plans)  # milliseconds, to the hundredth
