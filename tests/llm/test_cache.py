@@ -257,3 +257,47 @@ def test_a_message_with_a_lone_surrogate_still_has_a_key():
                  '"model":"m","params":{},"v":2}')
     expected = hashlib.sha256(canonical.encode("utf-8", "surrogatepass")).hexdigest()
     assert cache_key("m", messages, {}) == expected
+
+
+def test_a_hit_is_marked_free_and_keeps_the_stored_estimate(openai_server, tmp_path):
+    """A cached answer made no request (0 attempts, 0 tokens) and says whether the original
+    usage was estimated; every miss and every hit is counted."""
+    path = tmp_path / "c.sqlite"
+    llm = cached_client(openai_server, path)
+    key = cache_key(llm.model, ASK, llm.client.request_params({"max_tokens": 20}), llm.endpoint)
+    ResponseCache(path).put(key, llm.model, Completion("stored", 9, 4, estimated=True))
+    hit = llm.complete(ASK, max_tokens=20)
+    assert (hit.text, hit.cached, hit.estimated, hit.attempts, hit.tokens) == (
+        "stored", True, True, 0, 0)
+    assert openai_server.chat_requests == []
+    openai_server.push("x", "y")
+    llm.complete(ASK, max_tokens=21)
+    llm.complete(ASK, max_tokens=22)
+    assert (llm.hits, llm.misses) == (1, 2)
+
+
+def test_the_request_parameters_reach_the_model_with_or_without_the_cache(openai_server,
+                                                                          tmp_path):
+    openai_server.push("one", "two")
+    cold = cached_client(openai_server, tmp_path / "c.sqlite", temperature=0.7)
+    cold.complete(ASK, max_tokens=17)
+    cached = cached_client(openai_server, tmp_path / "c.sqlite")
+    cached.complete(ASK, max_tokens=19)
+    assert [r.params.get("max_tokens") for r in openai_server.chat_requests] == [17, 19]
+
+
+def test_an_answer_for_one_model_is_not_replayed_for_another(openai_server, tmp_path):
+    openai_server.push("from a", "from b")
+    path = tmp_path / "c.sqlite"
+    a = CachedChatClient(ChatClient("model-a", openai_server.url, KEY), ResponseCache(path))
+    b = CachedChatClient(ChatClient("model-b", openai_server.url, KEY), ResponseCache(path))
+    assert [a.complete(ASK).text, b.complete(ASK).text] == ["from a", "from b"]
+    assert a.complete(ASK).cached and b.complete(ASK).text == "from b"
+
+
+def test_with_a_cache_the_client_is_wrapped_around_it(openai_server, tmp_path):
+    openai_server.push("answer")
+    client = ChatClient("scripted", openai_server.url, KEY)
+    wrapped = with_cache(client, ResponseCache(tmp_path / "c.sqlite"))
+    assert isinstance(wrapped, CachedChatClient) and wrapped.client is client
+    assert wrapped.complete(ASK).text == "answer" and wrapped.complete(ASK).cached
