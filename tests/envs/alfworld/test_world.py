@@ -544,3 +544,178 @@ def test_invariants_hold_after_any_sequence(steps, rng) -> None:
             assert len(mine) == max(0, need - len(real)) <= need
         for where in beliefs.values():
             assert where.isdisjoint(w.contents_seen) and where <= set(w.receptacles)
+
+
+# ----- second pass: each part of W and B a user (or a sampler, a selector) reads -----
+
+
+class _Needs:
+    """A goal as the world state reads it: the items it needs (its formula is not read here)."""
+
+    formula = None
+
+    def __init__(self, items: dict[str, int]) -> None:
+        self.items = items
+
+    def required_items(self) -> dict[str, int]:
+        return dict(self.items)
+
+
+def test_names_with_h_inside_are_placeholders_only_when_they_end_in_h_and_a_number() -> None:
+    assert is_placeholder("red_hot_pepper_h1")  # the last "_h" counts
+    assert not is_placeholder("toilet_paper_hanger_1") and not is_placeholder("_h1")
+
+
+def test_the_error_for_an_empty_scene_says_what_is_missing() -> None:
+    with pytest.raises(BeliefError, match=r"^a world state needs the scene's receptacles; "
+                                          r"none were given$"):
+        WorldState([], {"mug": 1})
+
+
+def test_a_class_the_scene_lists_or_a_need_of_zero_is_nothing_to_find() -> None:
+    """A receptacle class is a place even when the vocabulary does not know it (here "crate"),
+    both at the start and for a new goal; a count of 0 needs nothing."""
+    scene = ["drawer 1", "crate 1"]
+    w = WorldState(scene, {"apple": 2, "crate": 1, "drawer": 1, "mug": 0})
+    assert sorted(w.placeholders) == ["apple_h1", "apple_h2"] and w.needs == {"apple": 2}
+    w.set_goal(_Needs({"egg": 1, "crate": 1, "mug": 0}))
+    assert w.needs == {"egg": 1} and list(w.placeholders) == ["egg_h1"]
+    assert list(w.beliefs()) == ["egg_h1"]
+    built = WorldState.from_scene(scene, _Needs({"apple": 1}))
+    assert built.receptacles == ("drawer_1", "crate_1") and list(built.placeholders) == ["apple_h1"]
+
+
+def test_known_facts_for_a_belief_question() -> None:
+    w = WorldState(["countertop 1", "drawer 1"], {"mug": 1})
+    assert w.known_facts() == "(nothing seen yet)"
+    w.apply(go("countertop_1"), "You arrive at countertop 1. On the countertop 1, you see a "
+                                "pen 1, and a mug 1.")
+    w.apply(Action("PickupObjectFromReceptacle", ("pen_1", "countertop_1")),
+            "You pick up the pen 1 from the countertop 1.")
+    assert w.known_facts() == ("(atReceptacleLocation countertop_1)\n(holds pen_1)\n"
+                               "(inReceptacle mug_1 countertop_1)")
+    held_only = WorldState(["countertop 1"], {"mug": 1})
+    held_only.observe("You are carrying: a mug 2.")
+    assert held_only.known_facts() == "(holds mug_2)"
+
+
+def test_the_fingerprint_changes_exactly_when_something_is_learned(egg_world: WorldState) -> None:
+    twin = WorldState.from_scene(SCENE, goal_of(parse_task(SCENE)))
+    assert egg_world.fingerprint() == twin.fingerprint()
+    seen = [egg_world.fingerprint()]
+    for action, text in (
+        (go("fridge_1"), "You arrive at fridge 1. The fridge 1 is closed."),
+        (Action("OpenReceptacle", ("fridge_1",)),
+         "You open the fridge 1. The fridge 1 is open. In it, you see a egg 1."),
+        (Action("PickupObjectFromReceptacle", ("egg_1", "fridge_1")),
+         "You pick up the egg 1 from the fridge 1."),
+        (Action("CoolObject", ("egg_1", "fridge_1")), "You cool the egg 1 using the fridge 1."),
+    ):
+        egg_world.apply(action, text)
+        seen.append(egg_world.fingerprint())
+    assert len(set(seen)) == len(seen)
+    egg_world.apply(go("fridge_1"), "Nothing happens.")
+    assert egg_world.fingerprint() == seen[-1]
+
+
+def test_the_problem_is_named_alfworld(egg_world: WorldState) -> None:
+    assert egg_world.to_problem(goal_of(parse_task(SCENE)), {"egg_h1": "fridge_1"}).name == \
+        "alfworld"
+
+
+def test_a_place_not_in_the_scene_is_its_own_spot_and_an_answer_about_it_teaches_nothing(
+        egg_world: WorldState) -> None:
+    assert egg_world.spot("bowl_1") == {"bowl_1"}
+    before = egg_world.fingerprint()
+    assert not egg_world.observe("You arrive at bowl 1. On the bowl 1, you see nothing.")
+    assert egg_world.fingerprint() == before and egg_world.location is None
+
+
+def test_an_examine_sent_for_a_go_to_is_a_look_from_where_the_agent_stands(
+        egg_world: WorldState) -> None:
+    w = egg_world
+    w.apply(go("countertop_1"), "You arrive at countertop 1. On the countertop 1, you see nothing.")
+    assert w.update(go("drawer_1"), "examine drawer 1",
+                    "On the drawer 1, you see a egg 2.")
+    assert w.location == "countertop_1" and w.here() == {"countertop_1", "drawer_1"}
+    assert w.at["egg_2"] == "drawer_1"
+
+
+def test_acting_somewhere_before_any_move_tells_where_the_agent_is() -> None:
+    for text, where in (("You pick up the egg 1 from the countertop 1.", "countertop_1"),
+                        ("You heat the egg 1 using the microwave 1.", "microwave_1"),
+                        ("You put the egg 1 in/on the fridge 1.", "fridge_1")):
+        w = WorldState(KITCHEN, {"egg": 1})
+        assert w.observe(text)
+        assert w.location == where, text
+
+
+def test_arriving_moves_the_agent_and_does_not_join_spots(egg_world: WorldState) -> None:
+    w = egg_world
+    w.apply(go("drawer_1"), "You arrive at drawer 1. The drawer 1 is closed.")
+    w.apply(go("cabinet_1"), "You arrive at cabinet 1. The cabinet 1 is closed.")
+    assert w.location == "cabinet_1" and w.here() == {"cabinet_1"}
+    assert w.spot("drawer_1") == {"drawer_1"}
+
+
+def test_a_receptacle_seen_closed_again_is_not_open(egg_world: WorldState) -> None:
+    w = egg_world
+    w.apply(go("drawer_1"), "You arrive at drawer 1. The drawer 1 is closed.")
+    w.apply(Action("OpenReceptacle", ("drawer_1",)),
+            "You open the drawer 1. The drawer 1 is open. In it, you see nothing.")
+    assert w.opened == {"drawer_1"}
+    w.observe("You arrive at drawer 1. The drawer 1 is closed.")  # someone's view, no action
+    assert w.opened == set() and "drawer_1" in w.openable
+    w.opened.add("drawer_1")
+    assert w.observe("You close the drawer 1.") and w.opened == set()
+
+
+def test_accepted_actions_take_effect_when_the_answer_names_nothing(egg_world: WorldState) -> None:
+    """Effects come from the action the game accepted, whatever it printed."""
+    w = egg_world
+    w.observe("You are carrying: a egg 1.")
+    w.opened.add("drawer_1")
+    w.apply(Action("CloseReceptacle", ("drawer_1",)), "OK.")
+    assert w.opened == set()
+    w.apply(Action("CoolObject", ("egg_1", "fridge_1")), "OK.")
+    w.apply(Action("HeatObject", ("egg_1", "microwave_1")), "OK.")
+    assert (w.heated, w.cooled) == ({"egg_1"}, set())
+    w.apply(Action("CoolObject", ("egg_1", "fridge_1")), "OK.")
+    assert (w.heated, w.cooled) == (set(), {"egg_1"})
+
+
+def test_a_device_answer_alone_undoes_the_opposite_state(egg_world: WorldState) -> None:
+    w = egg_world
+    w.observe("You are carrying: a egg 1.")
+    w.observe("You heat the egg 1 using the microwave 1.")
+    w.observe("You cool the egg 1 using the fridge 1.")
+    assert (w.heated, w.cooled) == (set(), {"egg_1"})
+    w.observe("You heat the egg 1 using the microwave 1.")
+    assert (w.heated, w.cooled) == ({"egg_1"}, set())
+    assert w.observe("This is a cool egg 1.") and w.cooled == {"egg_1"}
+
+
+def test_a_look_before_any_move_places_the_agent_at_the_first_receptacle_it_faces(
+        egg_world: WorldState) -> None:
+    w = egg_world
+    assert w.observe("You are facing the cabinet 2, and cabinet 1. Next to it, you see nothing.")
+    assert w.location == "cabinet_2" and w.here() == {"cabinet_1", "cabinet_2"}
+    w.apply(go("fridge_1"), "You arrive at fridge 1. The fridge 1 is closed.")
+    w.observe("You are facing the fridge 1, and microwave 1. Next to it, you see nothing.")
+    assert w.location == "fridge_1"  # already in that spot: the agent stays where it is
+
+
+def test_clean_and_examined_facts_enter_the_problem() -> None:
+    goal = parse_goal(translate("look at book under the desklamp."))
+    w = WorldState(["desk 1", "bed 1"], goal.required_items())
+    w.observe("You arrive at desk 1. On the desk 1, you see a book 1, a desklamp 1, and a pen 1.")
+    w.apply(Action("CleanObject", ("book_1", "desk_1")), "OK.")
+    w.apply(Action("examineObjectInLight", ("book_1", "desklamp_1", "desk_1")),
+            "You turn on the desklamp 1.")
+    w.examined.add(("pen_1", "desklamp_1"))  # a pen is no object of this goal's problems
+    w.examined.add(("desklamp_1", "pen_1"))
+    facts = w.facts({})
+    assert Atom("isClean", ("book_1",)) in facts
+    assert {a for a in facts if a.predicate == "examined"} == {
+        Atom("examined", ("book_1", "desklamp_1"))}
+    assert w.examined >= {("book_1", "desklamp_1")}
