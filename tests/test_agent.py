@@ -11,6 +11,7 @@ commands), as a broken planner or a stuck game would.
 from __future__ import annotations
 
 import random
+import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
@@ -51,9 +52,13 @@ class Planner:
     refuse: int = 0
     calls: list[int] = field(default_factory=list)
 
+    seconds: list[float] = field(default_factory=list)
+
     def __call__(self, problems):
         self.calls.append(len(problems))
+        began = time.perf_counter()
         results = self.pool.solve_all(problems, timeout=10.0)
+        self.seconds.append(time.perf_counter() - began)
         out = []
         for result in results:
             if self.refuse > 0:
@@ -104,7 +109,11 @@ def test_the_loop_plays_a_game_to_the_win(pool, game) -> None:
     assert episode.planner_calls == sum(planner.calls)
     assert all(len(r.plans) == len(r.worlds) and r.chosen for r in replans)
     assert not any(r.fallback for r in records)
-    assert episode.planner_s > 0
+    assert episode.planner_s >= sum(planner.seconds) > 0  # every replan's planner time
+    assert start.scene and start.scene.startswith("You are in the middle of a room.")
+    assert all(r.chosen["reason"].startswith("expected ") for r in replans)  # with its context
+    assert records[0].beliefs and all(
+        isinstance(n, int) and n > 0 and p.endswith("_h1") for p, n in records[0].beliefs.items())
 
 
 def test_no_plan_from_the_sampled_worlds_falls_back_to_random_worlds(pool, game) -> None:
@@ -254,6 +263,8 @@ def test_a_sampler_that_gives_up_ends_the_episode_keeping_its_calls(pool, game) 
 
         def sample(self, beliefs, n, rng):
             self.replans += 1
+            if self.replans == 1:
+                self.spent = [LLMCall("sample", 5, 1)]
             if self.replans == 2:
                 self.spent = [LLMCall("sample", 30, 2)]
                 raise LLMDPError("the endpoint gave up\nafter 3 attempts")
@@ -272,7 +283,8 @@ def test_a_sampler_that_gives_up_ends_the_episode_keeping_its_calls(pool, game) 
     assert episode.error == "LLMDPError: the endpoint gave up"
     assert isinstance(episode.trace[-1], Pending)
     assert [(c.purpose, c.prompt_tokens) for c in episode.trace[-1].llm_calls] == [("sample", 30)]
-    assert (episode.prompt_tokens, episode.completion_tokens) == (30, 2)
+    assert steps(episode)[0].llm_calls == [LLMCall("sample", 5, 1)]  # the replan's own calls
+    assert (episode.prompt_tokens, episode.completion_tokens) == (35, 3)
 
 
 def test_the_suggestion_is_the_command_the_agent_sends_first(pool, game) -> None:
@@ -300,3 +312,54 @@ def test_each_sampled_worlds_plan_is_recorded(pool, game) -> None:
     assert rest and all(p.status == "solved" and p.length == len(p.plan) > 0 and p.ms > 0
                         and p.message is None for p in rest)
     assert all(p.ms == round(p.ms, 2) for p in first.plans)  # milliseconds, to the hundredth
+
+
+def test_by_default_three_worlds_are_planned_and_the_fallback_is_on(pool, game) -> None:
+    planner = Planner(pool, refuse=3)
+    player = LLMDPAgent(ENVIRONMENT, OfflineLanguage(ENVIRONMENT),
+                        PriorSampler(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                        solve_all=planner)
+    with ENVIRONMENT.make(game, step_limit=1) as env:
+        episode = player.run(env, random.Random(1))
+    (first,) = steps(episode)
+    assert planner.calls[0] == 3 and first.fallback and first.chosen
+
+
+def test_a_planners_detour_is_removed_before_a_plan_is_chosen(pool, game) -> None:
+    """BFS(f) plans are satisficing: a step that the plan does not need (here a walk put in front
+    of every plan) is taken out, and the record shows the shorter plan."""
+    from dataclasses import replace
+
+    from llmdp.pddl.model import Action
+
+    class Detour(Planner):
+        def __call__(self, problems):
+            results = super().__call__(problems)
+            out = []
+            for problem, result in zip(problems, results, strict=True):
+                if result.plan:
+                    place = next(o for o, t in problem.objects if t == "countertop" or
+                                 o.startswith(("countertop", "cabinet", "drawer", "shelf")))
+                    detour = Action("GotoReceptacle", (place,))
+                    self.detours.append((detour, result.plan))
+                    result = replace(result, plan=(detour, *result.plan))
+                out.append(result)
+            return out
+
+    planner = Detour(pool)
+    planner.detours = []
+    with ENVIRONMENT.make(game, step_limit=1) as env:
+        episode = agent(planner).run(env, random.Random(1))
+    (first,) = steps(episode)
+    assert planner.detours
+    originals = [[str(a) for a in plan] for _, plan in planner.detours]
+    assert [p.plan for p in first.plans if p.plan] == originals
+
+
+def test_a_planner_that_answers_fewer_problems_than_asked_is_an_error(pool, game) -> None:
+    class Short(Planner):
+        def __call__(self, problems):
+            return super().__call__(problems)[:-1]
+
+    with ENVIRONMENT.make(game, step_limit=1) as env, pytest.raises(ValueError):
+        agent(Short(pool)).run(env, random.Random(1))
