@@ -151,3 +151,64 @@ def test_extra_types_can_be_allowed() -> None:
         parse_goal("(exists (?t - spaceship) (holds ?t))")
     goal = parse_goal("(exists (?t - spaceship) (holds ?t))", types=["spaceship"])
     assert goal.required_items() == {"spaceship": 1}
+
+
+# The validator's messages go back to the LLM that wrote the goal (and to the user): each names
+# what is wrong, where, and how to write it.
+REFUSED_GOALS = [
+    ("(:goal (exists () (holds mug_1)))",
+     "`exists` declares no variables; write (exists (?t - mug) ...)"),
+    ("(:goal (exists ((?t - mug)) (holds ?t)))",
+     "variable list `((?t - mug))` contains a list; write (?t - mug ?r - countertop)"),
+    ("(:goal (exists (?t -) (holds ?t)))",
+     "misplaced `-` in `(?t -)`; write (?t - mug ?r - countertop)"),
+    ("(:goal (exists (- mug ?t) (holds ?t)))",
+     "misplaced `-` in `(- mug ?t)`; write (?t - mug ?r - countertop)"),
+    ("(:goal (exists (?t ?r - mugg) (holds ?t)))",
+     "unknown type `mugg` for ?t ?r (did you mean mug?); use an ALFWorld class such as mug, "
+     "countertop or desklamp (or item / receptacle)"),
+    ("(:goal (exists (t - mug) (holds t)))",
+     "`t` in `(t - mug)` is not a variable; variables start with ? as in ?t"),
+    ("(:goal (exists (? - mug) (holds ?t)))",
+     "`?` in `(? - mug)` is not a variable; variables start with ? as in ?t"),
+    ("(:goal (exists (?t ?r) (holds ?t)))",
+     "variable ?t ?r has no type; write (?t - mug) with the object's class"),
+    ("(:goal (exists (?a - mug ?b - mug ?c - mug ?d - mug ?e - mug ?f - mug ?g - mug ?h - mug "
+     "?i - mug) (holds ?a)))",
+     "the goal declares over 8 variables; declare only the objects the task names, each used "
+     "by an atom"),
+    ("(:goal (exists (?a - mug ?b - mug ?c - mug ?d - mug ?e - mug) (exists (?f - mug ?g - mug "
+     "?h - mug ?i - mug) (holds ?a))))",
+     "the goal declares over 8 variables; declare only the objects the task names, each used "
+     "by an atom"),
+    ("(:goal (holds mug_1) (holds mug_2))",
+     "(:goal ...) must hold exactly one formula, found 2 in `(:goal (holds mug_1) (holds "
+     "mug_2))`; combine conditions with (and ...)"),
+    ("(:goal (holds mug_1)) (:goal (holds mug_2))",
+     "found 2 top-level goal forms; answer with exactly one (:goal ...) that combines every "
+     "condition with (and ...)"),
+    ("(:goal (holds mug_1)) (holds mug_2)",
+     "found 2 top-level goal forms; answer with exactly one (:goal ...) that combines every "
+     "condition with (and ...)"),
+    ("Sure! (:goal (holds mug_1",
+     "unbalanced parentheses: 2 '(' never closed, the first at offset 13 near `Sure! (:goal "
+     "(holds mug_1`; balance every '(' with a ')'"),
+    ("Here is my long answer with some words before the goal ((( (:goal (holds mug_1)",
+     "unbalanced parentheses: 4 '(' never closed, the first at offset 59 near `ome words before "
+     "the goal ((( (:goal (holds mug_1)`; balance every '(' with a ')'"),
+]
+
+
+@pytest.mark.parametrize(("text", "message"), REFUSED_GOALS)
+def test_a_refused_goal_is_told_what_to_fix(text: str, message: str) -> None:
+    with pytest.raises(GoalError) as refused:
+        parse_goal(text)
+    assert str(refused.value) == message
+
+
+def test_exactly_eight_variables_and_a_fenced_or_bare_goal_are_accepted() -> None:
+    eight = " ".join(f"?{v} - mug" for v in "abcdefgh")
+    assert len(parse_goal(f"(:goal (exists ({eight}) (holds ?a)))").formula.variables) == 8
+    longest = "(:goal (holds mug_1))".ljust(8_000)  # the longest answer read
+    for text in ("```pddl\n(:goal (holds mug_1))\n```", "(holds mug_1)", longest):
+        assert parse_goal(text).formula == Atom("holds", ("mug_1",))
