@@ -199,6 +199,53 @@ REFUSED_GOALS = [
 ]
 
 
+PREDICATES = ("atReceptacleLocation, inReceptacle, openable, opened, isReceptacle, isLight, "
+              "examined, holds, isClean, isHot, isCool, isSink, isMicrowave, isFridge")
+REFUSED_GOALS += [
+    ("(:goal mug_1)", "expected a formula in parentheses, found `mug_1`"),
+    ("(:goal ())", "empty parentheses `()` are not a formula"),
+    ("(:goal ((holds mug_1)))",
+     "`((holds mug_1))` starts with a list; a formula starts with a predicate or one of exists, "
+     "and, not, = and the domain's predicates"),
+    ("(:goal (and))", "`(and)` has no conditions; list at least one inside it"),
+    ("(:goal (exists (?a - mug) (= ?a)))", "`=` compares exactly two terms, got 1 in `(= ?a)`"),
+    ("(:goal (exists (?a - mug) (= ?a (holds ?a))))",
+     "`(= ?a (holds ?a))` has a nested list as an argument; arguments are variables like ?t"),
+    ("(:goal (?t mug_1))",
+     "`(?t mug_1)` uses the variable ?t as a predicate; start the atom with a predicate such as "
+     "(holds ?t)"),
+    ("(:goal (exists (?t - mug)))",
+     "`exists` takes a list of typed variables and one formula: (exists (?t - mug) (holds ?t)); "
+     "got `(exists (?t - mug))`"),
+    ("(:goal (holds (mug_1)))",
+     "`(holds (mug_1))` has a nested list as an argument; arguments are variables like ?t"),
+    ("(:goal (hold mug_1))",
+     f"unknown predicate `hold` (did you mean holds?); use one of: {PREDICATES}"),
+    ("(:goal (qqqqq mug_1))", f"unknown predicate `qqqqq`; use one of: {PREDICATES}"),
+    ("(:goal (holds mug_1 mug_2))",
+     "wrong arity: holds takes 1 argument (?o - item), got 2 in `(holds mug_1 mug_2)`"),
+    ("(:goal (inReceptacle mug_1))",
+     "wrong arity: inReceptacle takes 2 arguments (?o - item ?r - receptacle), got 1 in "
+     "`(inReceptacle mug_1)`"),
+    ("(:goal (exists (?r - countertop) (holds ?r)))",
+     "wrong type: argument 1 of holds must be an item, but ?r is a countertop; countertop is a "
+     "receptacle (a fixed place), so use a variable of an item class such as mug here"),
+    ("(:goal ((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5)))",
+     "`((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5))` starts with a "
+     "list; a formula starts with a predicate or one of exists, and, not, = and the domain's "
+     "predicates"),  # 73 characters: whole
+    ("(:goal ((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (abc d)))",
+     "`((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (abc d))` starts "
+     "with a list; a formula starts with a predicate or one of exists, and, not, = and the "
+     "domain's predicates"),  # 80 characters: still whole
+    ("(:goal ((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (holds "
+     "mug_6)))",
+     "`((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (holds...` starts "
+     "with a list; a formula starts with a predicate or one of exists, and, not, = and the "
+     "domain's predicates"),  # 89 characters: cut to 80
+]
+
+
 @pytest.mark.parametrize(("text", "message"), REFUSED_GOALS)
 def test_a_refused_goal_is_told_what_to_fix(text: str, message: str) -> None:
     with pytest.raises(GoalError) as refused:
