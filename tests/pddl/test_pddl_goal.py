@@ -234,8 +234,8 @@ REFUSED_GOALS += [
      "`((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5))` starts with a "
      "list; a formula starts with a predicate or one of exists, and, not, = and the domain's "
      "predicates"),  # 73 characters: whole
-    ("(:goal ((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (abc d)))",
-     "`((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (abc d))` starts "
+    ("(:goal ((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (abcd e)))",
+     "`((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (abcd e))` starts "
      "with a list; a formula starts with a predicate or one of exists, and, not, = and the "
      "domain's predicates"),  # 80 characters: still whole
     ("(:goal ((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (holds "
