@@ -719,3 +719,33 @@ def test_clean_and_examined_facts_enter_the_problem() -> None:
     assert {a for a in facts if a.predicate == "examined"} == {
         Atom("examined", ("book_1", "desklamp_1"))}
     assert w.examined >= {("book_1", "desklamp_1")}
+
+
+def test_an_unknown_action_names_the_domains_actions(egg_world: WorldState) -> None:
+    from llmdp.envs.alfworld.domain import ACTION_NAMES
+
+    with pytest.raises(BeliefError) as refused:
+        egg_world.apply(Action("FlyTo", ("fridge_1",)), "OK.")
+    assert str(refused.value) == ("unknown action 'FlyTo'; plans use the domain's actions: "
+                                  + ", ".join(ACTION_NAMES))
+
+
+def test_a_view_without_a_door_means_not_open(egg_world: WorldState) -> None:
+    w = egg_world
+    w.opened.add("drawer_1")
+    w.observe("You arrive at drawer 1. On the drawer 1, you see nothing.")
+    assert "drawer_1" not in w.opened and "drawer_1" not in w.openable
+
+
+def test_answers_about_nothing_the_scene_or_w_knows_teach_nothing(egg_world: WorldState) -> None:
+    w = egg_world
+    assert not w.observe("You are facing the bowl 1. Next to it, you see nothing.")
+    assert not w.observe("This is a hot egg 7.")  # an egg never seen: no state to keep
+    assert w.location is None and w.heated == set()
+
+
+def test_classes_and_the_summary_of_a_world_state(egg_world: WorldState) -> None:
+    assert [egg_world.class_of(n) for n in ("egg_h1", "cabinet_2", "egg_3")] == [
+        "egg", "cabinet", "egg"]
+    assert repr(egg_world) == ("WorldState(at=None, held=None, seen=0 objects, looked in 0/8, "
+                               "placeholders=['egg_h1'])")
