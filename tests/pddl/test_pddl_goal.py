@@ -259,3 +259,26 @@ def test_exactly_eight_variables_and_a_fenced_or_bare_goal_are_accepted() -> Non
     longest = "(:goal (holds mug_1))".ljust(8_000)  # the longest answer read
     for text in ("```pddl\n(:goal (holds mug_1))\n```", "(holds mug_1)", longest):
         assert parse_goal(text).formula == Atom("holds", ("mug_1",))
+
+
+def test_items_to_find_are_the_variables_under_an_even_number_of_negations() -> None:
+    nested = parse_goal("(:goal (exists (?t - mug) (and (holds ?t) (exists (?r - countertop) "
+                        "(inReceptacle ?t ?r)))))")
+    assert nested.required_items() == {"mug": 1} and nested.receptacle_types() == {"countertop"}
+    twice = parse_goal("(:goal (not (not (exists (?m - mug) (holds ?m)))))")
+    assert twice.required_items() == {"mug": 1}
+    once = parse_goal("(:goal (not (and (exists (?m - mug) (holds ?m)))))")
+    assert once.required_items() == {} and once.receptacle_types() == set()
+
+
+def test_the_size_limits_are_inclusive() -> None:
+    """16 levels of parentheses ((:goal ...) included) and 400 symbols and lists are allowed;
+    one more is refused with the limit named."""
+    deep = "(:goal " + "(not " * 14 + "(holds mug_1)" + ")" * 14 + ")"
+    parse_goal(deep)
+    with pytest.raises(GoalError, match="nests parentheses over 16 deep"):
+        parse_goal("(:goal " + "(not " * 15 + "(holds mug_1)" + ")" * 15 + ")")
+    atoms = " ".join(f"(holds mug_{i})" for i in range(132))  # 4 + 3 * 132 = 400 parts
+    parse_goal(f"(:goal (and {atoms}))")
+    with pytest.raises(GoalError, match="over 400 symbols and lists"):
+        parse_goal(f"(:goal (and {atoms} (holds mug_x)))")
