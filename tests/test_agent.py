@@ -363,3 +363,71 @@ def test_a_planner_that_answers_fewer_problems_than_asked_is_an_error(pool, game
 
     with ENVIRONMENT.make(game, step_limit=1) as env, pytest.raises(ValueError):
         agent(Short(pool)).run(env, random.Random(1))
+
+
+class Refuses:
+    """A language module that gives up on the goal, as the LLM one does after its correction
+    (with the tokens the refused answers cost, or none)."""
+
+    name = "refuses"
+
+    def __init__(self, prompt: int, completion: int) -> None:
+        self.prompt, self.completion = prompt, completion
+
+    def goal(self, task: str):
+        from llmdp.errors import GoalError
+
+        raise GoalError("no valid goal", prompt_tokens=self.prompt,
+                        completion_tokens=self.completion)
+
+
+def test_a_goal_the_language_module_gives_up_on_still_costs_its_tokens(pool, game) -> None:
+    for prompt, completion, calls in ((12, 5, [("goal", 12, 5)]), (0, 4, [("goal", 0, 4)]),
+                                      (9, 0, [("goal", 9, 0)]), (0, 0, None)):
+        player = LLMDPAgent(ENVIRONMENT, Refuses(prompt, completion),
+                            PriorSampler(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                            solve_all=Planner(pool), n=N)
+        with ENVIRONMENT.make(game) as env:
+            episode = player.run(env, random.Random(1))
+        (start,) = episode.trace
+        assert episode.error == "goal: no valid goal" and episode.steps == 0
+        assert (episode.prompt_tokens, episode.completion_tokens) == (prompt, completion)
+        got = start.llm_calls and [(c.purpose, c.prompt_tokens, c.completion_tokens)
+                                   for c in start.llm_calls]
+        assert got == calls
+
+
+def test_no_plan_says_how_each_world_failed(pool, game) -> None:
+    class Failing(Planner):
+        def __call__(self, problems):
+            super().__call__(problems)
+            return [PlanResult(PlanStatus.UNSOLVABLE), PlanResult(PlanStatus.TIMEOUT),
+                    PlanResult(PlanStatus.UNSOLVABLE)][:len(problems)]
+
+    with ENVIRONMENT.make(game) as env:
+        episode = agent(Failing(pool), fallback=False).run(env, random.Random(1))
+    assert episode.error == ("no plan: none of 3 sampled worlds gave a plan "
+                             "(1 timeout, 2 unsolvable)")
+
+
+def test_a_lost_game_ends_the_episode_with_how_it_was_lost(pool, game) -> None:
+    from dataclasses import replace
+
+    class Loses:
+        def __init__(self, env, info) -> None:
+            self.env, self.info = env, info
+
+        def __getattr__(self, name):
+            return getattr(self.env, name)
+
+        def step(self, command):
+            step = self.env.step(command)
+            return replace(step, terminated=True, info=self.info,
+                           observation="  You eat the raw chicken. *** You lost! ***  " + "x" * 300)
+
+    for info, error in (({"lost_reason": "ate it raw"}, "lost: ate it raw"),
+                        ({}, "lost: " + ("You eat the raw chicken. *** You lost! ***  "
+                                         + "x" * 300)[:200])):
+        with ENVIRONMENT.make(game) as raw:
+            episode = agent(Planner(pool)).run(Loses(raw, info), random.Random(1))
+        assert not episode.success and episode.steps == 1 and episode.error == error
