@@ -10,7 +10,8 @@ mutated, only its tests are run (and of those, for each mutant, only the tests t
 mutated function, fastest first, stopping at the first failure). Subprocesses that tests start
 import the mutated copy too (PYTHONPATH), so a mutant is exercised wherever the code runs.
 At the end: a table of mutants, killed (a test failed, or the mutant hung past mutmut's timeout),
-survived and the score per module, also written to build/mutate/report.md; the survivors are
+survived, "no tests" (no test of the group calls the function in-process: not killed either) and
+the score per module, also written to build/mutate/report.md; the survivors are
 listed under it, to be killed by a test or explained in docs/mutation.md. Results are kept, and
 mutmut does not re-check a survivor when only the tests changed: delete build/mutate/GROUP to
 measure a group again after adding tests.
