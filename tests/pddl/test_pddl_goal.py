@@ -222,6 +222,18 @@ REFUSED_GOALS += [
     ("(:goal (hold mug_1))",
      f"unknown predicate `hold` (did you mean holds?); use one of: {PREDICATES}"),
     ("(:goal (qqqqq mug_1))", f"unknown predicate `qqqqq`; use one of: {PREDICATES}"),
+    ("(:goal (opend drawer_1))",
+     f"unknown predicate `opend` (did you mean opened or openable?); use one of: {PREDICATES}"),
+    ("(:goal ?t)", "expected a formula in parentheses, found `?t`"),
+    ("(foo bar)", f"unknown predicate `foo`; use one of: {PREDICATES}"),  # the one list: the goal
+    ("Here: (hold ?t)",  # a list with a variable in prose: the goal
+     f"unknown predicate `hold` (did you mean holds?); use one of: {PREDICATES}"),
+    ("Answer: (foo bar)",
+     "no goal found in the answer; write one such as (:goal (exists (?t - plate ?r - microwave) "
+     "(and (inReceptacle ?t ?r) (isClean ?t))))"),
+    ("(:goal (holds mug_1) with a long tail of prose after it, and more",
+     "unbalanced parentheses: 1 '(' never closed, the first at offset 0 near `(:goal (holds "
+     "mug_1) with a lo`; balance every '(' with a ')'"),
     ("(:goal (holds mug_1 mug_2))",
      "wrong arity: holds takes 1 argument (?o - item), got 2 in `(holds mug_1 mug_2)`"),
     ("(:goal (inReceptacle mug_1))",
@@ -256,6 +268,7 @@ def test_a_refused_goal_is_told_what_to_fix(text: str, message: str) -> None:
 def test_exactly_eight_variables_and_a_fenced_or_bare_goal_are_accepted() -> None:
     eight = " ".join(f"?{v} - mug" for v in "abcdefgh")
     assert len(parse_goal(f"(:goal (exists ({eight}) (holds ?a)))").formula.variables) == 8
+    assert parse_goal("(:goal (holds mug_1)) (see bar)").formula == Atom("holds", ("mug_1",))
     longest = "(:goal (holds mug_1))".ljust(8_000)  # the longest answer read
     for text in ("```pddl\n(:goal (holds mug_1))\n```", "(holds mug_1)", longest):
         assert parse_goal(text).formula == Atom("holds", ("mug_1",))
@@ -267,6 +280,9 @@ def test_items_to_find_are_the_variables_under_an_even_number_of_negations() -> 
     assert nested.required_items() == {"mug": 1} and nested.receptacle_types() == {"countertop"}
     twice = parse_goal("(:goal (not (not (exists (?m - mug) (holds ?m)))))")
     assert twice.required_items() == {"mug": 1}
+    inside = parse_goal("(:goal (not (exists (?a - mug) (exists (?b - apple) "
+                        "(and (holds ?a) (holds ?b))))))")
+    assert inside.required_items() == {}
     once = parse_goal("(:goal (not (and (exists (?m - mug) (holds ?m)))))")
     assert once.required_items() == {} and once.receptacle_types() == set()
 
