@@ -50,7 +50,7 @@ GROUPS: dict[str, tuple[list[str], list[str]]] = {
                "tests/envs/tw_cooking/test_end_to_end.py::test_the_llm_reads_the_recipe_into_the_goal"]),
     "run": (["src/llmdp/eval/run.py"],
             ["tests/eval/test_runner.py", "tests/eval/test_faults.py",
-             "tests/eval/test_damaged_run_folders.py"]),
+             "tests/eval/test_damaged_run_folders.py", "tests/eval/test_resume_lines.py"]),
 }
 
 KILLED = {"killed", "timeout"}  # a hang past mutmut's timeout is a caught mutant too
