@@ -11,6 +11,7 @@ commands), as a broken planner or a stuck game would.
 from __future__ import annotations
 
 import random
+import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
@@ -51,9 +52,13 @@ class Planner:
     refuse: int = 0
     calls: list[int] = field(default_factory=list)
 
+    seconds: list[float] = field(default_factory=list)
+
     def __call__(self, problems):
         self.calls.append(len(problems))
+        began = time.perf_counter()
         results = self.pool.solve_all(problems, timeout=10.0)
+        self.seconds.append(time.perf_counter() - began)
         out = []
         for result in results:
             if self.refuse > 0:
@@ -104,7 +109,11 @@ def test_the_loop_plays_a_game_to_the_win(pool, game) -> None:
     assert episode.planner_calls == sum(planner.calls)
     assert all(len(r.plans) == len(r.worlds) and r.chosen for r in replans)
     assert not any(r.fallback for r in records)
-    assert episode.planner_s > 0
+    assert episode.planner_s >= sum(planner.seconds) > 0  # every replan's planner time
+    assert start.scene and start.scene.startswith("You are in the middle of a room.")
+    assert all(r.chosen["reason"].startswith("expected ") for r in replans)  # with its context
+    assert records[0].beliefs and all(
+        isinstance(n, int) and n > 0 and p.endswith("_h1") for p, n in records[0].beliefs.items())
 
 
 def test_no_plan_from_the_sampled_worlds_falls_back_to_random_worlds(pool, game) -> None:
@@ -183,3 +192,242 @@ def _parse(goal_text: str):
     from llmdp.pddl.goal import parse_goal
 
     return parse_goal(goal_text, ENVIRONMENT.domain)
+
+
+class Answering:
+    """The offline language module, but it answers ``text`` with the given token counts, as an
+    LLM writing the goal would (a goal the validator refuses, or one that costs tokens)."""
+
+    name = "answering"
+
+    def __init__(self, text: str | None = None, prompt: int = 0, completion: int = 0) -> None:
+        self.inner, self.text = OfflineLanguage(ENVIRONMENT), text
+        self.prompt, self.completion = prompt, completion
+
+    def goal(self, task: str):
+        from llmdp.language.base import GoalAnswer
+
+        text = self.text if self.text is not None else self.inner.goal(task).goal_text
+        return GoalAnswer(text, self.prompt, self.completion)
+
+
+def test_a_goal_the_validator_refuses_ends_the_episode_before_any_step(pool, game) -> None:
+    bad = "(:goal (flies mug_1))"
+    planner = Planner(pool)
+    player = LLMDPAgent(ENVIRONMENT, Answering(bad, 11, 4),
+                        PriorSampler(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                        solve_all=planner, n=N)
+    with ENVIRONMENT.make(game) as env:
+        episode = player.run(env, random.Random(1))
+    assert not episode.success and episode.steps == 0 and planner.calls == []
+    assert episode.error.startswith("goal: ") and episode.error.endswith(f"(goal text: {bad!r})")
+    assert "flies" in episode.error
+    (start,) = episode.trace
+    assert start.goal == episode.goal == bad
+    assert (episode.prompt_tokens, episode.completion_tokens) == (11, 4)
+    assert [(c.purpose, c.prompt_tokens, c.completion_tokens) for c in start.llm_calls] == [
+        ("goal", 11, 4)]
+
+
+def test_the_goals_tokens_are_counted_and_an_offline_goal_records_no_call(pool, game) -> None:
+    for prompt, completion, calls in ((5, 2, [("goal", 5, 2)]), (0, 3, [("goal", 0, 3)]),
+                                      (0, 0, None)):
+        player = LLMDPAgent(ENVIRONMENT, Answering(None, prompt, completion),
+                            PriorSampler(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                            solve_all=Planner(pool), n=N)
+        with ENVIRONMENT.make(game, step_limit=1) as env:
+            episode = player.run(env, random.Random(1))
+        start = episode.trace[0]
+        assert (episode.prompt_tokens, episode.completion_tokens) == (prompt, completion)
+        got = start.llm_calls and [(c.purpose, c.prompt_tokens, c.completion_tokens)
+                                   for c in start.llm_calls]
+        assert got == calls
+
+
+def test_the_step_limit_ends_the_episode_with_its_reason(pool, game) -> None:
+    with ENVIRONMENT.make(game, step_limit=2) as env:
+        episode = agent(Planner(pool)).run(env, random.Random(1))
+    assert not episode.success and episode.steps == 2
+    assert episode.error == "step limit (2) reached"
+    assert [r.step for r in steps(episode)] == [1, 2]
+
+
+def test_a_sampler_that_gives_up_ends_the_episode_keeping_its_calls(pool, game) -> None:
+    """An LLM sampler whose endpoint gave up: the error's first line is the episode's, and the
+    calls it made before are counted and recorded after the last action."""
+    from llmdp.episode import LLMCall, Pending
+    from llmdp.errors import LLMDPError
+
+    class GivesUp(PriorSampler):
+        replans = 0
+
+        def sample(self, beliefs, n, rng):
+            self.replans += 1
+            if self.replans == 1:
+                self.spent = [LLMCall("sample", 5, 1)]
+            if self.replans == 2:
+                self.spent = [LLMCall("sample", 30, 2)]
+                raise LLMDPError("the endpoint gave up\nafter 3 attempts")
+            return super().sample(beliefs, n, rng)
+
+        def drain_calls(self):
+            calls, self.spent = getattr(self, "spent", []), []
+            return calls
+
+    player = LLMDPAgent(ENVIRONMENT, OfflineLanguage(ENVIRONMENT),
+                        GivesUp(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                        solve_all=Planner(pool), n=N)
+    with ENVIRONMENT.make(game) as env:
+        episode = player.run(env, random.Random(1))
+    assert not episode.success and episode.steps >= 1
+    assert episode.error == "LLMDPError: the endpoint gave up"
+    assert isinstance(episode.trace[-1], Pending)
+    assert [(c.purpose, c.prompt_tokens) for c in episode.trace[-1].llm_calls] == [("sample", 30)]
+    assert steps(episode)[0].llm_calls == [LLMCall("sample", 5, 1)]  # the replan's own calls
+    assert (episode.prompt_tokens, episode.completion_tokens) == (35, 3)
+
+
+def test_the_suggestion_is_the_command_the_agent_sends_first(pool, game) -> None:
+    with ENVIRONMENT.make(game) as env:
+        start = env.reset()
+    goal = _parse(ENVIRONMENT.offline_goal(start.task))
+    world = ENVIRONMENT.new_world(start, goal)
+    player = agent(Planner(pool))
+    player.sampler.start_episode(world, goal)
+    hint = player.suggest(world, goal, start.admissible, random.Random(1))
+    with ENVIRONMENT.make(game) as env:
+        episode = agent(Planner(pool)).run(env, random.Random(1))
+    assert hint is not None and hint in start.admissible
+    assert hint == steps(episode)[0].action
+
+
+def test_each_sampled_worlds_plan_is_recorded(pool, game) -> None:
+    planner = Planner(pool, refuse=1)
+    with ENVIRONMENT.make(game, step_limit=1) as env:
+        episode = agent(planner).run(env, random.Random(1))
+    (first,) = steps(episode)
+    refused, *rest = first.plans
+    assert (refused.status, refused.length, refused.plan, refused.message) == (
+        "error", 0, [], "refused by the test")
+    assert rest and all(p.status == "solved" and p.length == len(p.plan) > 0 and p.ms > 0
+                        and p.message is None for p in rest)
+    assert all(p.ms == round(p.ms, 2) for p in first.plans)  # milliseconds, to the hundredth
+
+
+def test_by_default_three_worlds_are_planned_and_the_fallback_is_on(pool, game) -> None:
+    planner = Planner(pool, refuse=3)
+    player = LLMDPAgent(ENVIRONMENT, OfflineLanguage(ENVIRONMENT),
+                        PriorSampler(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                        solve_all=planner)
+    with ENVIRONMENT.make(game, step_limit=1) as env:
+        episode = player.run(env, random.Random(1))
+    (first,) = steps(episode)
+    assert planner.calls[0] == 3 and first.fallback and first.chosen
+
+
+def test_a_planners_detour_is_removed_before_a_plan_is_chosen(pool, game) -> None:
+    """BFS(f) plans are satisficing: a step that the plan does not need (here a walk put in front
+    of every plan) is taken out, and the record shows the shorter plan."""
+    from dataclasses import replace
+
+    from llmdp.pddl.model import Action
+
+    class Detour(Planner):
+        def __call__(self, problems):
+            results = super().__call__(problems)
+            out = []
+            for problem, result in zip(problems, results, strict=True):
+                if result.plan:
+                    place = next(o for o, t in problem.objects if t == "countertop" or
+                                 o.startswith(("countertop", "cabinet", "drawer", "shelf")))
+                    detour = Action("GotoReceptacle", (place,))
+                    self.detours.append((detour, result.plan))
+                    result = replace(result, plan=(detour, *result.plan))
+                out.append(result)
+            return out
+
+    planner = Detour(pool)
+    planner.detours = []
+    with ENVIRONMENT.make(game, step_limit=1) as env:
+        episode = agent(planner).run(env, random.Random(1))
+    (first,) = steps(episode)
+    assert planner.detours
+    originals = [[str(a) for a in plan] for _, plan in planner.detours]
+    assert [p.plan for p in first.plans if p.plan] == originals
+
+
+def test_a_planner_that_answers_fewer_problems_than_asked_is_an_error(pool, game) -> None:
+    class Short(Planner):
+        def __call__(self, problems):
+            return super().__call__(problems)[:-1]
+
+    with ENVIRONMENT.make(game, step_limit=1) as env, pytest.raises(ValueError):
+        agent(Short(pool)).run(env, random.Random(1))
+
+
+class Refuses:
+    """A language module that gives up on the goal, as the LLM one does after its correction
+    (with the tokens the refused answers cost, or none)."""
+
+    name = "refuses"
+
+    def __init__(self, prompt: int, completion: int) -> None:
+        self.prompt, self.completion = prompt, completion
+
+    def goal(self, task: str):
+        from llmdp.errors import GoalError
+
+        raise GoalError("no valid goal", prompt_tokens=self.prompt,
+                        completion_tokens=self.completion)
+
+
+def test_a_goal_the_language_module_gives_up_on_still_costs_its_tokens(pool, game) -> None:
+    for prompt, completion, calls in ((12, 5, [("goal", 12, 5)]), (0, 4, [("goal", 0, 4)]),
+                                      (9, 0, [("goal", 9, 0)]), (0, 0, None)):
+        player = LLMDPAgent(ENVIRONMENT, Refuses(prompt, completion),
+                            PriorSampler(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                            solve_all=Planner(pool), n=N)
+        with ENVIRONMENT.make(game) as env:
+            episode = player.run(env, random.Random(1))
+        (start,) = episode.trace
+        assert episode.error == "goal: no valid goal" and episode.steps == 0
+        assert (episode.prompt_tokens, episode.completion_tokens) == (prompt, completion)
+        got = start.llm_calls and [(c.purpose, c.prompt_tokens, c.completion_tokens)
+                                   for c in start.llm_calls]
+        assert got == calls
+
+
+def test_no_plan_says_how_each_world_failed(pool, game) -> None:
+    class Failing(Planner):
+        def __call__(self, problems):
+            super().__call__(problems)
+            return [PlanResult(PlanStatus.UNSOLVABLE), PlanResult(PlanStatus.TIMEOUT),
+                    PlanResult(PlanStatus.UNSOLVABLE)][:len(problems)]
+
+    with ENVIRONMENT.make(game) as env:
+        episode = agent(Failing(pool), fallback=False).run(env, random.Random(1))
+    assert episode.error == ("no plan: none of 3 sampled worlds gave a plan "
+                             "(1 timeout, 2 unsolvable)")
+
+
+def test_a_lost_game_ends_the_episode_with_how_it_was_lost(pool, game) -> None:
+    from dataclasses import replace
+
+    class Loses:
+        def __init__(self, env, info) -> None:
+            self.env, self.info = env, info
+
+        def __getattr__(self, name):
+            return getattr(self.env, name)
+
+        def step(self, command):
+            step = self.env.step(command)
+            return replace(step, terminated=True, info=self.info,
+                           observation="  You eat the raw chicken. *** You lost! ***  " + "x" * 300)
+
+    for info, error in (({"lost_reason": "ate it raw"}, "lost: ate it raw"),
+                        ({}, "lost: " + ("You eat the raw chicken. *** You lost! ***  "
+                                         + "x" * 300)[:200])):
+        with ENVIRONMENT.make(game) as raw:
+            episode = agent(Planner(pool)).run(Loses(raw, info), random.Random(1))
+        assert not episode.success and episode.steps == 1 and episode.error == error

@@ -151,3 +151,150 @@ def test_extra_types_can_be_allowed() -> None:
         parse_goal("(exists (?t - spaceship) (holds ?t))")
     goal = parse_goal("(exists (?t - spaceship) (holds ?t))", types=["spaceship"])
     assert goal.required_items() == {"spaceship": 1}
+
+
+# The validator's messages go back to the LLM that wrote the goal (and to the user): each names
+# what is wrong, where, and how to write it.
+REFUSED_GOALS = [
+    ("(:goal (exists () (holds mug_1)))",
+     "`exists` declares no variables; write (exists (?t - mug) ...)"),
+    ("(:goal (exists ((?t - mug)) (holds ?t)))",
+     "variable list `((?t - mug))` contains a list; write (?t - mug ?r - countertop)"),
+    ("(:goal (exists (?t -) (holds ?t)))",
+     "misplaced `-` in `(?t -)`; write (?t - mug ?r - countertop)"),
+    ("(:goal (exists (- mug ?t) (holds ?t)))",
+     "misplaced `-` in `(- mug ?t)`; write (?t - mug ?r - countertop)"),
+    ("(:goal (exists (?t ?r - mugg) (holds ?t)))",
+     "unknown type `mugg` for ?t ?r (did you mean mug?); use an ALFWorld class such as mug, "
+     "countertop or desklamp (or item / receptacle)"),
+    ("(:goal (exists (t - mug) (holds t)))",
+     "`t` in `(t - mug)` is not a variable; variables start with ? as in ?t"),
+    ("(:goal (exists (? - mug) (holds ?t)))",
+     "`?` in `(? - mug)` is not a variable; variables start with ? as in ?t"),
+    ("(:goal (exists (?t ?r) (holds ?t)))",
+     "variable ?t ?r has no type; write (?t - mug) with the object's class"),
+    ("(:goal (exists (?a - mug ?b - mug ?c - mug ?d - mug ?e - mug ?f - mug ?g - mug ?h - mug "
+     "?i - mug) (holds ?a)))",
+     "the goal declares over 8 variables; declare only the objects the task names, each used "
+     "by an atom"),
+    ("(:goal (exists (?a - mug ?b - mug ?c - mug ?d - mug ?e - mug) (exists (?f - mug ?g - mug "
+     "?h - mug ?i - mug) (holds ?a))))",
+     "the goal declares over 8 variables; declare only the objects the task names, each used "
+     "by an atom"),
+    ("(:goal (holds mug_1) (holds mug_2))",
+     "(:goal ...) must hold exactly one formula, found 2 in `(:goal (holds mug_1) (holds "
+     "mug_2))`; combine conditions with (and ...)"),
+    ("(:goal (holds mug_1)) (:goal (holds mug_2))",
+     "found 2 top-level goal forms; answer with exactly one (:goal ...) that combines every "
+     "condition with (and ...)"),
+    ("(:goal (holds mug_1)) (holds mug_2)",
+     "found 2 top-level goal forms; answer with exactly one (:goal ...) that combines every "
+     "condition with (and ...)"),
+    ("Sure! (:goal (holds mug_1",
+     "unbalanced parentheses: 2 '(' never closed, the first at offset 13 near `Sure! (:goal "
+     "(holds mug_1`; balance every '(' with a ')'"),
+    ("Here is my long answer with some words before the goal ((( (:goal (holds mug_1)",
+     "unbalanced parentheses: 4 '(' never closed, the first at offset 59 near `ome words before "
+     "the goal ((( (:goal (holds mug_1)`; balance every '(' with a ')'"),
+]
+
+
+PREDICATES = ("atReceptacleLocation, inReceptacle, openable, opened, isReceptacle, isLight, "
+              "examined, holds, isClean, isHot, isCool, isSink, isMicrowave, isFridge")
+REFUSED_GOALS += [
+    ("(:goal mug_1)", "expected a formula in parentheses, found `mug_1`"),
+    ("(:goal ())", "empty parentheses `()` are not a formula"),
+    ("(:goal ((holds mug_1)))",
+     "`((holds mug_1))` starts with a list; a formula starts with a predicate or one of exists, "
+     "and, not, = and the domain's predicates"),
+    ("(:goal (and))", "`(and)` has no conditions; list at least one inside it"),
+    ("(:goal (exists (?a - mug) (= ?a)))", "`=` compares exactly two terms, got 1 in `(= ?a)`"),
+    ("(:goal (exists (?a - mug) (= ?a (holds ?a))))",
+     "`(= ?a (holds ?a))` has a nested list as an argument; arguments are variables like ?t"),
+    ("(:goal (?t mug_1))",
+     "`(?t mug_1)` uses the variable ?t as a predicate; start the atom with a predicate such as "
+     "(holds ?t)"),
+    ("(:goal (exists (?t - mug)))",
+     "`exists` takes a list of typed variables and one formula: (exists (?t - mug) (holds ?t)); "
+     "got `(exists (?t - mug))`"),
+    ("(:goal (holds (mug_1)))",
+     "`(holds (mug_1))` has a nested list as an argument; arguments are variables like ?t"),
+    ("(:goal (hold mug_1))",
+     f"unknown predicate `hold` (did you mean holds?); use one of: {PREDICATES}"),
+    ("(:goal (qqqqq mug_1))", f"unknown predicate `qqqqq`; use one of: {PREDICATES}"),
+    ("(:goal (opend drawer_1))",
+     f"unknown predicate `opend` (did you mean opened or openable?); use one of: {PREDICATES}"),
+    ("(:goal ?t)", "expected a formula in parentheses, found `?t`"),
+    ("(foo bar)", f"unknown predicate `foo`; use one of: {PREDICATES}"),  # the one list: the goal
+    ("Here: (hold ?t)",  # a list with a variable in prose: the goal
+     f"unknown predicate `hold` (did you mean holds?); use one of: {PREDICATES}"),
+    ("Answer: (foo bar)",
+     "no goal found in the answer; write one such as (:goal (exists (?t - plate ?r - microwave) "
+     "(and (inReceptacle ?t ?r) (isClean ?t))))"),
+    ("(:goal (holds mug_1) with a long tail of prose after it, and more",
+     "unbalanced parentheses: 1 '(' never closed, the first at offset 0 near `(:goal (holds "
+     "mug_1) with a lo`; balance every '(' with a ')'"),
+    ("(:goal (holds mug_1 mug_2))",
+     "wrong arity: holds takes 1 argument (?o - item), got 2 in `(holds mug_1 mug_2)`"),
+    ("(:goal (inReceptacle mug_1))",
+     "wrong arity: inReceptacle takes 2 arguments (?o - item ?r - receptacle), got 1 in "
+     "`(inReceptacle mug_1)`"),
+    ("(:goal (exists (?r - countertop) (holds ?r)))",
+     "wrong type: argument 1 of holds must be an item, but ?r is a countertop; countertop is a "
+     "receptacle (a fixed place), so use a variable of an item class such as mug here"),
+    ("(:goal ((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5)))",
+     "`((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5))` starts with a "
+     "list; a formula starts with a predicate or one of exists, and, not, = and the domain's "
+     "predicates"),  # 73 characters: whole
+    ("(:goal ((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (abcd e)))",
+     "`((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (abcd e))` starts "
+     "with a list; a formula starts with a predicate or one of exists, and, not, = and the "
+     "domain's predicates"),  # 80 characters: still whole
+    ("(:goal ((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (holds "
+     "mug_6)))",
+     "`((holds mug_1) (holds mug_2) (holds mug_3) (holds mug_4) (holds mug_5) (holds...` starts "
+     "with a list; a formula starts with a predicate or one of exists, and, not, = and the "
+     "domain's predicates"),  # 89 characters: cut to 80
+]
+
+
+@pytest.mark.parametrize(("text", "message"), REFUSED_GOALS)
+def test_a_refused_goal_is_told_what_to_fix(text: str, message: str) -> None:
+    with pytest.raises(GoalError) as refused:
+        parse_goal(text)
+    assert str(refused.value) == message
+
+
+def test_exactly_eight_variables_and_a_fenced_or_bare_goal_are_accepted() -> None:
+    eight = " ".join(f"?{v} - mug" for v in "abcdefgh")
+    assert len(parse_goal(f"(:goal (exists ({eight}) (holds ?a)))").formula.variables) == 8
+    assert parse_goal("(:goal (holds mug_1)) (see bar)").formula == Atom("holds", ("mug_1",))
+    longest = "(:goal (holds mug_1))".ljust(8_000)  # the longest answer read
+    for text in ("```pddl\n(:goal (holds mug_1))\n```", "(holds mug_1)", longest):
+        assert parse_goal(text).formula == Atom("holds", ("mug_1",))
+
+
+def test_items_to_find_are_the_variables_under_an_even_number_of_negations() -> None:
+    nested = parse_goal("(:goal (exists (?t - mug) (and (holds ?t) (exists (?r - countertop) "
+                        "(inReceptacle ?t ?r)))))")
+    assert nested.required_items() == {"mug": 1} and nested.receptacle_types() == {"countertop"}
+    twice = parse_goal("(:goal (not (not (exists (?m - mug) (holds ?m)))))")
+    assert twice.required_items() == {"mug": 1}
+    inside = parse_goal("(:goal (not (exists (?a - mug) (exists (?b - apple) "
+                        "(and (holds ?a) (holds ?b))))))")
+    assert inside.required_items() == {}
+    once = parse_goal("(:goal (not (and (exists (?m - mug) (holds ?m)))))")
+    assert once.required_items() == {} and once.receptacle_types() == set()
+
+
+def test_the_size_limits_are_inclusive() -> None:
+    """16 levels of parentheses ((:goal ...) included) and 400 symbols and lists are allowed;
+    one more is refused with the limit named."""
+    deep = "(:goal " + "(not " * 14 + "(holds mug_1)" + ")" * 14 + ")"
+    parse_goal(deep)
+    with pytest.raises(GoalError, match="nests parentheses over 16 deep"):
+        parse_goal("(:goal " + "(not " * 15 + "(holds mug_1)" + ")" * 15 + ")")
+    atoms = " ".join(f"(holds mug_{i})" for i in range(132))  # 4 + 3 * 132 = 400 parts
+    parse_goal(f"(:goal (and {atoms}))")
+    with pytest.raises(GoalError, match="over 400 symbols and lists"):
+        parse_goal(f"(:goal (and {atoms} (holds mug_x)))")
