@@ -95,12 +95,33 @@ class GameEnv(Protocol):
 
 
 class EngineBase:
-    """What every TextWorld-backed `GameEnv` shares: the step count, and a `close` that
-    releases the engine once (also as a context manager). Subclasses set ``_env``."""
+    """What every TextWorld-backed `GameEnv` shares: its game and step limit, the episode's
+    bookkeeping (steps taken, over or not, truncation at the limit), and a `close` that releases
+    the engine once (also as a context manager). Subclasses start ``_env`` in `reset`."""
 
-    _env: Any = None
-    _done: bool = True
-    _steps: int = 0
+    def __init__(self, game: Game, step_limit: int) -> None:
+        if step_limit < 1:
+            raise ValueError("step_limit must be at least 1")
+        self.game = game
+        self.step_limit = step_limit
+        self._env: Any = None
+        self._steps = 0
+        self._done = True
+
+    def _started(self) -> None:
+        """A new episode: no step taken, not over."""
+        self._steps, self._done = 0, False
+
+    def _check_playing(self) -> None:
+        if self._env is None or self._done:
+            raise RuntimeError("step() called before reset() or after the episode ended")
+
+    def _counted(self, terminated: bool) -> bool:
+        """Count one step; whether it reached the step limit (truncated) without ending."""
+        self._steps += 1
+        truncated = not terminated and self._steps >= self.step_limit
+        self._done = terminated or truncated
+        return truncated
 
     @property
     def steps(self) -> int:

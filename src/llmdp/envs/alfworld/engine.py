@@ -31,19 +31,12 @@ class AlfworldEnv(EngineBase):
 
     def __init__(self, game: Game | Path | str, step_limit: int = DEFAULT_STEP_LIMIT,
                  fast_engine: bool = True) -> None:
-        if not isinstance(game, Game):
-            game = find_game(game)
-        if step_limit < 1:
-            raise ValueError("step_limit must be at least 1")
-        self.game = game
-        self.step_limit = step_limit
+        super().__init__(game if isinstance(game, Game) else find_game(game), step_limit)
         # memoise TextWorld's PDDL translation (translate_cache) and its text-grammar parsing
         # (textgen_cache); False runs TextWorld exactly as shipped
         self.fast_engine = fast_engine
-        self.walkthrough: tuple[str, ...] = tuple(read_game_file(game.path).get("walkthrough", ()))
-        self._env = None
-        self._steps = 0
-        self._done = True
+        self.walkthrough: tuple[str, ...] = tuple(
+            read_game_file(self.game.path).get("walkthrough", ()))
         self.put_template = MOVE_TEMPLATE
 
     def _start(self):
@@ -74,8 +67,7 @@ class AlfworldEnv(EngineBase):
         if self._env is None:
             self._env = self._start()
         state = self._loading(self._env.reset)
-        self._steps = 0
-        self._done = False
+        self._started()
         self.put_template = put_template(state.get("command_templates") or ())
         text = state["feedback"]
         scene, task = split_intro(text)
@@ -84,15 +76,12 @@ class AlfworldEnv(EngineBase):
 
     def step(self, command: str) -> Step:
         """Send one command; after the step limit the episode is `done` without being won."""
-        if self._env is None or self._done:
-            raise RuntimeError("step() called before reset() or after the episode ended")
+        self._check_playing()
         with redirect_stdout(io.StringIO()):
             state, _score, done = self._env.step(command)
-        self._steps += 1
         won = bool(state.get("won"))
         terminated = bool(done) or won
-        truncated = not terminated and self._steps >= self.step_limit
-        self._done = terminated or truncated
+        truncated = self._counted(terminated)
         observation = state["feedback"].strip()
         return Step(observation, terminated, truncated,
                     tuple(state.get("admissible_commands") or ()), self._steps,

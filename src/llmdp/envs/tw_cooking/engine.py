@@ -53,22 +53,14 @@ class CookingEnv(EngineBase):
 
     def __init__(self, game: Game | Path | str, step_limit: int = STEP_LIMIT,
                  fast_engine: bool = True) -> None:
-        if not isinstance(game, Game):
-            game = find_game(game)
-        if step_limit < 1:
-            raise ValueError("step_limit must be at least 1")
-        self.game = game
-        self.step_limit = step_limit
+        super().__init__(game if isinstance(game, Game) else find_game(game), step_limit)
         self.fast_engine = fast_engine  # accepted for the contract; nothing to memoise here
-        data = read_game_json(game.path.with_suffix(".json"))
+        data = read_game_json(self.game.path.with_suffix(".json"))
         self.walkthrough: tuple[str, ...] = tuple(data["metadata"]["walkthrough"])
         # --drop: the inventory holds only what the recipe needs (a rule the player is not
         # told, but that the settings the game was made with say)
         self.limited_inventory = bool(_settings(data).get("drop", True))
         self.task = data.get("objective") or OBJECTIVE
-        self._env = None
-        self._steps = 0
-        self._done = True
 
     def _start(self):
         import textworld
@@ -92,8 +84,7 @@ class CookingEnv(EngineBase):
         if self._env is None:
             self._env = self._start()
         state = self._env.reset()
-        self._steps = 0
-        self._done = False
+        self._started()
         text, room = split_status(state.feedback)
         return Reset(strip_banner(text), self.task, tuple(state.admissible_commands or ()),
                      {"room": room, "score": state.score, "max_score": state.max_score,
@@ -101,14 +92,11 @@ class CookingEnv(EngineBase):
 
     def step(self, command: str) -> Step:
         """Send one command; won or lost terminates, the step limit truncates."""
-        if self._env is None or self._done:
-            raise RuntimeError("step() called before reset() or after the episode ended")
+        self._check_playing()
         state, _score, done = self._env.step(command)
-        self._steps += 1
         won, lost = bool(state.won), bool(state.lost)
         terminated = bool(done) or won or lost
-        truncated = not terminated and self._steps >= self.step_limit
-        self._done = terminated or truncated
+        truncated = self._counted(terminated)
         observation, room = split_status(state.feedback)
         said = parse_observation(observation, command)
         info = {"won": won, "lost": lost, "no_effect": said.no_effect, "kind": str(said.kind),
