@@ -39,7 +39,7 @@ def _eliminate(problem: Problem, current: tuple[Action, ...],
     while changed:
         changed = False
         for index in range(len(current)):
-            rest = _run(states[index], current[index + 1:], types, domain)
+            rest = trajectory(states[index], current[index + 1:], types, domain)
             if rest is not None and satisfied(problem.goal, rest[-1], types, domain):
                 current = current[:index] + current[index + 1:]
                 states = states[:index] + rest
@@ -47,15 +47,3 @@ def _eliminate(problem: Problem, current: tuple[Action, ...],
                 break
     return current
 
-
-def _run(state: frozenset, plan: Sequence[Action], types: dict[str, str],
-         domain: PlanningDomain) -> list[frozenset] | None:
-    """`trajectory` from a state of a trajectory (already public: no copy to make), stopping at
-    the first step that does not apply; most candidates fail at their first step."""
-    states = [state]
-    for action in plan:
-        successor = domain.successor(states[-1], action, types)
-        if successor is None:
-            return None
-        states.append(successor)
-    return states
