@@ -167,6 +167,13 @@ REFUSED_GOALS = [
     ("(:goal (exists (?t ?r - mugg) (holds ?t)))",
      "unknown type `mugg` for ?t ?r (did you mean mug?); use an ALFWorld class such as mug, "
      "countertop or desklamp (or item / receptacle)"),
+    ("(:goal (exists (?t - pat) (holds ?t)))",  # five classes are close: the best three
+     "unknown type `pat` for ?t (did you mean plate or potato or pot?); use an ALFWorld class "
+     "such as mug, countertop or desklamp (or item / receptacle)"),
+    ("(:goal (exists (?t - mug) (inReceptacle ?t ?t)))",  # the atom as written, both arguments
+     "wrong type: argument 2 of inReceptacle must be a receptacle, but ?t is a mug; receptacles "
+     "are the fixed places (countertop, fridge, cabinet, ...) and a mug is a movable item, so "
+     "drop `(inReceptacle ?t ?t)` or use a variable of a receptacle class"),
     ("(:goal (exists (t - mug) (holds t)))",
      "`t` in `(t - mug)` is not a variable; variables start with ? as in ?t"),
     ("(:goal (exists (? - mug) (holds ?t)))",
@@ -298,3 +305,15 @@ def test_the_size_limits_are_inclusive() -> None:
     parse_goal(f"(:goal (and {atoms}))")
     with pytest.raises(GoalError, match="over 400 symbols and lists"):
         parse_goal(f"(:goal (and {atoms} (holds mug_x)))")
+
+
+def test_a_domain_without_type_advice_gets_the_generic_hint() -> None:
+    """CookingWorld's domain gives no advice of its own for a wrong type: the message says
+    which class the argument needs."""
+    from llmdp.envs.tw_cooking.domain import DOMAIN as COOKING
+    from llmdp.pddl.goal import parse_goal as parse
+
+    with pytest.raises(GoalError) as refused:
+        parse("(:goal (exists (?r - room) (read ?r)))", COOKING)
+    assert str(refused.value) == ("wrong type: argument 1 of read must be a book, but ?r is a "
+                                  "room; declare ?r with a class that is a book")

@@ -294,15 +294,16 @@ class _FormulaParser:
         for position, (arg, expected) in enumerate(zip(args, signature, strict=True), start=1):
             name, type_ = self.term(arg, scope, node)
             if not self.domain.is_subtype(type_, expected):
-                raise GoalError(self._type_message(predicate, position, expected, name, type_))
+                raise GoalError(self._type_message(predicate, position, expected, name, type_,
+                                                      _excerpt(node)))
             terms.append(name)
         return Atom(predicate, tuple(terms))
 
     def _type_message(self, predicate: str, position: int, expected: str, name: str,
-                      type_: str) -> str:
+                      type_: str, atom: str) -> str:
         head = (f"wrong type: argument {position} of {predicate} must be {_a(expected)}, but "
                 f"{name} is {_a(type_)}")
-        hint = self.domain.type_hint(predicate, expected, name, type_)
+        hint = self.domain.type_hint(predicate, expected, name, type_, atom)
         return f"{head}; {hint or f'declare {name} with a class that is {_a(expected)}'}"
 
 

@@ -76,10 +76,11 @@ class AlfredDomain(PlanningDomain):
             return ("?o", "?l")
         return tuple("?o" if t == "item" else "?r" for t in self.predicates[predicate])
 
-    def type_hint(self, predicate: str, expected: str, name: str, type_: str) -> str | None:
+    def type_hint(self, predicate: str, expected: str, name: str, type_: str,
+                  atom: str) -> str | None:
         if expected == "receptacle" and type_ not in ("object", "receptacle"):
             return (f"receptacles are the fixed places (countertop, fridge, cabinet, "
-                    f"...) and a {type_} is a movable item, so drop `({predicate} {name})` or "
+                    f"...) and a {type_} is a movable item, so drop `{atom}` or "
                     f"use a variable of a receptacle class")
         if expected == "item" and type_ not in ("object", "item"):
             return (f"{type_} is a receptacle (a fixed place), so use a variable of an "
