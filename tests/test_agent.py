@@ -11,6 +11,7 @@ commands), as a broken planner or a stuck game would.
 from __future__ import annotations
 
 import random
+import re
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field
@@ -53,12 +54,14 @@ class Planner:
     calls: list[int] = field(default_factory=list)
 
     seconds: list[float] = field(default_factory=list)
+    results: list[PlanResult] = field(default_factory=list)
 
     def __call__(self, problems):
         self.calls.append(len(problems))
         began = time.perf_counter()
         results = self.pool.solve_all(problems, timeout=10.0)
         self.seconds.append(time.perf_counter() - began)
+        self.results.extend(results)
         out = []
         for result in results:
             if self.refuse > 0:
@@ -96,7 +99,9 @@ def steps(episode) -> list[StepRecord]:
 def test_the_loop_plays_a_game_to_the_win(pool, game) -> None:
     planner = Planner(pool)
     with ENVIRONMENT.make(game) as env:
+        began = time.perf_counter()
         episode = agent(planner).run(env, random.Random(1))
+        wall = time.perf_counter() - began
     assert episode.success and episode.error is None
     start, records = episode.trace[0], steps(episode)
     assert isinstance(start, EpisodeStart) and start.task and start.goal == episode.goal
@@ -109,7 +114,11 @@ def test_the_loop_plays_a_game_to_the_win(pool, game) -> None:
     assert episode.planner_calls == sum(planner.calls)
     assert all(len(r.plans) == len(r.worlds) and r.chosen for r in replans)
     assert not any(r.fallback for r in records)
-    assert episode.planner_s >= sum(planner.seconds) > 0  # every replan's planner time
+    assert wall > episode.planner_s >= sum(planner.seconds) > 0  # every replan's planner time
+    # each step records the domain action behind its command
+    goes = [r for r in records if r.action.startswith("go to ")]
+    assert goes and all(r.pddl_action == f"(GotoReceptacle {r.action[6:].replace(' ', '_')})"
+                        for r in goes)
     assert start.scene and start.scene.startswith("You are in the middle of a room.")
     assert all(r.chosen["reason"].startswith("expected ") for r in replans)  # with its context
     assert records[0].beliefs and all(
@@ -311,7 +320,8 @@ def test_each_sampled_worlds_plan_is_recorded(pool, game) -> None:
         "error", 0, [], "refused by the test")
     assert rest and all(p.status == "solved" and p.length == len(p.plan) > 0 and p.ms > 0
                         and p.message is None for p in rest)
-    assert all(p.ms == round(p.ms, 2) for p in first.plans)  # milliseconds, to the hundredth
+    # the planner's own time, in milliseconds to the hundredth
+    assert [p.ms for p in rest] == [round(1000 * r.wall_s, 2) for r in planner.results[1:]]
 
 
 def test_by_default_three_worlds_are_planned_and_the_fallback_is_on(pool, game) -> None:
@@ -431,3 +441,158 @@ def test_a_lost_game_ends_the_episode_with_how_it_was_lost(pool, game) -> None:
         with ENVIRONMENT.make(game) as raw:
             episode = agent(Planner(pool)).run(Loses(raw, info), random.Random(1))
         assert not episode.success and episode.steps == 1 and episode.error == error
+
+
+def test_a_plan_that_starts_on_an_unseen_object_becomes_a_look_where_its_world_puts_it(
+        pool, game) -> None:
+    """A plan step on a placeholder is never sent (the game knows no `mug_h1`): the agent goes
+    to look where the chosen world puts the object. Here every plan's walk to the object is cut
+    off, as a planner would give when its world already had the agent standing there."""
+    from dataclasses import replace
+
+    from llmdp.selection.looks import uses_placeholder
+
+    class NoWalk(Planner):
+        def __call__(self, problems):
+            out = []
+            for result in super().__call__(problems):
+                plan = result.plan
+                if len(plan) > 1 and plan[0].name == "GotoReceptacle" and uses_placeholder(plan[1]):
+                    result = replace(result, plan=plan[1:])
+                out.append(result)
+            return out
+
+    with ENVIRONMENT.make(game, step_limit=1) as env:
+        episode = agent(NoWalk(pool)).run(env, random.Random(1))
+    (first,) = steps(episode)
+    chosen = first.plans[first.chosen["world"]].plan
+    placeholder = next(a for a in chosen[0].strip("()").split()[1:] if "_h" in a)
+    place = first.worlds[first.chosen["world"]][placeholder]
+    assert chosen[0].startswith("(PickupObjectFromReceptacle ")  # what the plan said to do first
+    assert first.pddl_action == f"(GotoReceptacle {place})"  # what the agent did instead
+    assert first.action == f"go to {ENVIRONMENT.spell(place)}"
+
+
+class OldSpelling:
+    """The real game spoken as older ALFWorld releases speak: "put X in/on R" where this one
+    says "move X to R" (in its templates and its admissible commands); "move" is refused."""
+
+    MOVE = re.compile(r"^move (.+) to (.+)$")
+    PUT = re.compile(r"^put (.+) in/on (.+)$")
+
+    def __init__(self, env) -> None:
+        self.env, self.admissible = env, []
+
+    def __getattr__(self, name):
+        return getattr(self.env, name)
+
+    def _old(self, answer):
+        from dataclasses import replace
+
+        admissible = tuple(self.MOVE.sub(r"put \1 in/on \2", c) for c in answer.admissible)
+        self.admissible.append(admissible)
+        return replace(answer, admissible=admissible)
+
+    def reset(self):
+        from dataclasses import replace
+
+        from llmdp.envs.alfworld.commands import OLD_PUT_TEMPLATE
+
+        start = self._old(self.env.reset())
+        return replace(start, info={**start.info, "put_template": OLD_PUT_TEMPLATE})
+
+    def step(self, command: str):
+        put = self.PUT.match(command)
+        sent = f"move {put[1]} to {put[2]}" if put else (
+            REFUSED if self.MOVE.match(command) else command)
+        return self._old(self.env.step(sent))
+
+
+def test_the_put_and_its_hint_are_spelled_as_the_game_spells_them(pool, game) -> None:
+    with ENVIRONMENT.make(game) as raw:
+        env = OldSpelling(raw)
+        start = env.reset()
+        env.admissible.clear()
+        episode = agent(Planner(pool)).run(env, random.Random(1))
+    records = steps(episode)
+    assert episode.success and records[-1].action.startswith("put ")
+    assert " in/on " in records[-1].action
+    # the hint from the position before the last step is that step, in the same spelling
+    goal = _parse(ENVIRONMENT.offline_goal(start.task))
+    world = ENVIRONMENT.new_world(start, goal)
+    for record in records[:-1]:
+        world.update(ENVIRONMENT.to_action(record.action, world), record.action,
+                     record.observation)
+    player = agent(Planner(pool))
+    player.sampler.start_episode(world, goal)
+    assert player.suggest(world, goal, env.admissible[-2], random.Random(1)) == records[-1].action
+
+
+def test_the_sampler_and_the_selector_see_the_agents_world(pool, game) -> None:
+    """The sampler starts on the world the agent updates, and the selector weighs plans with
+    that world and the agent's own sampler (the prior's beliefs, not uniform ones)."""
+    seen = {}
+
+    class Seeing(ExpectedStepsSelector):
+        def choose(self, results, worlds, context=None):
+            seen.setdefault("contexts", []).append(context)
+            return super().choose(results, worlds, context=context)
+
+    class Starting(PriorSampler):
+        def start_episode(self, world, goal) -> None:
+            seen["start"] = (world, goal)
+            super().start_episode(world, goal)
+
+    class Worlds:  # the environment, keeping the world it made
+        def __getattr__(self, name):
+            return getattr(ENVIRONMENT, name)
+
+        def new_world(self, reset, goal):
+            seen["world"] = ENVIRONMENT.new_world(reset, goal)
+            return seen["world"]
+
+    sampler = Starting(ENVIRONMENT.location_prior())
+    player = LLMDPAgent(Worlds(), OfflineLanguage(ENVIRONMENT), sampler, Seeing(),
+                        solve_all=Planner(pool), n=N)
+    with ENVIRONMENT.make(game, step_limit=2) as env:
+        episode = player.run(env, random.Random(1))
+    assert episode.steps == 2 and seen["start"][0] is seen["world"]
+    assert seen["start"][1] == _parse(episode.goal)
+    assert seen["contexts"] and all(c.state is seen["world"] and c.sampler is sampler
+                                    for c in seen["contexts"])
+
+
+def test_a_long_error_is_cut_to_one_line_of_300_characters(pool, game) -> None:
+    from llmdp.errors import LLMDPError
+
+    class Fails(PriorSampler):
+        def sample(self, beliefs, n, rng):
+            raise LLMDPError("x" * 400 + "\nsecond line")
+
+    player = LLMDPAgent(ENVIRONMENT, OfflineLanguage(ENVIRONMENT),
+                        Fails(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
+                        solve_all=Planner(pool), n=N)
+    with ENVIRONMENT.make(game) as env:
+        episode = player.run(env, random.Random(1))
+    assert episode.error == ("LLMDPError: " + "x" * 400)[:300]
+
+
+def test_a_language_error_without_token_counts_costs_nothing(pool, game) -> None:
+    """An error that carries no token counts (the endpoint never answered) adds no tokens and
+    records no call."""
+    from llmdp.errors import LLMError
+
+    class Unreachable:
+        name = "unreachable"
+
+        def goal(self, task):
+            raise LLMError("endpoint unreachable")
+
+    player = LLMDPAgent(ENVIRONMENT, Unreachable(), PriorSampler(ENVIRONMENT.location_prior()),
+                        ExpectedStepsSelector(), solve_all=Planner(pool), n=N)
+    with ENVIRONMENT.make(game) as env:
+        episode = player.run(env, random.Random(1))
+    (start,) = episode.trace
+    assert episode.error == "goal: endpoint unreachable"
+    assert (episode.prompt_tokens, episode.completion_tokens) == (0, 0)
+    assert start.llm_calls is None

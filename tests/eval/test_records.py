@@ -153,3 +153,21 @@ def test_a_results_path_that_is_no_file_is_one_clear_error(tmp_path: Path) -> No
         scan(blocked / "results.jsonl")  # its folder is a file
     assert str(caught.value) == (f"cannot read {blocked / 'results.jsonl'} (Not a directory): "
                                  "check the run folder")
+
+
+def test_a_results_file_that_cannot_be_read_is_one_clear_error(tmp_path: Path,
+                                                                monkeypatch) -> None:
+    """A plain file the process may not read (permission denied for a normal user; the tests
+    run as root here, so the refusal is injected where the file is read)."""
+    import errno
+
+    path = tmp_path / "results.jsonl"
+    path.write_text('{"game": "g"}\n')
+
+    def refuse(self):
+        raise PermissionError(errno.EACCES, "Permission denied", str(self))
+
+    monkeypatch.setattr(Path, "read_bytes", refuse)
+    with pytest.raises(LLMDPError) as caught:
+        scan(path)
+    assert str(caught.value) == f"cannot read {path} (Permission denied): check the run folder"

@@ -301,3 +301,163 @@ def test_with_a_cache_the_client_is_wrapped_around_it(openai_server, tmp_path):
     wrapped = with_cache(client, ResponseCache(tmp_path / "c.sqlite"))
     assert isinstance(wrapped, CachedChatClient) and wrapped.client is client
     assert wrapped.complete(ASK).text == "answer" and wrapped.complete(ASK).cached
+
+
+# ----- storage: what a run relies on when the cache file is shared, damaged or unwritable -----
+
+
+def _drop_table(path: Path) -> None:
+    import sqlite3
+
+    with sqlite3.connect(path) as conn:
+        conn.execute("DROP TABLE responses")
+
+
+def test_a_failed_read_warns_and_asks_the_model_instead(tmp_path, caplog):
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    cache.put("k", "m", Completion("t", 1, 2))
+    _drop_table(cache.path)
+    with caplog.at_level("WARNING", logger="llmdp.llm.cache"):
+        assert cache.get("k") is None
+    assert caplog.messages == [
+        "LLM cache read failed (no such table: responses); asking the model instead"]
+
+
+def test_a_failed_write_warns_and_the_run_goes_on(tmp_path, caplog):
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    assert len(cache) == 0
+    _drop_table(cache.path)
+    with caplog.at_level("WARNING", logger="llmdp.llm.cache"):
+        cache.put("k", "m", Completion("t", 1, 2))
+    assert caplog.messages == [
+        "LLM cache write failed (no such table: responses); the answer is not cached"]
+
+
+def test_a_damaged_entry_warns_with_its_key_and_asks_the_model(tmp_path, caplog):
+    import sqlite3
+
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    key = "0123456789abcdef" * 4
+    cache.put(key, "m", Completion("t", 1, 2))
+    with sqlite3.connect(cache.path) as conn:
+        conn.execute("UPDATE responses SET prompt_tokens = 'many' WHERE key = ?", (key,))
+    with caplog.at_level("WARNING", logger="llmdp.llm.cache"):
+        assert cache.get(key) is None
+    assert caplog.messages == ["LLM cache entry 0123456789ab is damaged; asking the model instead"]
+
+
+FIX = "Fix: delete or move the file, pass --cache PATH to another file, or use --no-cache"
+
+
+def test_a_file_that_is_no_database_names_the_fix(tmp_path):
+    path = tmp_path / "c.sqlite"
+    path.write_bytes(b"this is not a database" * 100)
+    with pytest.raises(ConfigError) as refused:
+        ResponseCache(path).check()
+    assert str(refused.value) == (
+        f"cannot use the LLM response cache at {path}: file is not a database. Fix: pass "
+        "--cache PATH to a writable file, delete a damaged cache file, or use --no-cache")
+
+
+def test_another_programs_table_names_its_columns_and_the_fix(tmp_path):
+    import sqlite3
+
+    path = tmp_path / "c.sqlite"
+    with sqlite3.connect(path) as conn:
+        conn.execute("CREATE TABLE responses (id INTEGER, body BLOB)")
+    with pytest.raises(ConfigError) as refused:
+        ResponseCache(path).check()
+    assert str(refused.value) == (f"{path} is not an llmdp response cache (its responses table "
+                                  f"has columns id, body). {FIX}")
+
+
+def test_a_table_that_cannot_be_read_is_damaged_with_the_fix(tmp_path):
+    import sqlite3
+
+    path = tmp_path / "c.sqlite"
+    with sqlite3.connect(path) as conn:  # "responses" names a view of a table that is gone
+        conn.execute("CREATE TABLE gone (x)")
+        conn.execute("CREATE VIEW responses AS SELECT x FROM gone")
+        conn.execute("DROP TABLE gone")
+    with pytest.raises(ConfigError) as refused:
+        ResponseCache(path).check()
+    assert str(refused.value).startswith(f"the LLM response cache {path} is damaged (")
+    assert str(refused.value).endswith(f"). {FIX}")
+
+
+def test_a_good_cache_passes_the_check(tmp_path):
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    cache.check()
+    cache.put("k", "m", Completion("t", 1, 2))
+    cache.check()
+    assert len(cache) == 1
+
+
+def test_what_one_worker_stores_another_sees_at_once(tmp_path):
+    """Each put is committed on its own (autocommit): a second connection to the file, as a
+    parallel worker has, reads it without waiting for the first to close."""
+    writer, reader = ResponseCache(tmp_path / "c.sqlite"), ResponseCache(tmp_path / "c.sqlite")
+    writer.put("k", "m", Completion("t", 1, 2))
+    assert reader.get("k") is not None and len(reader) == 1
+
+
+def test_the_file_is_in_wal_mode_with_the_busy_timeout_asked_for(tmp_path):
+    """Parallel workers write the same file: WAL lets readers go on during a write, and the
+    busy timeout makes a writer wait for the lock instead of failing."""
+    import sqlite3
+
+    cache = ResponseCache(tmp_path / "c.sqlite", busy_timeout_s=2.5)
+    assert len(cache) == 0
+    with sqlite3.connect(cache.path) as conn:
+        assert conn.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
+    conn = cache._connect()
+    assert conn.execute("PRAGMA busy_timeout").fetchone()[0] == 2500
+    assert conn.execute("PRAGMA synchronous").fetchone()[0] == 1  # NORMAL
+    assert ResponseCache(tmp_path / "d.sqlite")._connect().execute(
+        "PRAGMA busy_timeout").fetchone()[0] == 30_000  # the default: 30 s
+
+
+def test_the_cache_may_be_used_from_another_thread(tmp_path):
+    import threading
+
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    cache.put("k", "m", Completion("t", 1, 2))
+    got = []
+    thread = threading.Thread(target=lambda: got.append(cache.get("k")))
+    thread.start()
+    thread.join(timeout=30)
+    assert got and got[0] is not None and got[0].text == "t"
+
+
+def test_each_process_opens_its_own_connection(tmp_path, monkeypatch):
+    """A connection must not cross a fork: under another pid the cache connects anew, and
+    closing there leaves the parent's connection open."""
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    parent = cache._connect()
+    assert cache._connect() is parent  # the same process keeps its connection
+    monkeypatch.setattr(os, "getpid", lambda: -7)
+    child = cache._connect()
+    assert child is not parent
+    cache._conn = parent  # as a forked child finds it: the parent's, under a foreign pid
+    cache._pid = 12345
+    cache.close()
+    assert parent.execute("SELECT 1").fetchone() == (1,)  # not closed by the "child"
+    assert cache._conn is None
+    monkeypatch.undo()
+    cache.close()
+    assert cache.get("k") is None and cache._conn is not None  # reopens on the next use
+
+
+def test_without_a_path_the_cache_lives_at_the_default_path(monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    cache = ResponseCache()
+    assert cache.path == default_cache_path() == tmp_path / "llmdp" / "responses.sqlite"
+    assert repr(cache) == f"ResponseCache({str(cache.path)!r})"
+
+
+def test_a_pickled_cache_keeps_its_path_and_busy_timeout(tmp_path):
+    cache = ResponseCache(tmp_path / "c.sqlite", busy_timeout_s=2.5)
+    assert len(cache) == 0
+    clone = pickle.loads(pickle.dumps(cache))
+    assert (clone.path, clone.busy_timeout_s) == (cache.path, 2.5)
+    assert clone._conn is None  # it opens its own connection
