@@ -33,6 +33,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from llmdp.errors import DataError
+from llmdp.versioned_json import read_versioned_json
 
 FORMAT = "llmdp-location-priors"
 VERSION = 1
@@ -169,17 +170,7 @@ class LocationPrior:
 
     @classmethod
     def from_json(cls, text: str, where: str = "location prior") -> LocationPrior:
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise DataError(f"{where} is not valid JSON ({exc}): {FIX}") from None
-        if not isinstance(data, dict) or data.get("format") != FORMAT:
-            raise DataError(f"{where} is not an {FORMAT} file: {FIX}")
-        if data.get("version") != VERSION:
-            raise DataError(
-                f"{where} has format version {data.get('version')!r}, this llmdp reads "
-                f"version {VERSION}: {FIX}"
-            )
+        data = read_versioned_json(text, where, format=FORMAT, version=VERSION, fix=FIX)
         try:
             items = data["items"]
             found = {i: {c: int(km[0]) for c, km in per.items()} for i, per in items.items()}

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from llmdp.errors import DataError
+from llmdp.versioned_json import read_versioned_json
 
 FORMAT = "llmdp-tw-cooking-priors"
 VERSION = 1
@@ -80,13 +81,7 @@ class CookingPrior:
 
     @classmethod
     def from_json(cls, text: str, where: str = "tw-cooking prior") -> CookingPrior:
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise DataError(f"{where} is not valid JSON ({exc}): {FIX}") from None
-        if not isinstance(data, dict) or data.get("format") != FORMAT \
-                or data.get("version") != VERSION:
-            raise DataError(f"{where} is not a version-{VERSION} {FORMAT} file: {FIX}")
+        data = read_versioned_json(text, where, format=FORMAT, version=VERSION, fix=FIX)
         try:
             counts = {str(t): {str(p): int(n) for p, n in c.items()}
                       for t, c in data["counts"].items()}
