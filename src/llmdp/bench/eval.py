@@ -28,6 +28,8 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
+from llmdp.registry import ENVIRONMENTS
+
 
 def _run(cmd: list[str], translations: Path) -> tuple[float, float]:
     """Wall seconds of a child command and the peak RSS (MB) of any child so far.
@@ -75,7 +77,7 @@ def build_parser() -> argparse.ArgumentParser:
     from llmdp.cli.parser import Parser
 
     parser = Parser(prog="llmdp bench eval", description=__doc__.splitlines()[0])
-    parser.add_argument("--env", default="alfworld", choices=("alfworld", "tw-cooking"),
+    parser.add_argument("--env", default="alfworld", choices=ENVIRONMENTS.names(),
                         help="environment (default: alfworld)")
     parser.add_argument("--split", default=None,
                         help="split to measure on (default: the environment's test split)")
@@ -109,7 +111,7 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--repeats must be at least 1")
     with tempfile.TemporaryDirectory(prefix="llmdp-bench-") as tmp:
         fresh = (Path(tmp, f"translations-{i}") for i in itertools.count())  # first runs: cold
-        memoised = args.env == "alfworld"  # the engine memos and the translation memo
+        memoised = ENVIRONMENTS.get(args.env).memoised_engine  # the engine memos
         if memoised:
             replay_slow, _ = _run([*llmdp, "replay", *common, *limit, "--no-fast-engine"],
                                   next(fresh))

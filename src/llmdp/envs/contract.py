@@ -155,6 +155,9 @@ class Environment(ABC):
     example_commands: tuple[str, ...] = ()
     #: Distributions whose versions a run records in its summary.json (provenance).
     packages: tuple[str, ...] = ()
+    #: The engine memoises the game's internals and the goal translations (`--no-fast-engine`
+    #: plays it as shipped): `llmdp bench eval` then also times the engine as shipped.
+    memoised_engine: bool = False
 
     @property
     @abstractmethod

@@ -39,6 +39,7 @@ class Alfworld(Environment):
                         "move egg 1 to garbagecan 1", "heat egg 1 with microwave 1",
                         "use desklamp 1", "look", "inventory")
     packages = ("alfworld", "textworld", "tarski", "clingo")
+    memoised_engine = True
 
     @property
     def domain(self) -> PlanningDomain:
