@@ -51,7 +51,9 @@ GROUPS: dict[str, tuple[list[str], list[str]]] = {
                "tests/envs/tw_cooking/test_end_to_end.py::test_the_llm_reads_the_recipe_into_the_goal"]),
     "run": (["src/llmdp/eval/run.py"],
             ["tests/eval/test_runner.py", "tests/eval/test_faults.py",
-             "tests/eval/test_damaged_run_folders.py", "tests/eval/test_resume_lines.py"]),
+             "tests/eval/test_damaged_run_folders.py", "tests/eval/test_resume_lines.py",
+             "tests/eval/test_run_endings.py",
+             "tests/eval/test_failures.py::test_a_server_failing_mid_run_stops_it_after_k_episodes"]),
 }
 
 KILLED = {"killed", "timeout"}  # a hang past mutmut's timeout is a caught mutant too
