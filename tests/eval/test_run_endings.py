@@ -66,11 +66,18 @@ def _console() -> tuple[Console, io.StringIO]:
     return Console(file=text, force_terminal=True, width=160, color_system=None), text
 
 
-def test_a_finished_run_says_finished(tmp_path: Path) -> None:
+def test_a_finished_run_says_finished_under_its_table(tmp_path: Path) -> None:
     out = tmp_path / "run"
-    console, _ = _console()
+    console, text = _console()
     assert run(_config(out, 1, progress=False), console) == 0
     assert _summary(out)["status"] == "finished" and len(_results(out)) == 1
+    lines = text.getvalue().splitlines()
+    # the table: titled with the run folder, its row named after the configuration, and the
+    # split's size beside the games played
+    assert str(out) in lines
+    assert "│ LLM-DP (offline, prior, expected, n=3) │" in text.getvalue()
+    assert "│ seed 1 · 1/200 games " in text.getvalue()
+    assert lines[-1] == f"results: {out / 'results.jsonl'} (summary: summary.json)"
 
 
 def test_ctrl_c_stops_the_run_resumably_and_summary_says_interrupted(tmp_path: Path,
