@@ -13,8 +13,8 @@ At the end: a table of mutants, killed (a test failed, or the mutant hung past m
 survived, "no tests" (no test of the group calls the function in-process: not killed either) and
 the score per module, also written to build/mutate/report.md; the survivors are
 listed under it, to be killed by a test or explained in docs/mutation.md. Results are kept, and
-mutmut does not re-check a survivor when only the tests changed: delete build/mutate/GROUP to
-measure a group again after adding tests.
+mutmut does not re-check a survivor when only the tests changed: `--recheck` tests the mutants
+not killed last time again (or delete build/mutate/GROUP to measure a group from scratch).
 """
 
 from __future__ import annotations
@@ -84,18 +84,7 @@ def _mutmut() -> str:
     return found
 
 
-def run_group(group: str, children: int) -> dict[str, str]:
-    """Run mutmut on one group; mutant name -> status."""
-    folder = _copy(group)
-    env = dict(os.environ)
-    # The mutated copy, for the subprocesses tests start too; made now, since Python skips a
-    # PYTHONPATH folder that does not exist when it starts (mutmut writes it later).
-    (folder / "mutants" / "src").mkdir(parents=True, exist_ok=True)
-    env["PYTHONPATH"] = str(folder / "mutants" / "src")
-    env.setdefault("ALFWORLD_DATA", str(REPO.parent / "shared" / "alfworld"))
-    with (folder / "mutmut.log").open("w") as log:  # its progress, for whoever wonders
-        subprocess.run([_mutmut(), "run", "--max-children", str(children)], cwd=folder,
-                       env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
+def _statuses(folder: Path, env: dict[str, str]) -> dict[str, str]:
     listed = subprocess.run([_mutmut(), "results", "--all", "true"], cwd=folder, env=env,
                             capture_output=True, text=True, check=True).stdout
     statuses = {}
@@ -104,6 +93,28 @@ def run_group(group: str, children: int) -> dict[str, str]:
         if sep:
             statuses[name] = status.strip()
     return statuses
+
+
+def run_group(group: str, children: int, recheck: bool = False) -> dict[str, str]:
+    """Run mutmut on one group; mutant name -> status. With ``recheck``, the mutants not
+    killed last time are tested again afterwards (after new tests: mutmut keeps a result
+    while its function is unchanged, and a killed mutant stays killed when tests are added)."""
+    folder = _copy(group)
+    env = dict(os.environ)
+    # The mutated copy, for the subprocesses tests start too; made now, since Python skips a
+    # PYTHONPATH folder that does not exist when it starts (mutmut writes it later).
+    (folder / "mutants" / "src").mkdir(parents=True, exist_ok=True)
+    env["PYTHONPATH"] = str(folder / "mutants" / "src")
+    env.setdefault("ALFWORLD_DATA", str(REPO.parent / "shared" / "alfworld"))
+    command = [_mutmut(), "run", "--max-children", str(children)]
+    with (folder / "mutmut.log").open("w") as log:  # its progress, for whoever wonders
+        subprocess.run(command, cwd=folder, env=env, stdout=log, stderr=subprocess.STDOUT,
+                       check=False)
+        missed = sorted(n for n, s in _statuses(folder, env).items() if s not in KILLED)
+        if recheck and missed:
+            subprocess.run([*command, *missed], cwd=folder, env=env, stdout=log,
+                           stderr=subprocess.STDOUT, check=False)
+    return _statuses(folder, env)
 
 
 def module_of(mutant: str) -> str:
@@ -139,6 +150,8 @@ def main(argv: list[str] | None = None) -> int:
                         help=f"groups to run (default: all of {', '.join(GROUPS)})")
     parser.add_argument("--children", type=int, default=2, help="mutants tested at once")
     parser.add_argument("--report", default=str(WORK / "report.md"))
+    parser.add_argument("--recheck", action="store_true",
+                        help="test the mutants not killed last time again (after adding tests)")
     args = parser.parse_args(argv)
     unknown = [g for g in args.groups if g not in GROUPS]
     if unknown:
@@ -146,7 +159,7 @@ def main(argv: list[str] | None = None) -> int:
     statuses: dict[str, str] = {}
     for group in args.groups or list(GROUPS):
         print(f"mutate: {group} ...", flush=True)
-        found = run_group(group, args.children)
+        found = run_group(group, args.children, args.recheck)
         statuses.update(found)
         print(table(found), flush=True)
     report = table(statuses)
