@@ -52,7 +52,7 @@ GROUPS: dict[str, tuple[list[str], list[str]]] = {
     "run": (["src/llmdp/eval/run.py"],
             ["tests/eval/test_runner.py", "tests/eval/test_faults.py",
              "tests/eval/test_damaged_run_folders.py", "tests/eval/test_resume_lines.py",
-             "tests/eval/test_run_endings.py",
+             "tests/eval/test_run_endings.py", "tests/llm/test_probe.py",
              "tests/eval/test_failures.py::test_a_server_failing_mid_run_stops_it_after_k_episodes"]),
 }
 
