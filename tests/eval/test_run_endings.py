@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import io
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -61,9 +62,28 @@ class LosesTheLast(LocalExecutor):
         super().run(games[:-1], on_result)
 
 
-def _console() -> tuple[Console, io.StringIO]:
+def _console(colour: bool = False) -> tuple[Console, io.StringIO]:
     text = io.StringIO()
-    return Console(file=text, force_terminal=True, width=160, color_system=None), text
+    return Console(file=text, force_terminal=True, width=160,
+                   color_system="standard" if colour else None), text
+
+
+YELLOW, BOLD_RED, RESET = "\x1b[33m", "\x1b[1;31m", "\x1b[0m"
+
+
+def _broken_games(tmp_path: Path, broken: int, games: int = 2) -> Path:
+    """A data folder of the first train games, the first ``broken`` of them damaged."""
+    from llmdp.envs.alfworld.games import list_games
+
+    data = tmp_path / "data"
+    for n, game in enumerate(list_games("valid_train")[:games]):
+        file = data / "json_2.1.1" / game.name / "game.tw-pddl"
+        file.parent.mkdir(parents=True)
+        if n < broken:
+            file.write_text("{not json")
+        else:
+            file.symlink_to(game.path)
+    return data
 
 
 def test_a_finished_run_says_finished_under_its_table(tmp_path: Path) -> None:
@@ -85,8 +105,9 @@ def test_ctrl_c_stops_the_run_resumably_and_summary_says_interrupted(tmp_path: P
     out = tmp_path / "run"
     console, text = _console()
     monkeypatch.setattr(run_module, "EXECUTORS", _Registry(CtrlCAfterFirst))
+    console, text = _console(colour=True)
     assert run(_config(out, 2, progress=False), console) == 130
-    assert "interrupted: re-run the same command to resume" in text.getvalue()
+    assert f"{YELLOW}interrupted: re-run the same command to resume{RESET}" in text.getvalue()
     assert _summary(out)["status"] == "interrupted" and len(_results(out)) == 1
     monkeypatch.undo()
     assert run(_config(out, 2, progress=False), _console()[0]) == 0  # the resume plays the rest
@@ -114,3 +135,36 @@ def test_a_terminal_shows_a_bar_or_with_no_progress_plain_lines(tmp_path: Path,
         assert bar in shown and "1/1" in shown and line not in shown
     else:
         assert line in shown and bar not in shown and "•" not in shown
+
+
+def test_repeated_failures_stop_the_run_saying_why_and_what_next(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    console, text = _console(colour=True)
+    config = _config(out, None, progress=False, data=str(_broken_games(tmp_path, 2)),
+                     max_consecutive_errors=2)
+    assert run(config, console) == 1
+    shown = text.getvalue()
+    assert _summary(out)["status"] == "stopped" and len(_results(out)) == 2
+    assert f"{BOLD_RED}llmdp: stopped after 2 episodes in a row failed with the same " in shown
+    assert f"{YELLOW}fix the cause, then re-run the same command with --retry-errors " in shown
+    plain = re.sub(r"\x1b\[[0-9;]*m", "", shown)
+    assert ("fix the cause, then re-run the same command with --retry-errors (or "
+            "--max-consecutive-errors 0 to never stop)") in plain
+
+
+def test_a_failed_episode_ends_the_run_with_exit_1_and_the_hint(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    console, text = _console(colour=True)
+    config = _config(out, None, progress=False, data=str(_broken_games(tmp_path, 1)))
+    assert run(config, console) == 1
+    assert _summary(out)["status"] == "finished"
+    assert (f"{YELLOW}1 episode failed (exception 1; reasons in results.jsonl): fix the cause, "
+            "then re-run the same command with --retry-errors to play only those again"
+            ) in text.getvalue()
+
+
+def test_a_folder_name_with_brackets_is_printed_as_it_is(tmp_path: Path) -> None:
+    out = tmp_path / "run [red]x[/red]"
+    console, text = _console()
+    assert run(_config(out, 1, progress=False), console) == 0
+    assert f"results: {out / 'results.jsonl'} (summary: summary.json)" in text.getvalue()
