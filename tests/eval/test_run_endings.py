@@ -10,7 +10,9 @@ from __future__ import annotations
 
 import io
 import json
+import os
 import re
+import time
 from pathlib import Path
 
 import pytest
@@ -89,8 +91,22 @@ def _broken_games(tmp_path: Path, broken: int, games: int = 2) -> Path:
 def test_a_finished_run_says_finished_under_its_table(tmp_path: Path) -> None:
     out = tmp_path / "run"
     console, text = _console()
+    began = time.monotonic()
     assert run(_config(out, 1, progress=False), console) == 0
-    assert _summary(out)["status"] == "finished" and len(_results(out)) == 1
+    wall = time.monotonic() - began
+    summary = _summary(out)
+    assert summary["status"] == "finished" and len(_results(out)) == 1
+    # what only the run loop knows: the run, the split's size and the choice, its duration,
+    # the data folder used and when it started (before the first episode ended)
+    assert summary["run"] == str(out) and summary["label"] == "LLM-DP (offline, prior, " \
+        "expected, n=3)"
+    games = summary["games"]
+    assert (games["split"], games["selected"], games["selection"]) == (200, 1, "spread")
+    assert summary["wall_s"]["episodes"] <= summary["wall_s"]["run"] <= wall
+    provenance = summary["provenance"]
+    data = str(Path(os.environ["ALFWORLD_DATA"]).resolve())
+    assert provenance["data"] == data == json.loads((out / "config.json").read_text())["data"]
+    assert provenance["started_at"] <= provenance["ended_at"]
     lines = text.getvalue().splitlines()
     # the table: titled with the run folder, its row named after the configuration, and the
     # split's size beside the games played
@@ -168,3 +184,27 @@ def test_a_folder_name_with_brackets_is_printed_as_it_is(tmp_path: Path) -> None
     console, text = _console()
     assert run(_config(out, 1, progress=False), console) == 0
     assert f"results: {out / 'results.jsonl'} (summary: summary.json)" in text.getvalue()
+
+
+def test_first_k_plays_the_splits_first_games_not_a_spread(tmp_path: Path) -> None:
+    from llmdp.envs.alfworld.games import list_games
+
+    out = tmp_path / "run"
+    assert run(_config(out, None, progress=False, first=2), _console()[0]) == 0
+    first_two = [g.name for g in list_games("valid_train")[:2]]
+    assert sorted(r["game"] for r in _results(out)) == sorted(first_two)
+    assert _summary(out)["games"]["selection"] == "first"
+
+
+def test_a_cooking_run_plays_the_games_of_its_settings(tmp_path: Path) -> None:
+    """The run loop hands the environment its settings (CookingWorld's preset) with the split
+    and the data folder: the "small" games, not the default preset's."""
+    from tests.envs.tw_cooking.small_games import data_root
+
+    out = tmp_path / "run"
+    config = RunConfig(out=str(out), env="tw-cooking", settings="small", split="seeds:1",
+                       data=str(data_root()), workers=1, progress=False)
+    assert run(config, _console()[0]) == 0
+    (result,) = _results(out)
+    assert result["game"] == "small/seed-1" and result["success"]
+    assert _summary(out)["provenance"]["data"] == str(data_root())
