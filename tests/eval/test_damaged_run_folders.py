@@ -57,7 +57,9 @@ def test_resume_drops_duplicates_and_replays_nothing(run: Path, capsys) -> None:
     lines = (run / "results.jsonl").read_text().splitlines()
     (run / "results.jsonl").write_text("\n".join([*lines, *lines]) + "\n")  # two evals at once
     assert llmdp([*EVAL, "--out", str(run)]) == 0
-    assert "dropped 2 damaged or duplicate line(s)" in capsys.readouterr().out
+    said = "".join(capsys.readouterr().out.split())  # as wrapped at any width
+    assert "".join((f"repaired {run / 'results.jsonl'}: dropped 2 damaged or duplicate line(s); "
+                    "their games are played again").split()) in said
     assert (run / "results.jsonl").read_text().splitlines() == lines
 
 
