@@ -1,6 +1,7 @@
 """The agent loop (Algorithm 1) on a real ALFWorld game and its safeguards, each on its own:
 the random fallback when no sampled world gives a plan, the stop after actions that keep doing
-nothing, and the look where the sampled worlds say the goal already holds.
+nothing, and the look where the sampled worlds say the goal already holds; and, on a real
+CookingWorld game, the task the game reveals mid-episode (the recipe read in the cookbook).
 
 Everything is real (the game engine, the offline language module, the prior sampler, the
 selector, LAPKT in planner processes); where a safeguard needs a failure, the failure is put in
@@ -21,8 +22,12 @@ import pytest
 from llmdp.agent import MAX_REPLANS_WITHOUT_PROGRESS, LLMDPAgent
 from llmdp.envs.alfworld import ENVIRONMENT
 from llmdp.envs.alfworld.games import list_games
-from llmdp.episode import EpisodeStart, StepRecord
+from llmdp.envs.tw_cooking import ENVIRONMENT as COOKING
+from llmdp.episode import EpisodeStart, LLMCall, StepRecord
+from llmdp.errors import LLMError
+from llmdp.language.base import GoalAnswer
 from llmdp.language.offline import OfflineLanguage
+from llmdp.pddl.goal import parse_goal
 from llmdp.planners.base import PlanResult, PlanStatus
 from llmdp.sampling.prior import PriorSampler
 from llmdp.selection.expected import ExpectedStepsSelector
@@ -596,3 +601,120 @@ def test_a_language_error_without_token_counts_costs_nothing(pool, game) -> None
     assert episode.error == "goal: endpoint unreachable"
     assert (episode.prompt_tokens, episode.completion_tokens) == (0, 0)
     assert start.llm_calls is None
+
+
+# ----- a task the game reveals mid-episode: CookingWorld's recipe, read in the cookbook -----
+# It becomes the goal, the sampler starts again on it and the agent replans; a recipe the
+# language module gives no valid goal for ends the episode there, saying why. In-process on a
+# real generated game (the "small" preset, the train seed the other tw-cooking tests share).
+
+READ = "examine cookbook"
+
+
+@pytest.fixture(scope="module")
+def cooking_pool() -> Iterator[object]:
+    from llmdp.planners.pool import PlannerPool
+
+    with PlannerPool(workers=2, domain=COOKING.domain.name) as p:
+        yield p
+
+
+@pytest.fixture(scope="module")
+def cooking_game():
+    from tests.envs.tw_cooking.small_games import small_games
+
+    return small_games()[0]
+
+
+class Recipe:
+    """The offline language module for the opening task; for the recipe (any later task) it
+    answers as ``answer`` says: the offline goal at a token cost, a bad goal, or an error."""
+
+    name = "recipe"
+
+    def __init__(self, answer: str = "goal", prompt: int = 0, completion: int = 0) -> None:
+        self.inner, self.answer = OfflineLanguage(COOKING), answer
+        self.prompt, self.completion, self.tasks = prompt, completion, []
+
+    def goal(self, task: str) -> GoalAnswer:
+        self.tasks.append(task)
+        if len(self.tasks) == 1:
+            return self.inner.goal(task)
+        if self.answer == "error":
+            raise LLMError("the endpoint gave up after 3 attempts")
+        text = "(:goal (meal-eaten cookbook_1))" if self.answer == "bad" else \
+            self.inner.goal(task).goal_text
+        return GoalAnswer(text, self.prompt, self.completion)
+
+
+class Starts(PriorSampler):
+    """The prior sampler, keeping the (world, goal) of every episode start."""
+
+    def start_episode(self, world, goal) -> None:
+        self.starts = [*getattr(self, "starts", []), (world, goal)]
+        super().start_episode(world, goal)
+
+
+def cook(pool, game, language, step_limit: int | None = None):
+    sampler = Starts(COOKING.location_prior())
+    agent = LLMDPAgent(COOKING, language, sampler, ExpectedStepsSelector(),
+                       solve_all=lambda problems: pool.solve_all(problems, timeout=10.0), n=3)
+    with COOKING.make(game, step_limit=step_limit) as env:
+        episode = agent.run(env, random.Random(1))
+    return episode, sampler
+
+
+def test_the_recipe_read_becomes_the_goal_and_the_agent_replans_on_it(
+        cooking_pool, cooking_game) -> None:
+    language = Recipe(prompt=40, completion=9)
+    episode, sampler = cook(cooking_pool, cooking_game, language)
+    assert episode.success and episode.error is None
+    records = steps(episode)
+    (read,) = [i for i, r in enumerate(records) if r.action == READ]
+    recipe_goal = COOKING.offline_goal(language.tasks[1])
+    opening = episode.trace[0]
+    assert isinstance(opening, EpisodeStart) and opening.goal != recipe_goal
+    assert len(language.tasks) == 2 and "recipe" in language.tasks[1].lower()
+    # the reading step records the new goal and what writing it cost; the episode keeps both
+    assert records[read].goal == episode.goal == recipe_goal
+    assert records[read].llm_calls == [LLMCall("goal", 40, 9)]
+    assert (episode.prompt_tokens, episode.completion_tokens) == (40, 9)
+    assert all(r.goal is None for i, r in enumerate(records) if i != read)
+    # the sampler starts again, on the same world, with the recipe's goal; then a replan
+    (first, second) = sampler.starts
+    assert first[1] == parse_goal(opening.goal, COOKING.domain)
+    assert second[0] is first[0] and second[1] == parse_goal(recipe_goal, COOKING.domain)
+    assert records[read + 1].replanned
+    assert [r.action for r in records[-2:]] == ["prepare meal", "eat meal"]
+
+
+def test_an_offline_recipe_goal_records_no_llm_call(cooking_pool, cooking_game) -> None:
+    episode, _ = cook(cooking_pool, cooking_game, Recipe(), step_limit=12)
+    (read,) = [r for r in steps(episode) if r.action == READ]
+    assert read.goal and read.llm_calls is None
+    assert (episode.prompt_tokens, episode.completion_tokens) == (0, 0)
+
+
+def test_a_recipe_the_language_module_gives_up_on_ends_the_episode_there(
+        cooking_pool, cooking_game) -> None:
+    episode, sampler = cook(cooking_pool, cooking_game, Recipe("error"))
+    records = steps(episode)
+    assert not episode.success and records[-1].action == READ
+    assert episode.steps == len(records)
+    assert episode.error == "goal: the endpoint gave up after 3 attempts"
+    assert len(sampler.starts) == 1
+
+
+def test_a_recipe_goal_the_validator_refuses_ends_the_episode_with_the_text(
+        cooking_pool, cooking_game) -> None:
+    bad = "(:goal (meal-eaten cookbook_1))"
+    episode, sampler = cook(cooking_pool, cooking_game, Recipe("bad", prompt=30, completion=6))
+    records = steps(episode)
+    assert not episode.success and records[-1].action == READ
+    assert episode.error.startswith("goal: ") and episode.error.endswith(f"(goal text: {bad!r})")
+    assert "meal-eaten" in episode.error
+    # what the refused goal cost is counted, and the step shows the goal that was refused
+    assert records[-1].goal == episode.goal == bad
+    assert records[-1].llm_calls == [LLMCall("goal", 30, 6)]
+    assert (episode.prompt_tokens, episode.completion_tokens) == (30, 6)
+    assert len(sampler.starts) == 1
