@@ -19,6 +19,7 @@ def test_the_console_says_what_a_resume_keeps_and_retries(tmp_path: Path, capsys
     assert llmdp([*args, "--limit", "3"]) == 0
     resumed = capsys.readouterr().out.replace("\n", "")
     assert f"resuming {folder}: 2 of 3 games" in resumed
+    assert "eval 3/3 (100%)" in resumed  # the progress counts the games done before the resume
     lines = (folder / "results.jsonl").read_text().splitlines()
     first = json.loads(lines[0])
     first.update(success=False, error="worker process died (exit code -9) during this episode")

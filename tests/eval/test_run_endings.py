@@ -89,17 +89,18 @@ def _broken_games(tmp_path: Path, broken: int, games: int = 2) -> Path:
 
 
 def test_a_finished_run_says_finished_under_its_table(tmp_path: Path) -> None:
+    """(n=2: the table's row is named after the run's own configuration, not the defaults.)"""
     out = tmp_path / "run"
     console, text = _console()
     began = time.monotonic()
-    assert run(_config(out, 1, progress=False), console) == 0
+    assert run(_config(out, 1, progress=False, n=2), console) == 0
     wall = time.monotonic() - began
     summary = _summary(out)
     assert summary["status"] == "finished" and len(_results(out)) == 1
     # what only the run loop knows: the run, the split's size and the choice, its duration,
     # the data folder used and when it started (before the first episode ended)
     assert summary["run"] == str(out) and summary["label"] == "LLM-DP (offline, prior, " \
-        "expected, n=3)"
+        "expected, n=2)"
     games = summary["games"]
     assert (games["split"], games["selected"], games["selection"]) == (200, 1, "spread")
     assert summary["wall_s"]["episodes"] <= summary["wall_s"]["run"] <= wall
@@ -108,10 +109,13 @@ def test_a_finished_run_says_finished_under_its_table(tmp_path: Path) -> None:
     assert provenance["data"] == data == json.loads((out / "config.json").read_text())["data"]
     assert provenance["started_at"] <= provenance["ended_at"]
     lines = text.getvalue().splitlines()
+    # the executor speaks through the run's console too (the language module's line)
+    assert lines[0] == "language: offline rule-based goal translator (a stand-in for the LLM; " \
+        "0 LLM tokens)"
     # the table: titled with the run folder, its row named after the configuration, and the
     # split's size beside the games played
     assert str(out) in lines
-    assert "│ LLM-DP (offline, prior, expected, n=3) │" in text.getvalue()
+    assert "│ LLM-DP (offline, prior, expected, n=2) │" in text.getvalue()
     assert "│ seed 1 · 1/200 games " in text.getvalue()
     assert lines[-1] == f"results: {out / 'results.jsonl'} (summary: summary.json)"
 
