@@ -212,3 +212,25 @@ def test_a_cooking_run_plays_the_games_of_its_settings(tmp_path: Path) -> None:
     (result,) = _results(out)
     assert result["game"] == "small/seed-1" and result["success"]
     assert _summary(out)["provenance"]["data"] == str(data_root())
+
+
+def test_the_endpoint_is_checked_before_a_run_and_not_once_the_run_is_done(
+        tmp_path: Path, monkeypatch) -> None:
+    """A run that needs the LLM says what the endpoint check found (dimmed) before playing;
+    re-run once every game is done, it plays nothing, so it asks nothing (the server is gone)."""
+    from tests.support.openai_server import ScriptedOpenAIServer
+    from tests.support.scripted_model import KnowingModel
+
+    for name in ("OPENAI_API_KEY", "OPENAI_BASE_URL"):
+        monkeypatch.delenv(name, raising=False)
+    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
+    out = tmp_path / "run"
+    with ScriptedOpenAIServer(handler=KnowingModel(seed=1)) as server:
+        config = _config(out, 1, progress=False, language="llm", model="scripted",
+                         base_url=server.url, no_cache=True)
+        console, text = _console(colour=True)
+        assert run(config, console) == 0
+    assert "\x1b[2mLLM: " in text.getvalue() and "serves scripted" in text.getvalue()
+    console, text = _console()
+    assert run(config, console) == 0  # the server is down: a check would have failed
+    assert "LLM: " not in text.getvalue() and len(_results(out)) == 1
