@@ -461,3 +461,27 @@ def test_a_pickled_cache_keeps_its_path_and_busy_timeout(tmp_path):
     clone = pickle.loads(pickle.dumps(cache))
     assert (clone.path, clone.busy_timeout_s) == (cache.path, 2.5)
     assert clone._conn is None  # it opens its own connection
+
+
+def test_close_closes_this_process_connection_and_may_be_called_twice(tmp_path):
+    import sqlite3
+
+    cache = ResponseCache(tmp_path / "c.sqlite")
+    conn = cache._connect()
+    cache.close()
+    with pytest.raises(sqlite3.ProgrammingError):
+        conn.execute("SELECT 1")
+    cache.close()  # nothing open: nothing to do
+    cache.put("k", "m", Completion("t", 1, 2))  # and the next use opens it again
+    assert cache.get("k").text == "t"
+
+
+def test_an_existing_cache_file_keeps_the_mode_its_owner_gave_it(tmp_path):
+    """llmdp makes its cache file private when it creates it; a file that is already there
+    (made by the user, e.g. shared read-only with a group) is not changed."""
+    path = tmp_path / "c.sqlite"
+    ResponseCache(path).put("k", "m", Completion("t", 1, 2))
+    os.chmod(path, 0o640)
+    cache = ResponseCache(path)
+    assert cache.get("k").text == "t"
+    assert mode(path) == 0o640
