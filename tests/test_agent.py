@@ -31,6 +31,7 @@ from llmdp.pddl.goal import parse_goal
 from llmdp.planners.base import PlanResult, PlanStatus
 from llmdp.sampling.prior import PriorSampler
 from llmdp.selection.expected import ExpectedStepsSelector
+from llmdp.selection.shortest import ShortestPlanSelector
 
 N = 3
 REFUSED = "fly to the moon"  # a command the game answers with "Nothing happens."
@@ -468,7 +469,12 @@ def test_a_plan_that_starts_on_an_unseen_object_becomes_a_look_where_its_world_p
             return out
 
     with ENVIRONMENT.make(game, step_limit=1) as env:
-        episode = agent(NoWalk(pool)).run(env, random.Random(1))
+        # the shortest-plan selector takes the plan as the planner gave it (the expected-steps
+        # selector already puts a look in front of a step on an unseen object)
+        player = LLMDPAgent(ENVIRONMENT, OfflineLanguage(ENVIRONMENT),
+                            PriorSampler(ENVIRONMENT.location_prior()), ShortestPlanSelector(),
+                            solve_all=NoWalk(pool), n=N)
+        episode = player.run(env, random.Random(1))
     (first,) = steps(episode)
     chosen = first.plans[first.chosen["world"]].plan
     placeholder = next(a for a in chosen[0].strip("()").split()[1:] if "_h" in a)
