@@ -638,14 +638,16 @@ class Recipe:
 
     name = "recipe"
 
-    def __init__(self, answer: str = "goal", prompt: int = 0, completion: int = 0) -> None:
+    def __init__(self, answer: str = "goal", prompt: int = 0, completion: int = 0,
+                 opening: tuple[int, int] = (0, 0)) -> None:
         self.inner, self.answer = OfflineLanguage(COOKING), answer
         self.prompt, self.completion, self.tasks = prompt, completion, []
+        self.opening = opening  # the tokens the opening task's goal costs
 
     def goal(self, task: str) -> GoalAnswer:
         self.tasks.append(task)
         if len(self.tasks) == 1:
-            return self.inner.goal(task)
+            return GoalAnswer(self.inner.goal(task).goal_text, *self.opening)
         if self.answer == "error":
             raise LLMError("the endpoint gave up after 3 attempts")
         text = "(:goal (meal-eaten cookbook_1))" if self.answer == "bad" else \
@@ -661,9 +663,36 @@ class Starts(PriorSampler):
         super().start_episode(world, goal)
 
 
-def cook(pool, game, language, step_limit: int | None = None):
+class Watching:
+    """CookingWorld, whose world keeps the goal of every problem it is asked for and whether
+    each step's answer was news."""
+
+    def __init__(self) -> None:
+        self.goals, self.news = [], []
+
+    def __getattr__(self, name):
+        return getattr(COOKING, name)
+
+    def new_world(self, reset, goal):
+        world = COOKING.new_world(reset, goal)
+        update, to_problem = world.update, world.to_problem
+
+        def watched_update(action, command, observation):
+            news = update(action, command, observation)
+            self.news.append((command, news))
+            return news
+
+        def watched_to_problem(goal, sample):
+            self.goals.append(goal)
+            return to_problem(goal, sample)
+
+        world.update, world.to_problem = watched_update, watched_to_problem
+        return world
+
+
+def cook(pool, game, language, step_limit: int | None = None, environment=COOKING):
     sampler = Starts(COOKING.location_prior())
-    agent = LLMDPAgent(COOKING, language, sampler, ExpectedStepsSelector(),
+    agent = LLMDPAgent(environment, language, sampler, ExpectedStepsSelector(),
                        solve_all=lambda problems: pool.solve_all(problems, timeout=10.0), n=3)
     with COOKING.make(game, step_limit=step_limit) as env:
         episode = agent.run(env, random.Random(1))
@@ -672,8 +701,9 @@ def cook(pool, game, language, step_limit: int | None = None):
 
 def test_the_recipe_read_becomes_the_goal_and_the_agent_replans_on_it(
         cooking_pool, cooking_game) -> None:
-    language = Recipe(prompt=40, completion=9)
-    episode, sampler = cook(cooking_pool, cooking_game, language)
+    language = Recipe(prompt=40, completion=9, opening=(12, 3))
+    watching = Watching()
+    episode, sampler = cook(cooking_pool, cooking_game, language, environment=watching)
     assert episode.success and episode.error is None
     records = steps(episode)
     (read,) = [i for i, r in enumerate(records) if r.action == READ]
@@ -684,14 +714,30 @@ def test_the_recipe_read_becomes_the_goal_and_the_agent_replans_on_it(
     # the reading step records the new goal and what writing it cost; the episode keeps both
     assert records[read].goal == episode.goal == recipe_goal
     assert records[read].llm_calls == [LLMCall("goal", 40, 9)]
-    assert (episode.prompt_tokens, episode.completion_tokens) == (40, 9)
+    assert (episode.prompt_tokens, episode.completion_tokens) == (12 + 40, 3 + 9)  # both goals
     assert all(r.goal is None for i, r in enumerate(records) if i != read)
     # the sampler starts again, on the same world, with the recipe's goal; then a replan
     (first, second) = sampler.starts
     assert first[1] == parse_goal(opening.goal, COOKING.domain)
     assert second[0] is first[0] and second[1] == parse_goal(recipe_goal, COOKING.domain)
     assert records[read + 1].replanned
+    # every problem after the reading is made for the recipe's goal
+    replans = [r for r in records if r.replanned]
+    after = sum(len(r.worlds) for r in replans if r.step > read + 1)
+    assert after and watching.goals[-after:] == [second[1]] * after
+    # news is replanned on at once; a plan is followed only while nothing new is seen
+    for (command, news), record in zip(watching.news, records[1:], strict=False):
+        assert record.replanned or not news, (command, record.step)
     assert [r.action for r in records[-2:]] == ["prepare meal", "eat meal"]
+
+
+@pytest.mark.parametrize(("prompt", "completion"), [(7, 0), (0, 5)])
+def test_a_recipe_goal_that_cost_any_tokens_records_its_call(cooking_pool, cooking_game,
+                                                             prompt, completion) -> None:
+    episode, _ = cook(cooking_pool, cooking_game, Recipe(prompt=prompt, completion=completion),
+                      step_limit=12)
+    (read,) = [r for r in steps(episode) if r.action == READ]
+    assert read.llm_calls == [LLMCall("goal", prompt, completion)]
 
 
 def test_an_offline_recipe_goal_records_no_llm_call(cooking_pool, cooking_game) -> None:
