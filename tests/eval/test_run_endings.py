@@ -234,3 +234,15 @@ def test_the_endpoint_is_checked_before_a_run_and_not_once_the_run_is_done(
     console, text = _console()
     assert run(config, console) == 0  # the server is down: a check would have failed
     assert "LLM: " not in text.getvalue() and len(_results(out)) == 1
+
+
+def test_a_summary_that_cannot_be_written_fails_the_run_after_its_table(tmp_path: Path,
+                                                                        capsys) -> None:
+    out = tmp_path / "run"
+    (out / "summary.json").mkdir(parents=True)  # a folder where the summary goes
+    console, text = _console()
+    assert run(_config(out, 1, progress=False), console) == 1
+    assert len(_results(out)) == 1 and "Average accuracy" in text.getvalue()
+    err = capsys.readouterr().err
+    assert err == (f"llmdp: error: cannot write {out / 'summary.json'}: it is a folder; name a "
+                   "file instead (the run stopped; re-run to resume)\n")
