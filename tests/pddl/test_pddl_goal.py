@@ -167,6 +167,9 @@ REFUSED_GOALS = [
     ("(:goal (exists (?t ?r - mugg) (holds ?t)))",
      "unknown type `mugg` for ?t ?r (did you mean mug?); use an ALFWorld class such as mug, "
      "countertop or desklamp (or item / receptacle)"),
+    ("```lisp\n(:goal (exists (?t - mug) (holds ?t))\n```",  # fences blanked, offsets kept
+     "unbalanced parentheses: 1 '(' never closed, the first at offset 8 near "
+     "`(:goal (exists (?t - mug) (hol`; balance every '(' with a ')'"),
     ("(:goal (exists (?t - pat) (holds ?t)))",  # five classes are close: the best three
      "unknown type `pat` for ?t (did you mean plate or potato or pot?); use an ALFWorld class "
      "such as mug, countertop or desklamp (or item / receptacle)"),

@@ -116,8 +116,7 @@ class PlanningDomain:
         """A tiny problem the default planner can solve, to warm planner workers up (None: skip)."""
         return None
 
-    def type_hint(self, predicate: str, expected: str, name: str, type_: str,
-                  atom: str) -> str | None:
-        """A domain's advice for a goal argument of the wrong type (None: the generic one);
-        ``atom`` is the goal's atom as written (for "drop ...")."""
+    def type_hint(self, expected: str, type_: str, atom: str) -> str | None:
+        """A domain's advice for a goal argument of class ``type_`` where ``expected`` is
+        needed, in ``atom`` as the goal wrote it (None: the generic advice)."""
         return None

@@ -303,7 +303,7 @@ class _FormulaParser:
                       type_: str, atom: str) -> str:
         head = (f"wrong type: argument {position} of {predicate} must be {_a(expected)}, but "
                 f"{name} is {_a(type_)}")
-        hint = self.domain.type_hint(predicate, expected, name, type_, atom)
+        hint = self.domain.type_hint(expected, type_, atom)
         return f"{head}; {hint or f'declare {name} with a class that is {_a(expected)}'}"
 
 

@@ -76,8 +76,7 @@ class AlfredDomain(PlanningDomain):
             return ("?o", "?l")
         return tuple("?o" if t == "item" else "?r" for t in self.predicates[predicate])
 
-    def type_hint(self, predicate: str, expected: str, name: str, type_: str,
-                  atom: str) -> str | None:
+    def type_hint(self, expected: str, type_: str, atom: str) -> str | None:
         if expected == "receptacle" and type_ not in ("object", "receptacle"):
             return (f"receptacles are the fixed places (countertop, fridge, cabinet, "
                     f"...) and a {type_} is a movable item, so drop `{atom}` or "
