@@ -151,6 +151,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--report", default=str(WORK / "report.md"))
     parser.add_argument("--recheck", action="store_true",
                         help="test the mutants not killed last time again (after adding tests)")
+    parser.add_argument("--report-only", action="store_true",
+                        help="run nothing: the table of the results kept in build/mutate/")
     args = parser.parse_args(argv)
     unknown = [g for g in args.groups if g not in GROUPS]
     if unknown:
@@ -158,7 +160,13 @@ def main(argv: list[str] | None = None) -> int:
     statuses: dict[str, str] = {}
     for group in args.groups or list(GROUPS):
         print(f"mutate: {group} ...", flush=True)
-        found = run_group(group, args.children, args.recheck)
+        if args.report_only:
+            if not (WORK / group / "mutants").is_dir():
+                continue
+            env = {**os.environ, "PYTHONPATH": str(WORK / group / "mutants" / "src")}
+            found = _statuses(WORK / group, env)
+        else:
+            found = run_group(group, args.children, args.recheck)
         statuses.update(found)
         print(table(found), flush=True)
     report = table(statuses)
