@@ -159,16 +159,19 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"unknown group(s) {', '.join(unknown)}: choose from {', '.join(GROUPS)}")
     statuses: dict[str, str] = {}
     for group in args.groups or list(GROUPS):
-        print(f"mutate: {group} ...", flush=True)
         if args.report_only:
             if not (WORK / group / "mutants").is_dir():
                 continue
             env = {**os.environ, "PYTHONPATH": str(WORK / group / "mutants" / "src")}
             found = _statuses(WORK / group, env)
         else:
+            print(f"mutate: {group} ...", flush=True)
             found = run_group(group, args.children, args.recheck)
         statuses.update(found)
         print(table(found), flush=True)
+    if args.report_only and not statuses:
+        print(f"mutate: no results kept in {WORK}: run `make mutate` first", file=sys.stderr)
+        return 1
     report = table(statuses)
     survivors = sorted(n for n, s in statuses.items() if s not in KILLED)
     text = report + "\n\nNot killed:\n" + "\n".join(
