@@ -145,6 +145,8 @@ class Environment(ABC):
     """Everything one environment knows, behind one interface (`llmdp.registry.ENVIRONMENTS`)."""
 
     name: str = ""
+    #: How tables and reports name it ("ALFWorld").
+    title: str = ""
     #: Splits by name, and the one `llmdp eval` plays when none is given.
     splits: tuple[str, ...] = ()
     default_split: str = ""

@@ -247,9 +247,6 @@ def _runs_html(runs: Sequence[tuple[int, RunFigures]]) -> str:
     return table
 
 
-_ENV_NAMES = {"alfworld": "ALFWorld", "tw-cooking": "TextWorld's CookingWorld"}
-
-
 def script_json(data: object) -> str:
     """JSON safe inside <script type="application/json">: no `<`, `>` or `&` left to end it."""
     text = json.dumps(data, ensure_ascii=False, separators=(",", ":"))
@@ -300,7 +297,10 @@ def build_html(summary: Summary) -> str:
         for caption, svg in plots(summary)
     )
     splits = ", ".join(summary.splits)
-    envs = " and ".join(_ENV_NAMES.get(e, e) for e in summary.envs)
+    from llmdp.registry import ENVIRONMENTS
+
+    envs = " and ".join(ENVIRONMENTS.get(e).title if e in ENVIRONMENTS else e
+                        for e in summary.envs)
     subtitle = (f"{len(runs)} run{'s' if len(runs) != 1 else ''} in {len(summary.rows)} "
                 f"row{'s' if len(summary.rows) != 1 else ''}" + (f" · {splits}" if splits else "")
                 + f" · LLM-DP, the LLM Dynamic Planner on {envs}")

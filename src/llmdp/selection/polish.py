@@ -46,4 +46,3 @@ def _eliminate(problem: Problem, current: tuple[Action, ...],
                 changed = True
                 break
     return current
-

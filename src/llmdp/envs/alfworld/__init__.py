@@ -31,6 +31,7 @@ class Alfworld(Environment):
     """The ALFWorld text engine on the game files of `--data` (else $ALFWORLD_DATA)."""
 
     name = "alfworld"
+    title = "ALFWorld"
     splits = ("valid_unseen", "valid_seen", "valid_train", "train")
     default_split = "valid_unseen"
     task_types = ("clean", "cool", "examine", "heat", "put", "puttwo")

@@ -31,6 +31,7 @@ class TwCooking(Environment):
     """CookingWorld games made by TextWorld's generator, by seed and settings."""
 
     name = "tw-cooking"
+    title = "TextWorld's CookingWorld"
     splits = ("test", "dev", "train")
     default_split = "test"
     task_types = ("kitchen", "1 room", "2 rooms", "3 rooms")
