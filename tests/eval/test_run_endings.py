@@ -22,6 +22,7 @@ import llmdp.eval.run as run_module
 from llmdp.config import RunConfig
 from llmdp.eval.executors.local import LocalExecutor
 from llmdp.eval.run import run
+from tests.support.data import data_with_broken_games
 
 
 def _config(out: Path, limit: int, **options) -> RunConfig:
@@ -71,21 +72,6 @@ def _console(colour: bool = False) -> tuple[Console, io.StringIO]:
 
 
 YELLOW, BOLD_RED, RESET = "\x1b[33m", "\x1b[1;31m", "\x1b[0m"
-
-
-def _broken_games(tmp_path: Path, broken: int, games: int = 2) -> Path:
-    """A data folder of the first train games, the first ``broken`` of them damaged."""
-    from llmdp.envs.alfworld.games import list_games
-
-    data = tmp_path / "data"
-    for n, game in enumerate(list_games("valid_train")[:games]):
-        file = data / "json_2.1.1" / game.name / "game.tw-pddl"
-        file.parent.mkdir(parents=True)
-        if n < broken:
-            file.write_text("{not json")
-        else:
-            file.symlink_to(game.path)
-    return data
 
 
 def test_a_finished_run_says_finished_under_its_table(tmp_path: Path) -> None:
@@ -160,7 +146,7 @@ def test_a_terminal_shows_a_bar_or_with_no_progress_plain_lines(tmp_path: Path,
 def test_repeated_failures_stop_the_run_saying_why_and_what_next(tmp_path: Path) -> None:
     out = tmp_path / "run"
     console, text = _console(colour=True)
-    config = _config(out, None, progress=False, data=str(_broken_games(tmp_path, 2)),
+    config = _config(out, None, progress=False, data=str(data_with_broken_games(tmp_path, 2)),
                      max_consecutive_errors=2)
     assert run(config, console) == 1
     shown = text.getvalue()
@@ -175,7 +161,7 @@ def test_repeated_failures_stop_the_run_saying_why_and_what_next(tmp_path: Path)
 def test_a_failed_episode_ends_the_run_with_exit_1_and_the_hint(tmp_path: Path) -> None:
     out = tmp_path / "run"
     console, text = _console(colour=True)
-    config = _config(out, None, progress=False, data=str(_broken_games(tmp_path, 1)))
+    config = _config(out, None, progress=False, data=str(data_with_broken_games(tmp_path, 1)))
     assert run(config, console) == 1
     assert _summary(out)["status"] == "finished"
     assert (f"{YELLOW}1 episode failed (exception 1; reasons in results.jsonl): fix the cause, "

@@ -11,6 +11,7 @@ import pytest
 from llmdp.cli import main as llmdp
 from llmdp.envs.alfworld.games import list_games
 from llmdp.eval.run_folder import RunFolder
+from tests.support.data import data_with_broken_games
 
 SPLIT = ["--split", "valid_train"]
 
@@ -76,14 +77,7 @@ def test_other_configuration_is_refused(first_run: Path, capsys) -> None:
 
 def test_a_broken_game_is_recorded_and_the_run_goes_on(tmp_path: Path) -> None:
     games = list_games("valid_train")[:2]
-    data = tmp_path / "data"
-    for game in games:
-        folder = data / "json_2.1.1" / game.name
-        folder.mkdir(parents=True)
-        (folder / "game.tw-pddl").symlink_to(game.path)
-    broken = data / "json_2.1.1" / games[0].name / "game.tw-pddl"
-    broken.unlink()
-    broken.write_text("{not json")
+    data = data_with_broken_games(tmp_path, 1)
     out = tmp_path / "run"
     assert llmdp(["eval", *SPLIT, "--data", str(data), "--out", str(out), "--workers", "1",
                   "--no-progress"]) == 1  # played on, but an episode failed
