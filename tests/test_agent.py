@@ -539,38 +539,61 @@ def test_the_put_and_its_hint_are_spelled_as_the_game_spells_them(pool, game) ->
     assert player.suggest(world, goal, env.admissible[-2], random.Random(1)) == records[-1].action
 
 
+class Starts(PriorSampler):
+    """The prior sampler, keeping the (world, goal) of every episode start."""
+
+    def start_episode(self, world, goal) -> None:
+        self.starts = [*getattr(self, "starts", []), (world, goal)]
+        super().start_episode(world, goal)
+
+
+class Watching:
+    """An environment whose worlds are kept, with the goal of every problem each is asked for
+    and whether each step's answer was news."""
+
+    def __init__(self, environment) -> None:
+        self.environment, self.worlds, self.goals, self.news = environment, [], [], []
+
+    def __getattr__(self, name):
+        return getattr(self.environment, name)
+
+    def new_world(self, reset, goal):
+        world = self.environment.new_world(reset, goal)
+        self.worlds.append(world)
+        update, to_problem = world.update, world.to_problem
+
+        def watched_update(action, command, observation):
+            news = update(action, command, observation)
+            self.news.append((command, news))
+            return news
+
+        def watched_to_problem(goal, sample):
+            self.goals.append(goal)
+            return to_problem(goal, sample)
+
+        world.update, world.to_problem = watched_update, watched_to_problem
+        return world
+
+
 def test_the_sampler_and_the_selector_see_the_agents_world(pool, game) -> None:
     """The sampler starts on the world the agent updates, and the selector weighs plans with
     that world and the agent's own sampler (the prior's beliefs, not uniform ones)."""
-    seen = {}
+    contexts = []
 
     class Seeing(ExpectedStepsSelector):
         def choose(self, results, worlds, context=None):
-            seen.setdefault("contexts", []).append(context)
+            contexts.append(context)
             return super().choose(results, worlds, context=context)
 
-    class Starting(PriorSampler):
-        def start_episode(self, world, goal) -> None:
-            seen["start"] = (world, goal)
-            super().start_episode(world, goal)
-
-    class Worlds:  # the environment, keeping the world it made
-        def __getattr__(self, name):
-            return getattr(ENVIRONMENT, name)
-
-        def new_world(self, reset, goal):
-            seen["world"] = ENVIRONMENT.new_world(reset, goal)
-            return seen["world"]
-
-    sampler = Starting(ENVIRONMENT.location_prior())
-    player = LLMDPAgent(Worlds(), OfflineLanguage(ENVIRONMENT), sampler, Seeing(),
+    sampler, watching = Starts(ENVIRONMENT.location_prior()), Watching(ENVIRONMENT)
+    player = LLMDPAgent(watching, OfflineLanguage(ENVIRONMENT), sampler, Seeing(),
                         solve_all=Planner(pool), n=N)
     with ENVIRONMENT.make(game, step_limit=2) as env:
         episode = player.run(env, random.Random(1))
-    assert episode.steps == 2 and seen["start"][0] is seen["world"]
-    assert seen["start"][1] == _parse(episode.goal)
-    assert seen["contexts"] and all(c.state is seen["world"] and c.sampler is sampler
-                                    for c in seen["contexts"])
+    (world,) = watching.worlds
+    assert episode.steps == 2 and sampler.starts == [(world, _parse(episode.goal))]
+    assert sampler.starts[0][0] is world
+    assert contexts and all(c.state is world and c.sampler is sampler for c in contexts)
 
 
 def test_a_long_error_is_cut_to_one_line_of_300_characters(pool, game) -> None:
@@ -655,41 +678,6 @@ class Recipe:
         return GoalAnswer(text, self.prompt, self.completion)
 
 
-class Starts(PriorSampler):
-    """The prior sampler, keeping the (world, goal) of every episode start."""
-
-    def start_episode(self, world, goal) -> None:
-        self.starts = [*getattr(self, "starts", []), (world, goal)]
-        super().start_episode(world, goal)
-
-
-class Watching:
-    """CookingWorld, whose world keeps the goal of every problem it is asked for and whether
-    each step's answer was news."""
-
-    def __init__(self) -> None:
-        self.goals, self.news = [], []
-
-    def __getattr__(self, name):
-        return getattr(COOKING, name)
-
-    def new_world(self, reset, goal):
-        world = COOKING.new_world(reset, goal)
-        update, to_problem = world.update, world.to_problem
-
-        def watched_update(action, command, observation):
-            news = update(action, command, observation)
-            self.news.append((command, news))
-            return news
-
-        def watched_to_problem(goal, sample):
-            self.goals.append(goal)
-            return to_problem(goal, sample)
-
-        world.update, world.to_problem = watched_update, watched_to_problem
-        return world
-
-
 def cook(pool, game, language, step_limit: int | None = None, environment=COOKING):
     sampler = Starts(COOKING.location_prior())
     agent = LLMDPAgent(environment, language, sampler, ExpectedStepsSelector(),
@@ -702,7 +690,7 @@ def cook(pool, game, language, step_limit: int | None = None, environment=COOKIN
 def test_the_recipe_read_becomes_the_goal_and_the_agent_replans_on_it(
         cooking_pool, cooking_game) -> None:
     language = Recipe(prompt=40, completion=9, opening=(12, 3))
-    watching = Watching()
+    watching = Watching(COOKING)
     episode, sampler = cook(cooking_pool, cooking_game, language, environment=watching)
     assert episode.success and episode.error is None
     records = steps(episode)
