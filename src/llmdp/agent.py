@@ -12,7 +12,7 @@ import random
 import time
 from collections import Counter
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 from llmdp.envs.contract import Environment, GameEnv
 from llmdp.episode import Episode, EpisodeStart, LLMCall, Pending, PlanRecord, StepRecord
@@ -21,12 +21,12 @@ from llmdp.language.base import LanguageModel
 from llmdp.pddl.goal import Goal, parse_goal
 from llmdp.pddl.model import Action, Problem
 from llmdp.planners.base import PlanResult
-from llmdp.sampling.base import BeliefSampler, World
+from llmdp.sampling.base import BeliefSampler
 from llmdp.sampling.uniform import RandomSampler
 from llmdp.selection.base import ActionSelector, Choice, SelectionContext
-from llmdp.selection.looks import look_for, uses_placeholder, verify_choice
-from llmdp.selection.polish import eliminate_actions
-from llmdp.world.base import WorldModel
+from llmdp.selection.looks import uses_placeholder
+from llmdp.selection.next_step import Selection
+from llmdp.world.base import Sample, WorldModel
 
 MAX_REPLANS_WITHOUT_PROGRESS = 8  # consecutive failed actions before giving up on an episode
 
@@ -63,6 +63,7 @@ class LLMDPAgent:
         self.n = n
         self.fallback = fallback
         self._random = RandomSampler()
+        self.selection = Selection(selector, environment.domain, environment.spell)
 
     def run(self, env: GameEnv, rng: random.Random) -> Episode:
         """Play one episode to its end (won, step limit, or an error recorded in `error`)."""
@@ -131,15 +132,8 @@ class LLMDPAgent:
                    record: StepRecord) -> list[Action]:
         """Replan; a plan that starts on an unseen object becomes the look where its world
         puts it (e.g. a lamp assumed in a closed drawer here). Empty: no plan."""
-        world = position.world
-        choice = self._replan(world, position.goal, rng, episode, record)
-        if choice is None:
-            return []
-        plan = list(choice.plan)
-        worlds = record.worlds or []
-        if uses_placeholder(plan[0]) and choice.world < len(worlds):
-            plan = [look_for(plan[0], world, worlds[choice.world])]
-        return plan
+        choice = self._replan(position.world, position.goal, rng, episode, record)
+        return [] if choice is None else list(choice.plan)
 
     def suggest(self, world: WorldModel, goal: Goal, admissible: Sequence[str],
                 rng: random.Random) -> str | None:
@@ -206,26 +200,22 @@ class LLMDPAgent:
             choice = self._plan_worlds(world, goal, worlds, episode, record)
         return choice
 
-    def _plan_worlds(self, world: WorldModel, goal: Goal, worlds: list[World], episode: Episode,
+    def _plan_worlds(self, world: WorldModel, goal: Goal, worlds: list[Sample], episode: Episode,
                      record: StepRecord) -> Choice | None:
-        domain = self.environment.domain
         problems = [world.to_problem(goal, sample) for sample in worlds]
         start = time.perf_counter()
-        results: list[PlanResult] = [
-            replace(r, plan=eliminate_actions(p, r.plan, domain)) if r.plan else r
-            for p, r in zip(problems, self.solve_all(problems), strict=True)
-        ]
+        results = self.solve_all(problems)
         episode.planner_s += time.perf_counter() - start
         episode.planner_calls += len(problems)
-        record.worlds = [*(record.worlds or []), *worlds]
-        record.plans = [*(record.plans or []), *(_plan_record(r) for r in results)]
         context = SelectionContext(world, self.sampler)
-        choice = self.selector.choose(results, worlds, context=context)
-        if choice is None:
-            choice = verify_choice(world, results, worlds, self.environment.spell)
-        if choice is not None:
-            record.chosen = {"world": choice.world, "reason": choice.reason}
-        return choice
+        step = self.selection.next_step(problems, results, worlds, context)
+        offset = len(record.worlds or [])
+        record.worlds = [*(record.worlds or []), *worlds]
+        record.plans = [*(record.plans or []), *(_plan_record(r) for r in step.results)]
+        if step.choice is not None:
+            record.chosen = {"world": offset + step.choice.world_index,
+                             "reason": step.choice.reason}
+        return step.choice
 
 
 def _count_failed_goal(exc: LLMDPError, episode: Episode) -> None:

@@ -51,7 +51,7 @@ def test_worlds_that_already_hold_the_goal_send_the_agent_to_look() -> None:
     results = [PlanResult(PlanStatus.SOLVED, ()), PlanResult(PlanStatus.SOLVED, ())]
     worlds = [{}, {"book_h1": "shelf_1"}]
     choice = verify_choice(world, results, worlds, lambda c: c.replace("_", " "))
-    assert choice is not None and choice.world == 1
+    assert choice is not None and choice.world_index == 1
     assert choice.plan == (Action("GotoReceptacle", ("shelf_1",)),)
     assert choice.reason == "look for book_h1 at shelf 1"
     assert verify_choice(world, results[:1], worlds[:1], str) is None

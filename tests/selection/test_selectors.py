@@ -76,10 +76,10 @@ def test_likely_closed_drawer_beats_the_shorter_plan(world: WorldState, pool) ->
     assert all(r.status is PlanStatus.SOLVED for r in results)
     assert len(results[0].plan) < len(results[1].plan)  # the drawer must be opened first
     shortest = ShortestPlanSelector().choose(results, worlds)
-    assert shortest is not None and shortest.world == 0
+    assert shortest is not None and shortest.world_index == 0
     context = SelectionContext(world, PriorSampler(AlfworldPrior(drawer_prior())))
     choice = ExpectedStepsSelector().choose(results, worlds, context=context)
-    assert choice is not None and choice.world == 1
+    assert choice is not None and choice.world_index == 1
     assert choice.plan[0] == go("drawer_1") and "drawer_1" in choice.reason
 
 
@@ -121,7 +121,7 @@ def test_without_probabilities_the_cheaper_look_wins(world: WorldState) -> None:
     )
     choice = ExpectedStepsSelector().choose(
         results, worlds, context=SelectionContext(world, RandomSampler()))
-    assert choice is not None and choice.world == 1
+    assert choice is not None and choice.world_index == 1
 
 
 def test_an_opened_drawer_or_one_at_hand_costs_less(world: WorldState) -> None:
@@ -139,7 +139,7 @@ def test_plans_without_search_cost_their_length(world: WorldState) -> None:
                      (go("countertop_1"),))
     choice = ExpectedStepsSelector().choose(results, [{}, {}],
                                             context=SelectionContext(world, None))
-    assert choice is not None and choice.world == 1 and "no search" in choice.reason
+    assert choice is not None and choice.world_index == 1 and "no search" in choice.reason
 
 
 def test_no_usable_plan_gives_none(world: WorldState) -> None:
@@ -153,7 +153,7 @@ def test_without_context_expected_is_shortest(world: WorldState) -> None:
     results = solved((go("drawer_1"), go("countertop_1")), (go("countertop_1"),))
     a = ExpectedStepsSelector().choose(results, [{}, {}])
     b = ShortestPlanSelector().choose(results, [{}, {}], context=SelectionContext(world, None))
-    assert a is not None and b is not None and a.world == b.world == 1
+    assert a is not None and b is not None and a.world_index == b.world_index == 1
 
 
 def test_agent_wins_a_real_game_with_prior_and_expected(tmp_path: Path) -> None:
@@ -244,7 +244,7 @@ def test_shortest_ties_go_to_the_earliest_world(world: WorldState) -> None:
     two = (go("drawer_1"), go("countertop_1"))
     results = [PlanResult(PlanStatus.TIMEOUT), *solved((go("coffeemachine_1"), *two), two, two)]
     choice = ShortestPlanSelector().choose(results, [{}, {}, {}, {}])
-    assert choice is not None and (choice.world, choice.plan) == (2, two)
+    assert choice is not None and (choice.world_index, choice.plan) == (2, two)
     assert choice.reason == "shortest of 3 plans (2 steps)"
 
 
@@ -254,7 +254,7 @@ def test_expected_ties_go_to_the_shorter_plan_then_the_earliest_world(world: Wor
     one, other = (go("countertop_1"),), (go("drawer_1"),)
     choice = ExpectedStepsSelector().choose(solved((go("drawer_1"), go("countertop_1")), one,
                                                    other), [{}, {}, {}], context=context)
-    assert choice is not None and (choice.world, choice.plan) == (1, one)
+    assert choice is not None and (choice.world_index, choice.plan) == (1, one)
     assert choice.reason == "expected 1.00 steps of 3 plans: no search"
     # The same expected search cost, found through plans of different length: the shorter
     # plan wins however the worlds are ordered.
@@ -264,7 +264,7 @@ def test_expected_ties_go_to_the_shorter_plan_then_the_earliest_world(world: Wor
     longer = (*look, go("coffeemachine_1"))
     for results, shorter_world in ((solved(longer, look), 1), (solved(look, longer), 0)):
         choice = ExpectedStepsSelector().choose(results, worlds, context=context)
-        assert choice is not None and choice.world == shorter_world
+        assert choice is not None and choice.world_index == shorter_world
 
 
 def _open(r: str) -> Action:

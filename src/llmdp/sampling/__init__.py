@@ -5,6 +5,6 @@ a location prior fitted on train games (`location_prior`), `llm` asks a chat mod
 LLM-DP, made cheap).
 """
 
-from llmdp.sampling.base import BeliefSampler, World, dedupe
+from llmdp.sampling.base import BeliefSampler, Sample, dedupe
 
-__all__ = ["BeliefSampler", "World", "dedupe"]
+__all__ = ["BeliefSampler", "Sample", "dedupe"]

@@ -13,17 +13,18 @@ import random
 from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
+from llmdp.world.base import Sample
+
 if TYPE_CHECKING:
     from llmdp.episode import LLMCall
     from llmdp.parts import Parts
     from llmdp.pddl.goal import Goal
     from llmdp.world.base import WorldModel
 
-World = dict[str, str]  # placeholder object -> the place it is assumed to be in
 Beliefs = Mapping[str, frozenset[str]]
 
 
-def dedupe(worlds: list[World]) -> list[World]:
+def dedupe(worlds: list[Sample]) -> list[Sample]:
     """Distinct worlds in first-seen order."""
     seen: set[tuple[tuple[str, str], ...]] = set()
     unique = []
@@ -56,5 +57,5 @@ class BeliefSampler:
         """Placeholder -> place -> probability, or None when worlds are drawn uniformly."""
         return None
 
-    def sample(self, beliefs: Beliefs, n: int, rng: random.Random) -> list[World]:
+    def sample(self, beliefs: Beliefs, n: int, rng: random.Random) -> list[Sample]:
         raise NotImplementedError

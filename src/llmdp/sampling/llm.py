@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING
 
 from llmdp.episode import LLMCall
 from llmdp.llm.client import ChatModel
-from llmdp.sampling.base import Beliefs, BeliefSampler, World, dedupe
+from llmdp.sampling.base import Beliefs, BeliefSampler, Sample, dedupe
 from llmdp.world.base import PLACEHOLDER_MARK
 
 if TYPE_CHECKING:
@@ -236,7 +236,7 @@ class LLMSampler(BeliefSampler):
         self._rankings: dict[str, tuple[str, ...]] = {}
         self._calls: list[LLMCall] = []
         self._demoted: list[str] = []
-        self._offered: dict[tuple, list[World]] = {}  # W's fingerprint -> the worlds offered
+        self._offered: dict[tuple, list[Sample]] = {}  # W's fingerprint -> the worlds offered
 
     @classmethod
     def build(cls, parts: Parts) -> LLMSampler:
@@ -257,7 +257,7 @@ class LLMSampler(BeliefSampler):
         calls, self._calls = self._calls, []
         return calls
 
-    def sample(self, beliefs: Beliefs, n: int, rng: random.Random) -> list[World]:
+    def sample(self, beliefs: Beliefs, n: int, rng: random.Random) -> list[Sample]:
         live = {obj: sorted(cands) for obj, cands in sorted(beliefs.items()) if cands}
         if not live:
             return [{}]
@@ -279,7 +279,7 @@ class LLMSampler(BeliefSampler):
         self._offered[fingerprint] = worlds
         return worlds
 
-    def _demote(self, worlds: list[World]) -> None:
+    def _demote(self, worlds: list[Sample]) -> None:
         """Back here with nothing learned: what these worlds assumed led nowhere."""
         used = list(dict.fromkeys(r for world in worlds for r in world.values()))
         here = self._world.here() if self._world is not None else frozenset()

@@ -14,7 +14,7 @@ from collections import Counter
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Protocol
 
-from llmdp.sampling.base import Beliefs, BeliefSampler, World
+from llmdp.sampling.base import Beliefs, BeliefSampler, Sample
 
 if TYPE_CHECKING:
     from llmdp.parts import Parts
@@ -90,7 +90,7 @@ class PriorSampler(BeliefSampler):
             marginals[obj] = {r: w / total for r, w in weights.items()}
         return marginals
 
-    def sample(self, beliefs: Beliefs, n: int, rng: random.Random) -> list[World]:
+    def sample(self, beliefs: Beliefs, n: int, rng: random.Random) -> list[Sample]:
         if not beliefs:
             return [{}]
         marginals = self.marginals(beliefs)
@@ -130,7 +130,7 @@ def _group_options(
     return options
 
 
-def _merge(parts) -> World:
+def _merge(parts) -> Sample:
     return {obj: r for placement, _ in parts for obj, r in placement}
 
 
@@ -141,9 +141,9 @@ def _gumbel(rng: random.Random) -> float:
     return -math.log(-math.log(u))
 
 
-def _draw_one_at_a_time(options, n: int, rng: random.Random) -> list[World]:
+def _draw_one_at_a_time(options, n: int, rng: random.Random) -> list[Sample]:
     """For huge joints: independent weighted draws per group, repeats rejected."""
-    worlds: list[World] = []
+    worlds: list[Sample] = []
     seen: set[tuple] = set()
     for _ in range(20 * n):
         parts = [rng.choices(opts, weights=[w for _, w in opts])[0] for opts in options]

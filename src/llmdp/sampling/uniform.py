@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import random
 
-from llmdp.sampling.base import Beliefs, BeliefSampler, World, dedupe
+from llmdp.sampling.base import Beliefs, BeliefSampler, Sample, dedupe
 
 
 class RandomSampler(BeliefSampler):
@@ -12,7 +12,7 @@ class RandomSampler(BeliefSampler):
 
     name = "random"
 
-    def sample(self, beliefs: Beliefs, n: int, rng: random.Random) -> list[World]:
+    def sample(self, beliefs: Beliefs, n: int, rng: random.Random) -> list[Sample]:
         if not beliefs:
             return [{}]
         options = {obj: sorted(candidates) for obj, candidates in sorted(beliefs.items())}

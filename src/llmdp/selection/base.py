@@ -16,15 +16,16 @@ from llmdp.planners.base import PlanResult
 
 if TYPE_CHECKING:
     from llmdp.parts import Parts
-    from llmdp.sampling.base import BeliefSampler, World
-    from llmdp.world.base import WorldModel
+    from llmdp.sampling.base import BeliefSampler
+    from llmdp.world.base import Sample, WorldModel
 
 
 @dataclass(frozen=True)
 class Choice:
-    """The selected plan: the index of its sampled world, the plan, and why."""
+    """The selected plan: the index of its sampled world in the batch planned, the plan, and
+    why."""
 
-    world: int
+    world_index: int
     plan: tuple[Action, ...]
     reason: str
 
@@ -57,7 +58,7 @@ class ActionSelector:
     def choose(
         self,
         results: Sequence[PlanResult],
-        worlds: Sequence[World],
+        worlds: Sequence[Sample],
         context: SelectionContext | None = None,
     ) -> Choice | None:
         raise NotImplementedError

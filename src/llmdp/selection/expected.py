@@ -8,10 +8,9 @@ from typing import TYPE_CHECKING
 
 from llmdp.pddl.model import Action
 from llmdp.planners.base import PlanResult, PlanStatus
-from llmdp.sampling.base import World
 from llmdp.selection.base import ActionSelector, Choice, SelectionContext
 from llmdp.selection.shortest import ShortestPlanSelector
-from llmdp.world.base import is_placeholder
+from llmdp.world.base import Sample, is_placeholder
 
 if TYPE_CHECKING:
     from llmdp.world.base import WorldModel
@@ -51,7 +50,7 @@ class ExpectedStepsSelector(ActionSelector):
     def choose(
         self,
         results: Sequence[PlanResult],
-        worlds: Sequence[World],
+        worlds: Sequence[Sample],
         context: SelectionContext | None = None,
     ) -> Choice | None:
         solved = [
@@ -78,7 +77,7 @@ class ExpectedStepsSelector(ActionSelector):
     def expected_steps(
         self,
         plan: Sequence[Action],
-        world: World,
+        world: Sample,
         marginals: Mapping[str, Mapping[str, float]],
         context: SelectionContext,
     ) -> tuple[float, str]:
@@ -93,7 +92,7 @@ class ExpectedStepsSelector(ActionSelector):
         return look + (1 - p) * later, f"look in {where} (p={p:.2f}, {look} to look)"
 
 
-def _first_look(plan: Sequence[Action], world: World) -> tuple[int, str] | None:
+def _first_look(plan: Sequence[Action], world: Sample) -> tuple[int, str] | None:
     """(index of the plan's first step on a sought object, the receptacle it assumes)."""
     for t, action in enumerate(plan):
         sought = next((x for x in action.args if is_placeholder(x)), None)
@@ -103,7 +102,7 @@ def _first_look(plan: Sequence[Action], world: World) -> tuple[int, str] | None:
     return None
 
 
-def _look_first(plan: tuple[Action, ...], world: World, state: WorldModel
+def _look_first(plan: tuple[Action, ...], world: Sample, state: WorldModel
                 ) -> tuple[Action, ...]:
     """The look a plan skips put back in front of its first step on an unseen object."""
     found = _first_look(plan, world)
@@ -113,7 +112,7 @@ def _look_first(plan: tuple[Action, ...], world: World, state: WorldModel
     return state.look_first(plan, first, where)
 
 
-def _deferrable(plan: Sequence[Action], world: World, state: WorldModel) -> int:
+def _deferrable(plan: Sequence[Action], world: Sample, state: WorldModel) -> int:
     """How many leading bare moves can wait until after the first look (0: none)."""
     found = _first_look(plan, world)
     if found is None:

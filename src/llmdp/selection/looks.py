@@ -11,9 +11,8 @@ from collections.abc import Sequence
 
 from llmdp.pddl.model import Action
 from llmdp.planners.base import PlanResult
-from llmdp.sampling.base import World
 from llmdp.selection.base import Choice
-from llmdp.world.base import WorldModel, is_placeholder
+from llmdp.world.base import Sample, WorldModel, is_placeholder
 
 
 def uses_placeholder(action: Action) -> bool:
@@ -21,14 +20,14 @@ def uses_placeholder(action: Action) -> bool:
     return any(is_placeholder(arg) for arg in action.args)
 
 
-def look_for(action: Action, world: WorldModel, sample: World) -> Action:
+def look_for(action: Action, world: WorldModel, sample: Sample) -> Action:
     """Look at the place where the sampled world puts the first unseen object `action` uses."""
     obj = next(a for a in action.args if is_placeholder(a))
     return world.look_step(sample.get(obj, action.args[-1]))
 
 
 def verify_choice(
-    world: WorldModel, results: Sequence[PlanResult], worlds: Sequence[World], describe
+    world: WorldModel, results: Sequence[PlanResult], worlds: Sequence[Sample], describe
 ) -> Choice | None:
     """When sampled worlds already satisfy the goal (empty plans), go and look where they say.
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from llmdp.planners.base import PlanResult, PlanStatus
-from llmdp.sampling.base import World
 from llmdp.selection.base import ActionSelector, Choice, SelectionContext
+from llmdp.world.base import Sample
 
 
 class ShortestPlanSelector(ActionSelector):
@@ -17,7 +17,7 @@ class ShortestPlanSelector(ActionSelector):
     def choose(
         self,
         results: Sequence[PlanResult],
-        worlds: Sequence[World],
+        worlds: Sequence[Sample],
         context: SelectionContext | None = None,  # unused: the paper's rule needs no context
     ) -> Choice | None:
         solved = [
