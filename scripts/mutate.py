@@ -38,7 +38,7 @@ GROUPS: dict[str, tuple[list[str], list[str]]] = {
               ["tests/envs/alfworld/test_world.py", "tests/envs/alfworld/test_observe.py",
                "tests/selection", "tests/sampling"]),
     "goal": (["src/llmdp/pddl/goal.py"],
-             ["tests/pddl/test_pddl_goal.py", "tests/pddl/test_hostile_goals.py",
+             ["tests/pddl/test_goal.py", "tests/pddl/test_hostile_goals.py",
               "tests/envs/alfworld/test_goals.py"]),
     "records": (["src/llmdp/eval/records.py"],
                 ["tests/eval/test_records.py", "tests/eval/test_damaged_run_folders.py"]),

@@ -38,11 +38,6 @@ class Game:
     def split(self) -> str:
         return self.name.split("/", 1)[0]
 
-    @property
-    def slug(self) -> str:
-        """A file-name-safe id (for traces)."""
-        return self.name.replace("/", "__")
-
 
 @dataclass(frozen=True)
 class Reset:

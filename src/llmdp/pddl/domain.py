@@ -46,11 +46,6 @@ class PlanningDomain:
     def _action_by_lower(self) -> dict[str, str]:
         return {n.lower(): n for n in self.action_parameters}
 
-    @property
-    def action_names(self) -> tuple[str, ...]:
-        """Action names exactly as plans spell them."""
-        return tuple(self.action_parameters)
-
     def canonical_predicate(self, name: str) -> str | None:
         """The domain's spelling of a predicate name given in any case, or None if unknown."""
         return self._predicate_by_lower.get(name.lower())

@@ -1,9 +1,9 @@
 """ALFWorld observation text -> what was seen where: pure functions, tested on real game output.
 
 Every sentence shape below was collected from real train/valid_train games
-(tests/world/fixtures/observations.jsonl) and is spelled by the ``grammar`` of each game file, which
-is the same in every game of the data. Names keep ALFWorld's spelling (``"cabinet 6"``); the world
-state converts them to PDDL constants.
+(tests/envs/alfworld/fixtures/observations.jsonl) and is spelled by the ``grammar`` of each
+game file, which is the same in every game of the data. Names keep ALFWorld's spelling
+(``"cabinet 6"``); the world state converts them to PDDL constants.
 
 ``parse_observation`` never raises on a string: text it does not know comes back as
 ``Kind.UNKNOWN``. ``parse_scene`` and ``parse_task`` raise ``ObservationError`` when the sentence

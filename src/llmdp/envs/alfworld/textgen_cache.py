@@ -12,8 +12,8 @@ three at ~80% of a step (54 ms -> 4 ms here once removed). All three are safe to
 - the grammar's own expressions only read the bound entities (`{o.name}`, `{r.name or r.id}`,
   `{o.indefinite + ' ' + o.name}`), so the bindings are copied one level deep, not cloned.
 
-tests/envs/test_fast_engine.py checks that every observation and admissible command is the same
-with and without this module; `llmdp replay --no-fast-engine` runs TextWorld as shipped.
+tests/envs/alfworld/test_fast_engine.py checks that every observation and admissible command
+is the same with and without this module; `llmdp replay --no-fast-engine` runs TextWorld as shipped.
 """
 
 from __future__ import annotations

@@ -26,7 +26,6 @@ from llmdp.world.base import PLACEHOLDER_MARK
 
 HEAT = {"roasted": "oven", "fried": "stove", "grilled": "bbq"}
 INVENTORY = "inventory"  # a place an unseen item may be while the inventory was never shown
-CAPACITY_UNKNOWN = 9
 
 
 class KitchenWorld(WorldUpdates, LookRules):
