@@ -42,3 +42,28 @@ class ConfigError(LLMDPError):
 
 class WriteError(LLMDPError):
     """A file could not be written: a full disk, a read-only file system, a folder in the way."""
+
+
+class GoalTooHard(PlannerError):
+    """Checking a goal would try more bindings than the simulator's budget (MAX_BINDINGS)."""
+
+
+class BeliefError(LLMDPError):
+    """W or B was asked something that cannot fit them (a bad sample, an unknown action)."""
+
+
+class ObservationError(LLMDPError):
+    """A text the agent relies on (the first observation) lacks the sentence it should hold."""
+
+
+class RepeatedFailures(LLMDPError):
+    """K episodes in a row failed with the same error: the run stops (exit 1)."""
+
+    def __init__(self, count: int, error: str) -> None:
+        super().__init__(f"stopped after {count} episodes in a row failed with the same error: "
+                         f"{error}")
+        self.count, self.error = count, error
+
+
+class ReportError(LLMDPError):
+    """A run folder to report on is missing, empty or unreadable."""

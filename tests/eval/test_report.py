@@ -12,8 +12,9 @@ from pathlib import Path
 import pytest
 
 from llmdp.cli import report as report_cli
+from llmdp.errors import ReportError
 from llmdp.eval import report
-from llmdp.eval.tables import ReportError, summarize
+from llmdp.eval.tables import summarize
 from tests.eval.conftest import LLMDP_RUNS, PAYLOAD, REACT_RUN, hostile_run
 
 

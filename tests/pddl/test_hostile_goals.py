@@ -9,9 +9,8 @@ import pytest
 
 from llmdp.envs.alfworld.domain import type_facts
 from llmdp.envs.alfworld.planning import DOMAIN
-from llmdp.errors import GoalError
+from llmdp.errors import GoalError, GoalTooHard
 from llmdp.pddl.model import Action, Atom, Problem
-from llmdp.pddl.simulate import GoalTooHard
 from llmdp.planners.base import PlanResult, PlanStatus
 from llmdp.planners.compile import goal_disjuncts
 from llmdp.selection.polish import eliminate_actions

@@ -16,7 +16,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Protocol, Self
+from typing import TYPE_CHECKING, Any, Protocol
 
 if TYPE_CHECKING:
     from llmdp.language.base import GoalPrompt
@@ -87,53 +87,6 @@ class GameEnv(Protocol):
     def step(self, command: str) -> Step: ...
 
     def close(self) -> None: ...
-
-
-class EngineBase:
-    """What every TextWorld-backed `GameEnv` shares: its game and step limit, the episode's
-    bookkeeping (steps taken, over or not, truncation at the limit), and a `close` that releases
-    the engine once (also as a context manager). Subclasses start ``_env`` in `reset`."""
-
-    def __init__(self, game: Game, step_limit: int) -> None:
-        if step_limit < 1:
-            raise ValueError("step_limit must be at least 1")
-        self.game = game
-        self.step_limit = step_limit
-        self._env: Any = None
-        self._steps = 0
-        self._done = True
-
-    def _started(self) -> None:
-        """A new episode: no step taken, not over."""
-        self._steps, self._done = 0, False
-
-    def _check_playing(self) -> None:
-        if self._env is None or self._done:
-            raise RuntimeError("step() called before reset() or after the episode ended")
-
-    def _counted(self, terminated: bool) -> bool:
-        """Count one step; whether it reached the step limit (truncated) without ending."""
-        self._steps += 1
-        truncated = not terminated and self._steps >= self.step_limit
-        self._done = terminated or truncated
-        return truncated
-
-    @property
-    def steps(self) -> int:
-        return self._steps
-
-    def close(self) -> None:
-        """Release the engine; safe to call twice."""
-        if self._env is not None:
-            self._env.close()
-            self._env = None
-        self._done = True
-
-    def __enter__(self) -> Self:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
 
 class Environment(ABC):

@@ -15,7 +15,7 @@ from collections.abc import Iterable
 
 from rich.console import Console
 
-from llmdp.errors import LLMDPError
+from llmdp.errors import RepeatedFailures
 from llmdp.eval.records import EpisodeResult
 
 FAILURE_KINDS = ("llm", "exception", "worker died")
@@ -64,15 +64,6 @@ def signature(error: str) -> str:
     """The error with what differs from game to game (paths, URLs, numbers) masked, so that
     one cause failing every game gives one signature."""
     return _VARIABLE.sub("#", error)
-
-
-class RepeatedFailures(LLMDPError):
-    """K episodes in a row failed with the same error: the run stops (exit 1)."""
-
-    def __init__(self, count: int, error: str) -> None:
-        super().__init__(f"stopped after {count} episodes in a row failed with the same error: "
-                         f"{error}")
-        self.count, self.error = count, error
 
 
 class FailureWatch:

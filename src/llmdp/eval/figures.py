@@ -16,7 +16,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from llmdp.errors import LLMDPError
+from llmdp.errors import LLMDPError, ReportError
 from llmdp.eval.labels import config_label, unique_labels
 from llmdp.eval.records import EpisodeResult, scan
 from llmdp.eval.run_folder import read_summary
@@ -44,10 +44,6 @@ def with_defaults(config: dict) -> dict:
     return kept
 RESULTS_FILE = "results.jsonl"
 CONFIG_FILE = "config.json"
-
-
-class ReportError(LLMDPError):
-    """A run folder to report on is missing, empty or unreadable."""
 
 
 @dataclass(frozen=True)

@@ -23,8 +23,7 @@ from rich.console import Console
 
 from llmdp.config import RunConfig, check_resume
 from llmdp.envs.contract import Game
-from llmdp.errors import WriteError
-from llmdp.eval.failures import RepeatedFailures
+from llmdp.errors import RepeatedFailures, WriteError
 from llmdp.eval.figures import Run
 from llmdp.eval.records import EpisodeResult
 from llmdp.eval.run_folder import RunFolder

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 
-from llmdp.errors import PlannerError
+from llmdp.errors import GoalTooHard, PlannerError
 from llmdp.pddl.domain import PlanningDomain
 from llmdp.pddl.model import Action, And, Atom, Equals, Exists, Formula, Not, Problem
 
@@ -56,10 +56,6 @@ def _free(f: Formula) -> set[str]:
 
 
 MAX_BINDINGS = 50_000  # candidate bindings one goal check may try (ALFWorld's: at most hundreds)
-
-
-class GoalTooHard(PlannerError):
-    """Checking a goal would try more bindings than MAX_BINDINGS."""
 
 
 class _GoalCheck:

@@ -13,8 +13,8 @@ import itertools
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
+from llmdp.errors import GoalTooHard
 from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not
-from llmdp.pddl.simulate import GoalTooHard
 
 Subtype = Callable[[str, str], bool]
 

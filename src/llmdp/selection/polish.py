@@ -10,9 +10,10 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from llmdp.errors import GoalTooHard
 from llmdp.pddl.domain import PlanningDomain
 from llmdp.pddl.model import Action, Problem
-from llmdp.pddl.simulate import GoalTooHard, satisfied, trajectory
+from llmdp.pddl.simulate import satisfied, trajectory
 
 
 def eliminate_actions(problem: Problem, plan: Sequence[Action],

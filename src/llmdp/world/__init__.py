@@ -4,6 +4,7 @@ Each environment implements the world model for its game (`envs/alfworld/world.p
 only relies on the protocol here and on the placeholder convention for unseen objects.
 """
 
-from llmdp.world.base import PLACEHOLDER_MARK, BeliefError, WorldModel, is_placeholder
+from llmdp.errors import BeliefError
+from llmdp.world.base import PLACEHOLDER_MARK, WorldModel, is_placeholder
 
 __all__ = ["PLACEHOLDER_MARK", "BeliefError", "WorldModel", "is_placeholder"]

@@ -13,16 +13,11 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Protocol
 
-from llmdp.errors import LLMDPError
 from llmdp.pddl.model import Action, Problem
 
 PLACEHOLDER_MARK = "_h"
 
 Sample = Mapping[str, str]  # placeholder -> the place a sampled world puts it
-
-
-class BeliefError(LLMDPError):
-    """W or B was asked something that cannot fit them (a bad sample, an unknown action)."""
 
 
 def is_placeholder(constant: str) -> bool:

@@ -11,8 +11,9 @@ from llmdp.envs.alfworld.goals import translate
 from llmdp.envs.alfworld.names import to_pddl
 from llmdp.envs.alfworld.observe import parse_task
 from llmdp.envs.alfworld.world import WorldState
+from llmdp.errors import BeliefError
 from llmdp.pddl.model import Action, Atom, Problem
-from llmdp.world.base import BeliefError, is_placeholder
+from llmdp.world.base import is_placeholder
 from tests.envs.alfworld.replay_commands import command_action
 from tests.support.alfred import parse_goal, problem_text, satisfied, validate_plan
 

@@ -16,7 +16,8 @@ from llmdp.envs.alfworld import STEP_LIMIT, textgen_cache, translate_cache
 from llmdp.envs.alfworld.commands import MOVE_TEMPLATE, put_template
 from llmdp.envs.alfworld.games import Game, find_game, read_game_file
 from llmdp.envs.alfworld.observe import NOTHING_HAPPENS, split_intro
-from llmdp.envs.contract import EngineBase, Reset, Step
+from llmdp.envs.contract import Reset, Step
+from llmdp.envs.engine_base import EngineBase
 from llmdp.errors import DataError
 
 DEFAULT_STEP_LIMIT = STEP_LIMIT

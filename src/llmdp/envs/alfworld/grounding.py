@@ -24,8 +24,8 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 
 from llmdp.envs.alfworld.domain import derived_facts, is_receptacle_class, is_subtype
+from llmdp.errors import GoalTooHard
 from llmdp.pddl.model import Atom, Equals, Problem
-from llmdp.pddl.simulate import GoalTooHard
 from llmdp.planners.compile import GOAL_ACTION, GOAL_PREDICATE, Disjunct, Literal, goal_disjuncts
 from llmdp.planners.ground_task import Cond, Effect, GroundTask, Schema, Unreachable, fluent_name
 

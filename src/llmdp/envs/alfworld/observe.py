@@ -16,7 +16,7 @@ import re
 from dataclasses import dataclass
 from enum import StrEnum
 
-from llmdp.errors import LLMDPError
+from llmdp.errors import ObservationError
 
 # ALFWorld names are a class word and an instance number: "alarmclock 2", "sinkbasin 1".
 _NAME = r"[a-z][a-z0-9]* \d+"
@@ -36,10 +36,6 @@ def split_intro(text: str) -> tuple[str, str]:
     scene = next((line.strip() for line in text.splitlines() if line.startswith(_SCENE_PREFIX)), "")
     match = _TASK_LINE.search(text)
     return scene, (match.group(1).strip() if match else "")
-
-
-class ObservationError(LLMDPError):
-    """A text the agent relies on (the first observation) lacks the sentence it should hold."""
 
 
 class Kind(StrEnum):

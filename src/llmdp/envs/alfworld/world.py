@@ -24,8 +24,9 @@ from llmdp.envs.alfworld.looking import LookRules
 from llmdp.envs.alfworld.names import to_pddl
 from llmdp.envs.alfworld.observe import Kind, Observation, parse_observation, parse_scene
 from llmdp.envs.alfworld.world_updates import WorldUpdates
+from llmdp.errors import BeliefError
 from llmdp.pddl.model import Action, Atom, Problem
-from llmdp.world.base import PLACEHOLDER_MARK, BeliefError
+from llmdp.world.base import PLACEHOLDER_MARK
 
 NOTHING_SEEN = "(nothing seen yet)"
 

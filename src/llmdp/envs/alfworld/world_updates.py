@@ -13,8 +13,9 @@ from llmdp.envs.alfworld.domain import ACTION_NAMES
 from llmdp.envs.alfworld.names import to_pddl
 from llmdp.envs.alfworld.observe import Kind, Observation
 from llmdp.envs.alfworld.vocabulary import class_of
+from llmdp.errors import BeliefError
 from llmdp.pddl.model import Action
-from llmdp.world.base import BeliefError, is_placeholder
+from llmdp.world.base import is_placeholder
 
 
 class WorldUpdates:

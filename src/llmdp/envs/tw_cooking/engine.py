@@ -13,7 +13,8 @@ import re
 import warnings
 from pathlib import Path
 
-from llmdp.envs.contract import EngineBase, Game, Reset, Step
+from llmdp.envs.contract import Game, Reset, Step
+from llmdp.envs.engine_base import EngineBase
 from llmdp.envs.tw_cooking import STEP_LIMIT
 from llmdp.envs.tw_cooking.games import find_game, read_game_json
 from llmdp.envs.tw_cooking.observe import parse_observation
