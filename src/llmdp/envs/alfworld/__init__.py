@@ -14,6 +14,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from llmdp.envs.alfworld.games import TASK_TYPES
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
 
 if TYPE_CHECKING:
@@ -34,7 +35,7 @@ class Alfworld(Environment):
     title = "ALFWorld"
     splits = ("valid_unseen", "valid_seen", "valid_train", "train")
     default_split = "valid_unseen"
-    task_types = ("clean", "cool", "examine", "heat", "put", "puttwo")
+    task_types = TASK_TYPES
     default_step_limit = STEP_LIMIT
     example_commands = ("go to fridge 1", "open fridge 1", "take egg 1 from countertop 1",
                         "move egg 1 to garbagecan 1", "heat egg 1 with microwave 1",
