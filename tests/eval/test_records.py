@@ -94,7 +94,8 @@ GOOD = {"game": "g", "task_type": "put", "success": True, "steps": 3}
     {"llm_tokens": -3}, {"prompt_tokens": "9"}, {"completion_tokens": 1.5},
     {"planner_calls": -1}, {"seed": "1"}, {"seed": 1.0}, {"planner_s": True},
     {"planner_s": "0.5"}, {"wall_s": -0.1}, {"wall_s": float("inf")},
-    {"planner_s": float("nan")},
+    {"planner_s": float("nan")}, {"steps": 10**400}, {"llm_tokens": 10**400},
+    {"prompt_tokens": 10**13}, {"wall_s": 1.7e308}, {"planner_s": 1e10}, {"seed": 10**400},
 ], ids=lambda change: "-".join(f"{k}={v!r}" for k, v in change.items()))
 def test_a_field_of_the_wrong_type_or_range_is_no_record(change: dict) -> None:
     assert checked_result(GOOD) is not None

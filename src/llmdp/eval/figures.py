@@ -264,6 +264,13 @@ def load_run(path: Path) -> Run:
     except LLMDPError as exc:
         raise ReportError(str(exc)) from None
     results = found.results
+    if not results and found.damaged:
+        raise ReportError(
+            f"{results_file} holds no readable episode ({found.damaged} damaged line"
+            f"{'s' * (found.damaged != 1)}: not JSON, a field of the wrong type or a number out "
+            f"of range): `llmdp eval --out {path}` drops them and plays those games again, or "
+            "leave this folder out"
+        )
     if not results:
         raise ReportError(
             f"{results_file} holds no finished episode yet: let `llmdp eval --out {path}` "

@@ -1,13 +1,23 @@
-"""Row names for tables: a short label from a run's configuration, made unique across rows."""
+"""Row names for tables: a short label from a run's configuration, made unique across rows.
+
+A label (or the folder name in its place) is someone's text: it is made `printable` here, once,
+before any table, terminal or plot shows it.
+"""
 
 from __future__ import annotations
 
 import json
 from collections.abc import Sequence
 
+from llmdp.printable import printable
+
 
 def config_label(config: dict, fallback: str = "run") -> str:
     """A short name for a configuration: "LLM-DP (offline, random, n=3)", "ReAct (gpt-4o)"."""
+    return printable(_label(config, fallback), lines=False)
+
+
+def _label(config: dict, fallback: str) -> str:
     if not config:
         return fallback
     if config.get("label"):
@@ -45,7 +55,8 @@ def unique_labels(configs: Sequence[dict], fallbacks: Sequence[str]) -> list[str
         differing = [k for k in keys if len({_text(configs[i].get(k)) for i in same}) > 1]
         for i in same:
             extra = "; ".join(f"{k}={_text(configs[i].get(k))}" for k in differing)
-            result[i] = f"{label} [{extra}]" if extra else f"{label} [{fallbacks[i]}]"
+            extra = extra or fallbacks[i]
+            result[i] = f"{label} [{printable(extra, lines=False)}]"
     return result
 
 

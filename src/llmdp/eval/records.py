@@ -2,9 +2,10 @@
 
 The file is the run's source of truth: resuming skips games already recorded. This module is
 its one reader, and it trusts nothing: a line cut short by a crash, a line that is not JSON,
-not an object, or has a field of the wrong type, and a second line for a game already recorded
-(two runs on one folder before the lock) are all skipped on read (`scan` counts them) and
-dropped by `repair`. A results path that is a folder or a device is one clear error.
+not an object, or has a field of the wrong type or a number out of range, and a second line
+for a game already recorded (two runs on one folder before the lock) are all skipped on read
+(`scan` counts them) and dropped by `repair`. A results path that is a folder or a device is
+one clear error.
 """
 
 from __future__ import annotations
@@ -53,6 +54,9 @@ class EpisodeResult:
 _REQUIRED = ("game", "task_type", "success", "steps")
 _COUNTS = ("steps", "llm_tokens", "prompt_tokens", "completion_tokens", "planner_calls")
 _SECONDS = ("planner_s", "wall_s")
+# Beyond any real episode, and small enough that sums and means of a million stay finite floats.
+MAX_COUNT = 10**12
+MAX_SECONDS = 1e9
 
 
 def checked_result(data: Any) -> EpisodeResult | None:
@@ -66,15 +70,15 @@ def checked_result(data: Any) -> EpisodeResult | None:
         return None
     if not (get("error") is None or isinstance(get("error"), str)):
         return None
-    if not all(type(get(k, 0)) is int and get(k, 0) >= 0 for k in _COUNTS):
+    if not all(type(get(k, 0)) is int and 0 <= get(k, 0) <= MAX_COUNT for k in _COUNTS):
         return None
-    if type(get("seed", 1)) is not int:
+    if type(get("seed", 1)) is not int or abs(get("seed", 1)) > MAX_COUNT:
         return None
     for k in _SECONDS:
         value = get(k, 0.0)
         if isinstance(value, bool) or not isinstance(value, int | float):
             return None
-        if not (math.isfinite(value) and value >= 0):
+        if not (math.isfinite(value) and 0 <= value <= MAX_SECONDS):
             return None
     return EpisodeResult.from_dict(scrub(data))
 

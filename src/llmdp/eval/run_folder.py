@@ -33,7 +33,7 @@ def read_summary(folder: Path) -> dict:
     derived from the results, so nothing is lost: the next `llmdp eval` rewrites it)."""
     try:
         data = json.loads((Path(folder) / SUMMARY).read_text(encoding="utf-8"))
-    except (OSError, ValueError):
+    except (OSError, ValueError, RecursionError):  # RecursionError: nested too deep
         return {}
     return data if isinstance(data, dict) else {}
 
