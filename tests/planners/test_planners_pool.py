@@ -112,3 +112,13 @@ def test_a_bad_memory_cap_in_the_environment_stops_the_run_in_one_line(value, mo
     err = capsys.readouterr().err
     assert code == 2 and "LLMDP_PLANNER_MEMORY_MB" in err and "Traceback" not in err
     assert not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize("value", ["\u00b2", "\u0663", "1" * 5000])
+def test_a_memory_cap_in_other_digits_is_refused_too(value, monkeypatch) -> None:
+    from llmdp.errors import ConfigError
+    from llmdp.planners.pool import memory_from_env
+
+    monkeypatch.setenv("LLMDP_PLANNER_MEMORY_MB", value)
+    with pytest.raises(ConfigError, match="LLMDP_PLANNER_MEMORY_MB=.* is not a whole number"):
+        memory_from_env()

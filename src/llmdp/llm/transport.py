@@ -16,6 +16,8 @@ import time
 from collections.abc import Callable, Iterator
 from typing import Any, TypeVar
 
+from llmdp.numbers import is_whole_number
+
 T = TypeVar("T")
 
 MAX_ANSWER_BYTES = 2 * 1024 * 1024  # a chat answer of a few hundred tokens is a few kB
@@ -112,7 +114,7 @@ class BoundedHTTP:
 
     def _on_response(self, response: Any) -> None:
         length = response.headers.get("content-length", "")
-        if length.isdigit() and int(length) > self.max_bytes:
+        if is_whole_number(length) and int(length) > self.max_bytes:
             raise AnswerTooLarge(f"an answer of {int(length)} bytes, over the {self.max_bytes} "
                                  "bytes llmdp reads")
         response.stream = _capped(response.stream, self.max_bytes, self.deadline)

@@ -29,6 +29,7 @@ from multiprocessing.connection import Connection, wait
 from pathlib import Path
 
 from llmdp.errors import ConfigError, PlannerError
+from llmdp.numbers import is_whole_number
 from llmdp.pddl.model import Problem
 from llmdp.planners import DEFAULT_PLANNER
 from llmdp.planners._lapkt import remove_plan_file
@@ -115,7 +116,7 @@ def memory_from_env() -> int:
     text = os.environ.get("LLMDP_PLANNER_MEMORY_MB", "").strip()
     if not text:
         return DEFAULT_MEMORY_MB
-    if not text.isdigit() or len(text) > 9:
+    if not is_whole_number(text, max_digits=9):
         raise ConfigError(f"LLMDP_PLANNER_MEMORY_MB={text[:40]!r} is not a whole number of MB: "
                           f"set it to e.g. {DEFAULT_MEMORY_MB} (0 for no cap) or unset it")
     return int(text)

@@ -55,6 +55,10 @@ def test_slugs_round_trip_and_custom_names() -> None:
     ("recipe=0", "recipe=0: choose 1 to 5"),
     ("recipe=2,take=3", "take=3: choose 0 to recipe (2)"),
     ("recipe=two", "recipe needs a whole number"),
+    ("recipe=\u00b2", "recipe needs a whole number"),  # "²".isdigit(), but int("²") fails
+    ("recipe=1,take=\u00b9", "take needs a whole number"),
+    ("recipe=" + "1" * 5000, "recipe needs a whole number"),  # int() takes 4300 digits
+    ("r" + "1" * 5000 + "-t1-g1", "recipe needs a whole number"),
     ("open=no", "open is a switch"),
     ("--recipe 2 3", "stray value '3'"),
     ("", "empty tw-cooking settings"),
@@ -84,6 +88,9 @@ def test_seed_ranges_by_name() -> None:
     ("seeds:a-b", "'a-b' is not a seed or a range"),
     ("seeds:9-3", "low to high"),
     ("seeds:1-999999999", "over 100000 games"),
+    ("seeds:" + "7" * 5000, "is not a seed or a range"),
+    ("seeds:1-" + "7" * 5000, "is not a seed or a range"),
+    ("seeds:\u0663", "is not a seed or a range"),  # an Arabic-Indic 3: not written as a seed
 ])
 def test_bad_splits_name_the_choices(split: str, message: str) -> None:
     with pytest.raises(ConfigError, match=message):

@@ -35,6 +35,7 @@ from llmdp.envs.tw_cooking.vocabulary import (
     FURNITURE,
     MEAL,
 )
+from llmdp.numbers import is_whole_number
 
 __all__ = [
     "LOSING", "NO_EFFECT", "REPORTS", "Item", "Kind", "Observation", "Recipe", "RoomView",
@@ -138,7 +139,7 @@ def score_delta(text: str) -> int:
         return 0
     word = m.group("n").lower()
     # Inform spells small numbers out; an unknown word still means a change of at least one.
-    n = int(word) if word.isdigit() and len(word) < 10 else _NUMBERS.get(word, 1)
+    n = int(word) if is_whole_number(word, max_digits=9) else _NUMBERS.get(word, 1)
     return n if m.group("way") == "up" else -n
 
 

@@ -13,12 +13,13 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 from llmdp.errors import ConfigError
+from llmdp.numbers import is_whole_number
 
 GO_CHOICES = (1, 6, 9, 12)  # TextWorld's: rooms in the house
 MAX_RECIPE = 5
 SKILLS = ("open", "cook", "cut", "drop")  # the boolean settings, in the slug's order
 KEYS = ("recipe", "take", "go", *SKILLS)
-SLUG = re.compile(r"r(\d+)-t(\d+)-g(\d+)((?:-[a-z]+)*)")
+SLUG = re.compile(r"r([0-9]+)-t([0-9]+)-g([0-9]+)((?:-[a-z]+)*)")
 
 
 @dataclass(frozen=True)
@@ -123,11 +124,11 @@ def _from_pairs(spec: str, pairs: list[tuple[str, str]]) -> CookingSettings:
                 raise ConfigError(f"tw-cooking settings {spec!r}: {key} is a switch; write "
                                   f"'{key}' to turn it on, leave it out to turn it off")
             values[key] = True
-        elif not value.strip().isdigit():
+        elif not is_whole_number(value.strip()):
             raise ConfigError(f"tw-cooking settings {spec!r}: {key} needs a whole number "
                               f"(e.g. {key}=1)")
         else:
-            values[key] = int(value)
+            values[key] = int(value.strip())
     return CookingSettings(**values)
 
 
@@ -162,7 +163,7 @@ def split_seeds(split: str) -> list[int]:
         raise ConfigError(f"unknown tw-cooking split {name!r}: choose {SPLIT_HELP}")
     seeds: set[int] = set()
     for part in name[len(SEEDS_PREFIX):].split(","):
-        match = re.fullmatch(r"\s*(\d+)\s*(?:-\s*(\d+)\s*)?", part)
+        match = re.fullmatch(r"\s*([0-9]{1,18})\s*(?:-\s*([0-9]{1,18})\s*)?", part)
         if not match:
             raise ConfigError(f"tw-cooking split {name!r}: {part.strip()!r} is not a seed or a "
                               "range; write seeds:201-300, seeds:7 or seeds:1,5,9")

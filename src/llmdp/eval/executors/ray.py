@@ -28,6 +28,7 @@ from llmdp.errors import ConfigError, DataError, LLMDPError
 from llmdp.eval.episodes import failed_result
 from llmdp.eval.executors.base import Executor, OnResult, plain
 from llmdp.eval.records import EpisodeResult
+from llmdp.numbers import is_whole_number
 from llmdp.planners._lapkt import silence_stdout_for_good  # loads no native code
 from llmdp.registry import ENVIRONMENTS
 
@@ -131,7 +132,7 @@ def check_address(address: str | None) -> None:
         return
     hostport = address.split("://", 1)[-1].rstrip("/")
     host, sep, port = hostport.rpartition(":")
-    if not sep or not port.isdigit():
+    if not sep or not is_whole_number(port, max_digits=5):
         raise ConfigError(f"--ray-address {address!r} is not host:port, ray://host:port, auto "
                           "or local: pass one of those")
     try:
