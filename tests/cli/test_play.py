@@ -170,3 +170,12 @@ def test_a_cooking_game_is_played_by_name_with_its_own_help() -> None:
     text = out.getvalue()
     assert "`examine cookbook`" in text and "go to fridge 1" not in text
     assert "hint: " in text and f"You won in {len(commands)} steps." in text
+
+
+def test_echoed_input_and_game_text_carry_no_terminal_escapes(data_dir: Path) -> None:
+    """`play < file` echoes each line: a window title (OSC 0), a clipboard write (OSC 52) or a
+    screen clear in the file never reaches the terminal."""
+    code, out = session(data_dir, ["\x1b]0;owned\x07look\x1b]52;c;ZXZpbA==\x07",
+                                   "\x1b[2J\x1b[Hquit"])
+    assert code == 1 and "look" in out and "quit" in out
+    assert not any(c in out for c in "\x1b\x07\x9b\x9d"), repr(out)

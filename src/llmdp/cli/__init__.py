@@ -27,10 +27,12 @@ HELP = {
 
 
 def one_line(text: str) -> str:
-    """An error as one line, cleaned of secrets: what the terminal (and its logs) get."""
+    """An error as one line, cleaned of secrets and control characters: what the terminal
+    (and its logs) get."""
+    from llmdp.printable import printable
     from llmdp.redact import clean_text
 
-    return clean_text(" ".join(text.split()))
+    return clean_text(" ".join(printable(text, lines=False).split()))
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -18,6 +18,7 @@ from typing import TextIO
 from llmdp.config import DEFAULTS, add_run_options, check_values
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
 from llmdp.errors import LLMDPError
+from llmdp.printable import printable
 from llmdp.registry import ENVIRONMENTS
 
 HELP = """\
@@ -77,6 +78,8 @@ class Session:
         self.admissible = self.reset.admissible
 
     def say(self, text: str = "") -> None:
+        """Show ``text`` (game output, echoed input: no escape sequence reaches the terminal)."""
+        text = printable(text)
         self.out.write((wrap(text, self.width) if self.width else text) + "\n")
         self.out.flush()
 
