@@ -9,6 +9,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import threading
+import traceback
+from types import TracebackType
 
 from llmdp.errors import LLMDPError
 from llmdp.registry import COMMANDS
@@ -54,7 +57,28 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def print_uncaught(kind: type[BaseException], value: BaseException | None,
+                   tb: TracebackType | None) -> None:
+    """An exception nothing caught (a bug): its traceback, cleaned of secrets and control
+    characters, since its message may hold a URL, a key or a game's text."""
+    from llmdp.printable import printable
+    from llmdp.redact import clean_text
+
+    text = "".join(traceback.format_exception(kind, value, tb))
+    sys.stderr.write(clean_text(printable(text)))
+    sys.stderr.flush()
+
+
+def _print_uncaught_in_thread(args: threading.ExceptHookArgs) -> None:
+    if args.exc_type is not SystemExit:
+        print_uncaught(args.exc_type, args.exc_value, args.exc_traceback)
+
+
 def main(argv: list[str] | None = None) -> int:
+    """The `llmdp` command (its arguments from ``sys.argv`` unless given): the exit code."""
+    if argv is None:  # the process is this command: nothing it prints unredacted, bugs too
+        sys.excepthook = print_uncaught
+        threading.excepthook = _print_uncaught_in_thread
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

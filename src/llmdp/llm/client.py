@@ -377,8 +377,14 @@ def from_env(
     None means no endpoint is configured at all, so the caller can fall back to the offline
     language module and say so. A base URL without a key is a local server (vLLM, Ollama).
     """
+    from llmdp.llm.endpoint import checked_api_key, checked_base_url
+
     url = base_url or os.environ.get("OPENAI_BASE_URL") or None
     key = os.environ.get("OPENAI_API_KEY") or None
     if url is None and key is None:
         return None
+    if url is not None:
+        checked_base_url(url, "--base-url" if base_url else "OPENAI_BASE_URL")
+    if key is not None:
+        checked_api_key(key)
     return ChatClient(model or DEFAULT_MODEL, url, key, **options)
