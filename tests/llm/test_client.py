@@ -77,6 +77,33 @@ def test_429_then_success_honours_retry_after(openai_server):
     assert (client.stats.calls, client.stats.attempts, client.stats.retries) == (1, 2, 1)
 
 
+def test_a_retry_after_far_over_the_cap_fails_at_once(openai_server, capsys):
+    sleeps: list[float] = []
+    openai_server.handler = lambda messages: Reply.error(429, "slow down", retry_after=1e8)
+    client = make_client(openai_server, sleeps=sleeps)
+    with pytest.raises(LLMError) as caught:
+        client.complete(HI)
+    message = str(caught.value)
+    assert "asks to wait 100000000 s before a retry (Retry-After)" in message
+    assert "far over the 120 s llmdp waits" in message and openai_server.url in message
+    assert sleeps == [] and len(openai_server.chat_requests) == 1
+    assert client.stats.failures == 1
+
+
+def test_a_long_wait_says_what_it_waits_for(openai_server, capsys):
+    sleeps: list[float] = []
+    openai_server.push(Reply.error(429, "slow down", retry_after=500),
+                       Reply.error(503, "busy", retry_after=30), "fine")
+    assert make_client(openai_server, sleeps=sleeps).complete(HI).text == "fine"
+    assert sleeps == [120, 30]
+    lines = capsys.readouterr().err.splitlines()
+    assert lines == [
+        f"llmdp: note: {openai_server.url} answered HTTP 429 rate limited (slow down): waiting "
+        "120 s (Retry-After asked 500 s), retry 1 of 3",
+        f"llmdp: note: {openai_server.url} answered HTTP 503 (busy): waiting 30 s, retry 2 of 3",
+    ]
+
+
 def test_500s_until_failure_give_a_clear_error(openai_server):
     sleeps: list[float] = []
     openai_server.handler = lambda messages: Reply.error(500, f"boom for {KEY}")

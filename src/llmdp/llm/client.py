@@ -203,11 +203,9 @@ class ChatClient:
         attempts = self.retry.max_retries + 1
         for attempt in range(attempts):
             if attempt:
+                assert last is not None
                 self.stats.retries += 1
-                delay = last.retry_after if last and last.retry_after is not None else None
-                if delay is None:
-                    delay = self.retry.backoff(attempt - 1, self._rng)
-                self._sleep(min(delay, self.retry.retry_after_max_s))
+                self._sleep(self._retry_delay(last, attempt))
             self.stats.attempts += 1
             try:
                 return self._attempt(sent, full, attempt + 1)
@@ -221,6 +219,17 @@ class ChatClient:
                 f"attempt{'s' if attempts != 1 else ''}: {last.reason}. Fix: {last.fix}"
             )
         )
+
+    def _retry_delay(self, last: _Retryable, retry: int) -> float:
+        from llmdp.llm.waiting import retry_delay
+
+        try:
+            return retry_delay(last.retry_after, self.retry.backoff(retry - 1, self._rng),
+                               self.retry.retry_after_max_s, endpoint=self.endpoint,
+                               reason=last.reason, retry=retry, retries=self.retry.max_retries)
+        except LLMError:
+            self.stats.failures += 1
+            raise
 
     def _client(self) -> Any:
         if self._openai is None:
