@@ -212,3 +212,15 @@ def test_build_llm_language_from_config_and_env(openai_server, tmp_path, monkeyp
     assert writer.goal(TASK).prompt_tokens == 0  # cached by default at temperature 0
     no_cache = build(RunConfig(model="scripted", no_cache=True))
     assert not hasattr(no_cache.client, "cache")
+
+
+def test_an_answer_longer_than_the_token_counter_takes_is_a_goal_error_with_a_reason(
+        openai_server, client):
+    """A 1.2-million-character answer without usage counts: its tokens are estimated (no
+    ValueError from the offline counter) and the goal is refused for its length."""
+    openai_server.push(Reply(text="(" * 1_200_000, usage=False), Reply(text="x" * 1_200_000,
+                                                                       usage=False))
+    with pytest.raises(GoalError) as caught:
+        language(client).goal(TASK)
+    assert "characters long, over the" in str(caught.value)
+    assert caught.value.completion_tokens > 0

@@ -33,3 +33,12 @@ def test_an_episode_counts_its_calls_as_the_trace_records_them():
     assert calls[0].to_dict() == {"purpose": "goal", "prompt_tokens": 500,
                                   "completion_tokens": 40}
     assert calls[1].to_dict()["object"] == "mug" and calls[2].to_dict()["cached"] is True
+
+
+def test_a_text_past_the_counters_limits_is_counted_not_refused():
+    """bpe_openai refuses a million characters or 200,000 tokens (ValueError): past
+    MAX_EXACT_CHARS the head's count is scaled to the length."""
+    exact = count_tokens("hello world " * 1000)
+    assert abs(count_tokens("hello world " * 125_000) - exact * 125) <= exact  # 1.5 M chars
+    assert count_tokens("\U0001f600" * 600_000) > 600_000  # four bytes each, a token or more
+    assert count_tokens("a" * 10**6) > 0

@@ -21,9 +21,24 @@ def _encoding() -> Any:
         return bpe_openai.get_encoding(ENCODING)
 
 
+# The counter refuses texts of a million characters or 200,000 tokens (4 bytes a character
+# at worst): an answer longer than this is counted on its head and scaled, never refused.
+MAX_EXACT_CHARS = 50_000
+
+
 def count_tokens(text: str) -> int:
-    """Tokens of one text in cl100k_base, special-token strings counted as plain text."""
-    return len(_encoding().encode_ordinary(text)) if text else 0
+    """Tokens of one text in cl100k_base, special-token strings counted as plain text; for a
+    text over MAX_EXACT_CHARS, its head's count scaled to its length (bounded work)."""
+    if not text:
+        return 0
+    head = text[:MAX_EXACT_CHARS]
+    try:
+        tokens = len(_encoding().encode_ordinary(head))
+    except ValueError:  # the counter's own limits: about four bytes a token
+        tokens = -(-len(head.encode("utf-8", "replace")) // 4)
+    if len(head) == len(text):
+        return tokens
+    return -(-tokens * len(text) // len(head))
 
 
 def message_text(message: Mapping[str, Any]) -> str:
