@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import shutil
 from pathlib import Path
 
@@ -157,3 +158,53 @@ def test_task_type_counts_the_rooms_besides_the_kitchen() -> None:
     assert task_type(fake_game({"carrot": "r_1", "tomato": "I"})) == "1 room"
     assert task_type(fake_game({"carrot": "r_1", "tomato": "c_0"}, grilled="tomato")) == "2 rooms"
     assert task_type(fake_game({"carrot": "r_1", "tuna": "s_3"}, grilled="carrot")) == "3 rooms"
+
+
+def _ingredients_five(data: dict) -> None:
+    data["metadata"]["ingredients"] = 5
+
+
+def _infos_of_numbers(data: dict) -> None:
+    data["infos"] = [[1]]
+
+
+def _a_fact_without_arguments(data: dict) -> None:
+    del data["world"][0]["arguments"]
+
+
+def _walkthrough_of_numbers(data: dict) -> None:
+    data["metadata"]["walkthrough"] = [1, 2]
+
+
+DAMAGES = {
+    "ingredients: 5": (_ingredients_five, "metadata.ingredients is not a list"),
+    "infos: [[1]]": (_infos_of_numbers, "an infos entry is not an [id, {name, type}] pair"),
+    "a fact without arguments": (_a_fact_without_arguments, "a world fact is not"),
+    "a walkthrough of numbers": (_walkthrough_of_numbers, "metadata.walkthrough is not a list"),
+    "nested 100k deep": (None, "nests too deep for a game"),
+}
+
+
+@pytest.mark.parametrize("damage", list(DAMAGES))
+def test_a_game_json_of_another_shape_is_one_line_for_play_and_eval(damage: str, tmp_path: Path,
+                                                                    capsys) -> None:
+    from llmdp.cli import main as llmdp
+
+    change, message = DAMAGES[damage]
+    root = copy_data(tmp_path / "data")
+    path = root / SLUG / "seed-1" / "game.json"
+    if change is None:
+        path.write_text("[" * 100_000 + "]" * 100_000, encoding="utf-8")
+    else:
+        data = json.loads(path.read_text(encoding="utf-8"))
+        change(data)
+        path.write_text(json.dumps(data), encoding="utf-8")
+    with pytest.raises(DataError, match=re.escape(message)):
+        read_game_json(path)
+    assert llmdp(["play", str(path.parent), "--env", "tw-cooking"]) == 2
+    assert llmdp(["eval", "--env", "tw-cooking", "--settings", PRESET, "--split", SPLIT,
+                  "--data", str(root), "--workers", "1", "--no-progress",
+                  "--out", str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 2 and "Traceback" not in err, err
+    assert err.count(message) == 2 and err.count(f"delete the folder {path.parent}") == 2, err

@@ -131,13 +131,50 @@ def read_game_json(path: Path) -> dict[str, Any]:
         raise DataError(f"tw-cooking game file {path} does not exist: {fix}") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise DataError(f"tw-cooking game file {path} is not valid JSON ({exc}): {fix}") from None
+    except RecursionError:
+        raise DataError(f"tw-cooking game file {path} nests too deep for a game: {fix}") from None
     metadata = data.get("metadata") if isinstance(data, dict) else None
     needed = ("walkthrough", "ingredients")
     if not isinstance(metadata, dict) or any(key not in metadata for key in needed) or \
             not isinstance(data.get("world"), list) or not isinstance(data.get("infos"), list):
         raise DataError(f"tw-cooking game file {path} lacks world, infos or the metadata's "
                         f"{' and '.join(needed)}: it is not a tw-cooking game; {fix}")
+    if (wrong := _misshapen(data)) is not None:
+        raise DataError(f"tw-cooking game file {path}: {wrong}; it is not a tw-cooking game as "
+                        f"TextWorld writes one; {fix}")
     return data
+
+
+def _texts(value: Any) -> bool:
+    return isinstance(value, list) and all(isinstance(v, str) for v in value)
+
+
+def _named(value: Any) -> bool:
+    return isinstance(value, dict) and isinstance(value.get("name"), str)
+
+
+def _misshapen(data: dict[str, Any]) -> str | None:
+    """What in a game's JSON has another shape than llmdp reads (None: all of it fits)."""
+    metadata = data["metadata"]
+    if not _texts(metadata["walkthrough"]):
+        return "metadata.walkthrough is not a list of commands"
+    if not (isinstance(metadata["ingredients"], list)
+            and all(_texts(i) and i for i in metadata["ingredients"])):
+        return "metadata.ingredients is not a list of [food, preparation...] lists"
+    if not isinstance(metadata.get("settings", {}), dict):
+        return "metadata.settings is not an object"
+    if not isinstance(data.get("objective", ""), str | None):
+        return "objective is not text"
+    for fact in data["world"]:
+        if not (_named(fact) and isinstance(fact.get("arguments"), list)
+                and all(_named(arg) for arg in fact["arguments"])):
+            return "a world fact is not {name, arguments: [{name}...]}"
+    for info in data["infos"]:
+        if not (isinstance(info, list) and len(info) == 2 and isinstance(info[0], str)
+                and isinstance(info[1], dict)
+                and all(isinstance(info[1].get(k), str | None) for k in ("name", "type"))):
+            return "an infos entry is not an [id, {name, type}] pair"
+    return None
 
 
 def rooms_to_visit(game_json: dict[str, Any]) -> set[str]:
