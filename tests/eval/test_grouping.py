@@ -74,3 +74,22 @@ def test_the_html_report_carries_the_warning_and_the_coverage(run_copy) -> None:
     six = keep_lines(run_copy(LLMDP_RUNS[0], "six"), 6)
     html = build_html(summarize([twelve, six]))
     assert "warning: LLM-DP" in html and "6/200 games" in html
+
+
+def test_a_copied_run_folder_is_counted_once_with_a_warning_naming_both(run_copy,
+                                                                         capsys) -> None:
+    """The same configuration and seed over the same games is one experiment twice, not two
+    seeds: "seeds 1, 1" with sd 0.00 would claim a spread nobody measured."""
+    from llmdp.cli import main as llmdp
+
+    copy = run_copy(LLMDP_RUNS[0], "copy")
+    summary = summarize([LLMDP_RUNS[0], copy, LLMDP_RUNS[1]])
+    (row,) = summary.rows
+    assert row.seeds == (1, 2)
+    assert summary.rows == summarize([LLMDP_RUNS[0], LLMDP_RUNS[1]]).rows
+    (warning,) = summary.warnings
+    assert f"{LLMDP_RUNS[0]} and {copy} are one configuration with one seed (1)" in warning
+    assert "counted once" in warning
+    assert llmdp(["report", str(LLMDP_RUNS[0]), str(copy), "--format", "csv"]) == 0
+    said = capsys.readouterr()
+    assert said.err.count("\n") == 1 and "counted once" in said.err and str(copy) in said.err

@@ -129,7 +129,9 @@ def test_other_settings_make_other_rows(run_copy) -> None:
     labels = [row.label for row in summary.rows]
     assert labels == [f"{LLMDP} [planner=bfsf]", "LLM-DP (gpt-3.5-turbo-0613, random, n=3, no "
                       "fallback)", f"{LLMDP} [planner=<fd>]"]
-    assert summary.rows[0].seeds == (1, 2, 3, 3)
+    assert summary.rows[0].seeds == (1, 2, 3)  # "moved" is seed 3 again: counted once
+    (warning,) = summary.warnings
+    assert f"{LLMDP_RUNS[2]} and {moved} are one configuration with one seed (3)" in warning
 
 
 def test_labels_from_config() -> None:

@@ -340,6 +340,10 @@ def summarize_runs(runs: Sequence[Run]) -> Summary:
     groups: dict[str, list[Run]] = {}
     for run in runs:
         groups.setdefault(group_key(run), []).append(run)
+    repeated: list[str] = []
+    for key, group in groups.items():
+        groups[key], said = _once_per_seed(group)
+        repeated += said
     members = list(groups.values())
     configs = [with_defaults(group[0].config) for group in members]
     keys = [config_key(group[0]) for group in members]
@@ -355,7 +359,29 @@ def summarize_runs(runs: Sequence[Run]) -> Summary:
                            columns))
     warnings = tuple(_games_warning([g for g, k in zip(members, keys, strict=True) if k == key])
                      for key in split)
-    return Summary(tuple(rows), task_types, warnings)
+    return Summary(tuple(rows), task_types, (*repeated, *warnings))
+
+
+def _once_per_seed(group: list[Run]) -> tuple[list[Run], list[str]]:
+    """The runs of one row, one per seed, and a warning for each run left out.
+
+    Two runs of one configuration with one seed over the same games are one experiment twice
+    (a copied folder, or a rerun): averaging them would report a spread over seeds that were
+    never varied, so the first given is counted and the warning names both folders."""
+    kept: dict[int, Run] = {}
+    out, said = [], []
+    for run in group:
+        seed = run.seed
+        if seed is None or seed not in kept:
+            out.append(run)
+            if seed is not None:
+                kept[seed] = run
+            continue
+        first = kept[seed]
+        said.append(f"{first.path or first.name} and {run.path or run.name} are one "
+                    f"configuration with one seed ({seed}) over the same games: counted once "
+                    f"(the first); for another seed run `llmdp eval --seed N`")
+    return out, said
 
 
 def _games_text(run: Run) -> str:
