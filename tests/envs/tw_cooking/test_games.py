@@ -125,6 +125,39 @@ def test_a_missing_compiler_and_a_failing_seed_are_data_errors(monkeypatch, tmp_
         generate.ensure_games(PRESETS["small"], [3], tmp_path / SLUG, workers=0)
 
 
+def test_a_full_disk_and_a_linked_seed_folder_name_their_cause(monkeypatch, tmp_path) -> None:
+    """Not "reinstall TextWorld": the file system's reason, or the link, and the fix."""
+    import errno
+
+    import textworld.challenges
+
+    def full(**kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setitem(textworld.challenges.CHALLENGES, "tw-cooking", (None, full, None))
+    with pytest.raises(DataError) as caught:
+        generate.generate_game(PRESETS["small"], 3, tmp_path / SLUG / "seed-3")
+    assert "(No space left on device): free space" in str(caught.value)
+    assert "reinstall" not in str(caught.value)
+
+    def failing(**kwargs):  # Inform 7 only says that it failed
+        raise RuntimeError("compilation failed")
+
+    monkeypatch.setitem(textworld.challenges.CHALLENGES, "tw-cooking", (None, failing, None))
+    monkeypatch.setattr(generate.shutil, "disk_usage", lambda path: shutil._ntuple_diskusage(
+        10**9, 10**9 - 1000, 1000))
+    with pytest.raises(DataError, match=r"seed 3 into .* \(the disk is full\): free space"):
+        generate.generate_game(PRESETS["small"], 3, tmp_path / SLUG / "seed-3")
+    assert not list((tmp_path / SLUG).iterdir())
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    (tmp_path / SLUG / "seed-4").symlink_to(elsewhere)
+    with pytest.raises(DataError, match="seed-4 is a symbolic link, not a game folder llmdp "
+                                        "made: remove the link"):
+        generate.generate_game(PRESETS["small"], 4, tmp_path / SLUG / "seed-4")
+    assert list(elsewhere.iterdir()) == []
+
+
 def test_a_seed_failing_in_a_worker_stops_the_run(monkeypatch, tmp_path: Path) -> None:
     """A compiler that fails: the worker's error names the seed, and no half game is left."""
     fake = tmp_path / "inform" / "share" / "inform7" / "Compilers" / "ni"

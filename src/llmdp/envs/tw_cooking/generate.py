@@ -16,6 +16,7 @@ game on an idle core, twice without ``--drop``) is the rest of the cost.
 
 from __future__ import annotations
 
+import errno
 import io
 import multiprocessing
 import os
@@ -77,8 +78,14 @@ def generate_game(settings: CookingSettings, seed: int, game_folder: Path) -> Pa
     import textworld
     import textworld.challenges
 
-    game_folder.parent.mkdir(parents=True, exist_ok=True)
-    temp = Path(tempfile.mkdtemp(prefix=f".{game_folder.name}-", dir=game_folder.parent))
+    if game_folder.is_symlink():
+        raise DataError(f"{game_folder} is a symbolic link, not a game folder llmdp made: "
+                        "remove the link (the game is made again in its place)")
+    try:
+        game_folder.parent.mkdir(parents=True, exist_ok=True)
+        temp = Path(tempfile.mkdtemp(prefix=f".{game_folder.name}-", dir=game_folder.parent))
+    except OSError as exc:
+        raise _cannot_write(game_folder, seed, exc) from None
     try:
         options = textworld.GameOptions()
         options.seeds = seed
@@ -90,12 +97,35 @@ def generate_game(settings: CookingSettings, seed: int, game_folder: Path) -> Pa
             game = make(settings=settings.for_textworld(), options=options)
             textworld.generator.compile_game(game, options)
         _move_into_place(temp, game_folder)
+    except OSError as exc:
+        raise _cannot_write(game_folder, seed, exc) from None
     except Exception as exc:
+        if _disk_full(game_folder.parent):  # the compiler says only that it failed
+            raise _cannot_write(game_folder, seed, OSError(errno.ENOSPC, "the disk is full")
+                                ) from None
         raise DataError(f"generating tw-cooking game seed {seed} ({settings.slug}) failed "
                         f"({_first_line(exc)}): {FIX_COMPILER}, or report the seed") from None
     finally:
         shutil.rmtree(temp, ignore_errors=True)
     return game_folder / GAME_FILE
+
+
+MIN_FREE_BYTES = 64 * 1024 * 1024  # a game takes under 1 MB, the compiler's temp files more
+
+
+def _disk_full(folder: Path) -> bool:
+    try:
+        return shutil.disk_usage(folder).free < MIN_FREE_BYTES
+    except OSError:
+        return False
+
+
+def _cannot_write(game_folder: Path, seed: int, exc: OSError) -> DataError:
+    """A file-system failure while making a game: its reason, not "reinstall TextWorld"."""
+    reason = exc.strerror or type(exc).__name__
+    return DataError(f"cannot write tw-cooking game seed {seed} into {game_folder.parent} "
+                     f"({reason}): free space, make the folder writable, or choose another "
+                     "--data folder")
 
 
 def _move_into_place(temp: Path, game_folder: Path) -> None:
