@@ -5,6 +5,7 @@ nothing it prints moves the cursor, retitles the window or writes the clipboard.
 from __future__ import annotations
 
 import json
+import warnings
 from pathlib import Path
 
 import pytest
@@ -54,9 +55,15 @@ def test_control_characters_in_a_label_never_reach_the_terminal(run_copy, tmp_pa
     config = json.loads((run / "config.json").read_text())
     config["label"] = "\x1b[2J\x1b[Hmine\x1b]0;title\x07 \x1b]52;c;ZXZpbA==\x07run\x07"
     (run / "config.json").write_text(json.dumps(config))
+    lines = [json.loads(line) for line in (run / "results.jsonl").read_text().splitlines()]
+    lines[0].update(task_type="pu\x1b[31mt", error="boom\x1b]0;x\x07", success=False)
+    (run / "results.jsonl").write_text("".join(json.dumps(line) + "\n" for line in lines))
     for extra in ([], ["--format", "markdown"], ["--html", str(tmp_path / "r.html")]):
-        assert llmdp(["report", str(run), *extra]) == 0
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            assert llmdp(["report", str(run), *extra]) == 0
         said = capsys.readouterr()
         assert "mine run" in said.out
         assert not any(c in said.out + said.err for c in "\x1b\x07"), said
+        assert not [w for w in caught if "Glyph" in str(w.message)]  # matplotlib's, with ESC
     assert "\x1b" not in (tmp_path / "r.html").read_text()

@@ -4,8 +4,9 @@ The file is the run's source of truth: resuming skips games already recorded. Th
 its one reader, and it trusts nothing: a line cut short by a crash, a line that is not JSON,
 not an object, or has a field of the wrong type or a number out of range, and a second line
 for a game already recorded (two runs on one folder before the lock) are all skipped on read
-(`scan` counts them) and dropped by `repair`. A results path that is a folder or a device is
-one clear error.
+(`scan` counts them) and dropped by `repair`. The texts a report shows (game, task type,
+agent, error) are read without control characters (`printable`). A results path that is a
+folder or a device is one clear error.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from typing import Any
 
 from llmdp.errors import LLMDPError
 from llmdp.files import append_line, write_text_atomically
+from llmdp.printable import printable
 from llmdp.redact import scrub
 
 
@@ -54,6 +56,7 @@ class EpisodeResult:
 _REQUIRED = ("game", "task_type", "success", "steps")
 _COUNTS = ("steps", "llm_tokens", "prompt_tokens", "completion_tokens", "planner_calls")
 _SECONDS = ("planner_s", "wall_s")
+_SHOWN = ("game", "task_type", "agent", "error")  # in tables and plots: no control characters
 # Beyond any real episode, and small enough that sums and means of a million stay finite floats.
 MAX_COUNT = 10**12
 MAX_SECONDS = 1e9
@@ -80,7 +83,8 @@ def checked_result(data: Any) -> EpisodeResult | None:
             return None
         if not (math.isfinite(value) and 0 <= value <= MAX_SECONDS):
             return None
-    return EpisodeResult.from_dict(scrub(data))
+    shown = {k: printable(data[k], lines=False) for k in _SHOWN if isinstance(data.get(k), str)}
+    return EpisodeResult.from_dict(scrub({**data, **shown}))
 
 
 @dataclass(frozen=True)
