@@ -84,6 +84,10 @@ def test_a_copied_run_folder_is_counted_once_with_a_warning_naming_both(run_copy
 
     copy = run_copy(LLMDP_RUNS[0], "copy")
     summary = summarize([LLMDP_RUNS[0], copy, LLMDP_RUNS[1]])
+    assert summarize([LLMDP_RUNS[0], run_copy(LLMDP_RUNS[0], "co\x1b]0;x\x07py")]).warnings[0] \
+        .endswith("counted once (the first); for another seed run `llmdp eval --seed N`")
+    assert "\x1b" not in summarize([LLMDP_RUNS[0], copy.with_name("co\x1b]0;x\x07py")]) \
+        .warnings[0]
     (row,) = summary.rows
     assert row.seeds == (1, 2)
     assert summary.rows == summarize([LLMDP_RUNS[0], LLMDP_RUNS[1]]).rows

@@ -20,6 +20,7 @@ from llmdp.errors import LLMDPError
 from llmdp.eval.labels import config_label, unique_labels
 from llmdp.eval.records import EpisodeResult, scan
 from llmdp.eval.run_folder import read_summary
+from llmdp.printable import printable
 
 __all__ = ["OVERALL", "ReportError", "Row", "Run", "RunFigures", "Stat", "Summary",
            "config_label", "group_key", "load_run", "summarize", "summarize_runs"]
@@ -359,7 +360,8 @@ def summarize_runs(runs: Sequence[Run]) -> Summary:
                            columns))
     warnings = tuple(_games_warning([g for g, k in zip(members, keys, strict=True) if k == key])
                      for key in split)
-    return Summary(tuple(rows), task_types, (*repeated, *warnings))
+    said = (*repeated, *warnings)  # they name folders: someone's text, like the labels
+    return Summary(tuple(rows), task_types, tuple(printable(w, lines=False) for w in said))
 
 
 def _once_per_seed(group: list[Run]) -> tuple[list[Run], list[str]]:
