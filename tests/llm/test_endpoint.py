@@ -102,3 +102,23 @@ def test_an_uncaught_exception_prints_its_traceback_redacted(monkeypatch, capsys
     assert "Traceback" in err and "RuntimeError: a bug holding the key" in err
     assert "[redacted] and" in err
     assert KEY not in err and "\x1b" not in err
+
+
+def test_the_command_installs_the_redacting_hooks(monkeypatch) -> None:
+    """`llmdp ...` as a process (no argv given): uncaught exceptions, in any thread, go
+    through print_uncaught; an in-process call with argv leaves the hooks alone."""
+    import sys
+    import threading
+
+    from llmdp.cli import main, print_uncaught
+
+    monkeypatch.setattr(sys, "excepthook", sys.__excepthook__)
+    monkeypatch.setattr(threading, "excepthook", threading.__excepthook__)
+    with pytest.raises(SystemExit):
+        main(["--version"])
+    assert sys.excepthook is sys.__excepthook__
+    monkeypatch.setattr(sys, "argv", ["llmdp", "--version"])
+    with pytest.raises(SystemExit):
+        main()
+    assert sys.excepthook is print_uncaught and threading.excepthook is not \
+        threading.__excepthook__
