@@ -172,3 +172,10 @@ def test_a_results_file_that_cannot_be_read_is_one_clear_error(tmp_path: Path,
     with pytest.raises(LLMDPError) as caught:
         scan(path)
     assert str(caught.value) == f"cannot read {path} (Permission denied): check the run folder"
+
+
+def test_an_error_reason_is_kept_without_control_characters() -> None:
+    """The reason quotes LLM answers and game text; the run's failure table shows it."""
+    result = EpisodeResult(game="g", task_type="put", success=False, steps=0,
+                           error="goal: bad \x1b]52;c;ZXZpbA==\x07answer\x1b[2J\nnext")
+    assert result.error == "goal: bad answer next"

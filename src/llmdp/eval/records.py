@@ -44,6 +44,11 @@ class EpisodeResult:
     seed: int = 1
     extra: dict = field(default_factory=dict)
 
+    def __post_init__(self) -> None:
+        # The reason quotes LLM answers and game text, and is shown in the run's tables.
+        if isinstance(self.error, str):
+            self.error = printable(self.error, lines=False)
+
     def to_json(self) -> str:
         return json.dumps(scrub(asdict(self)), sort_keys=True)
 
@@ -56,7 +61,7 @@ class EpisodeResult:
 _REQUIRED = ("game", "task_type", "success", "steps")
 _COUNTS = ("steps", "llm_tokens", "prompt_tokens", "completion_tokens", "planner_calls")
 _SECONDS = ("planner_s", "wall_s")
-_SHOWN = ("game", "task_type", "agent", "error")  # in tables and plots: no control characters
+_SHOWN = ("game", "task_type", "agent")  # in tables and plots: no control characters
 # Beyond any real episode, and small enough that sums and means of a million stay finite floats.
 MAX_COUNT = 10**12
 MAX_SECONDS = 1e9
