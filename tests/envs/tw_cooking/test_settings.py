@@ -95,3 +95,11 @@ def test_seed_ranges_by_name() -> None:
 def test_bad_splits_name_the_choices(split: str, message: str) -> None:
     with pytest.raises(ConfigError, match=message):
         split_seeds(split)
+
+
+def test_a_huge_value_is_not_echoed_whole() -> None:
+    for call, text in ((parse_settings, "recipe=" + "1" * 5000),
+                       (split_seeds, "seeds:" + "7" * 5000)):
+        with pytest.raises(ConfigError) as caught:
+            call(text)
+        assert len(str(caught.value)) < 300

@@ -107,7 +107,7 @@ def _flag_pairs(spec: str) -> list[tuple[str, str]]:
         elif pairs and not pairs[-1][1]:
             pairs[-1] = (pairs[-1][0], token)
         else:
-            raise ConfigError(f"tw-cooking settings {spec!r}: stray value {token!r}; "
+            raise ConfigError(f"tw-cooking settings {_shown(spec)}: stray value {token!r}; "
                               f"pass {SETTINGS_HELP}")
     return pairs
 
@@ -117,19 +117,26 @@ def _from_pairs(spec: str, pairs: list[tuple[str, str]]) -> CookingSettings:
     for key, value in pairs:
         key = key.strip().lower()
         if key not in KEYS:
-            raise ConfigError(f"tw-cooking settings {spec!r}: unknown key {key!r}; the keys are "
-                              f"{', '.join(KEYS)} (e.g. 'recipe=2,take=1,go=6,open,cook')")
+            raise ConfigError(f"tw-cooking settings {_shown(spec)}: unknown key {_shown(key)}; "
+                              f"the keys are {', '.join(KEYS)} "
+                              "(e.g. 'recipe=2,take=1,go=6,open,cook')")
         if key in SKILLS:
             if value.strip().lower() not in ("", "true", "yes", "1"):
-                raise ConfigError(f"tw-cooking settings {spec!r}: {key} is a switch; write "
+                raise ConfigError(f"tw-cooking settings {_shown(spec)}: {key} is a switch; write "
                                   f"'{key}' to turn it on, leave it out to turn it off")
             values[key] = True
         elif not is_whole_number(value.strip()):
-            raise ConfigError(f"tw-cooking settings {spec!r}: {key} needs a whole number "
+            raise ConfigError(f"tw-cooking settings {_shown(spec)}: {key} needs a whole number "
                               f"(e.g. {key}=1)")
         else:
             values[key] = int(value.strip())
     return CookingSettings(**values)
+
+
+def _shown(text: str, limit: int = 40) -> str:
+    """``text`` quoted for a message, cut to ``limit`` characters (a 5000-digit value is not
+    echoed whole)."""
+    return repr(text if len(text) <= limit else text[:limit] + "...")
 
 
 def settings_name(settings: CookingSettings) -> str:
@@ -160,19 +167,19 @@ def split_seeds(split: str) -> list[int]:
     if name in SPLITS:
         return list(SPLITS[name])
     if not name.startswith(SEEDS_PREFIX):
-        raise ConfigError(f"unknown tw-cooking split {name!r}: choose {SPLIT_HELP}")
+        raise ConfigError(f"unknown tw-cooking split {_shown(name)}: choose {SPLIT_HELP}")
     seeds: set[int] = set()
     for part in name[len(SEEDS_PREFIX):].split(","):
         match = re.fullmatch(r"\s*([0-9]{1,18})\s*(?:-\s*([0-9]{1,18})\s*)?", part)
         if not match:
-            raise ConfigError(f"tw-cooking split {name!r}: {part.strip()!r} is not a seed or a "
-                              "range; write seeds:201-300, seeds:7 or seeds:1,5,9")
+            raise ConfigError(f"tw-cooking split {_shown(name)}: {_shown(part.strip())} is not a "
+                              "seed or a range; write seeds:201-300, seeds:7 or seeds:1,5,9")
         low, high = int(match[1]), int(match[2] or match[1])
         if low > high or high > MAX_SEED:
-            raise ConfigError(f"tw-cooking split {name!r}: seeds go from 0 to {MAX_SEED}, low "
-                              f"to high (got {part.strip()!r})")
+            raise ConfigError(f"tw-cooking split {_shown(name)}: seeds go from 0 to {MAX_SEED}, "
+                              f"low to high (got {_shown(part.strip())})")
         if len(seeds) + high - low >= MAX_SPLIT_GAMES:
-            raise ConfigError(f"tw-cooking split {name!r} has over {MAX_SPLIT_GAMES} games: "
+            raise ConfigError(f"tw-cooking split {_shown(name)} has over {MAX_SPLIT_GAMES} games: "
                               "choose a smaller range")
         seeds.update(range(low, high + 1))
     return sorted(seeds)
