@@ -94,7 +94,8 @@ GOOD = {"game": "g", "task_type": "put", "success": True, "steps": 3}
     {"llm_tokens": -3}, {"prompt_tokens": "9"}, {"completion_tokens": 1.5},
     {"planner_calls": -1}, {"seed": "1"}, {"seed": 1.0}, {"planner_s": True},
     {"planner_s": "0.5"}, {"wall_s": -0.1}, {"wall_s": float("inf")},
-    {"planner_s": float("nan")},
+    {"planner_s": float("nan")}, {"steps": 10**400}, {"llm_tokens": 10**400},
+    {"prompt_tokens": 10**13}, {"wall_s": 1.7e308}, {"planner_s": 1e10}, {"seed": 10**400},
 ], ids=lambda change: "-".join(f"{k}={v!r}" for k, v in change.items()))
 def test_a_field_of_the_wrong_type_or_range_is_no_record(change: dict) -> None:
     assert checked_result(GOOD) is not None
@@ -171,3 +172,10 @@ def test_a_results_file_that_cannot_be_read_is_one_clear_error(tmp_path: Path,
     with pytest.raises(LLMDPError) as caught:
         scan(path)
     assert str(caught.value) == f"cannot read {path} (Permission denied): check the run folder"
+
+
+def test_an_error_reason_is_kept_without_control_characters() -> None:
+    """The reason quotes LLM answers and game text; the run's failure table shows it."""
+    result = EpisodeResult(game="g", task_type="put", success=False, steps=0,
+                           error="goal: bad \x1b]52;c;ZXZpbA==\x07answer\x1b[2J\nnext")
+    assert result.error == "goal: bad answer next"

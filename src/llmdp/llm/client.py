@@ -203,11 +203,9 @@ class ChatClient:
         attempts = self.retry.max_retries + 1
         for attempt in range(attempts):
             if attempt:
+                assert last is not None
                 self.stats.retries += 1
-                delay = last.retry_after if last and last.retry_after is not None else None
-                if delay is None:
-                    delay = self.retry.backoff(attempt - 1, self._rng)
-                self._sleep(min(delay, self.retry.retry_after_max_s))
+                self._sleep(self._retry_delay(last, attempt))
             self.stats.attempts += 1
             try:
                 return self._attempt(sent, full, attempt + 1)
@@ -221,6 +219,17 @@ class ChatClient:
                 f"attempt{'s' if attempts != 1 else ''}: {last.reason}. Fix: {last.fix}"
             )
         )
+
+    def _retry_delay(self, last: _Retryable, retry: int) -> float:
+        from llmdp.llm.waiting import retry_delay
+
+        try:
+            return retry_delay(last.retry_after, self.retry.backoff(retry - 1, self._rng),
+                               self.retry.retry_after_max_s, endpoint=self.endpoint,
+                               reason=last.reason, retry=retry, retries=self.retry.max_retries)
+        except LLMError:
+            self.stats.failures += 1
+            raise
 
     def _client(self) -> Any:
         if self._openai is None:
@@ -377,8 +386,14 @@ def from_env(
     None means no endpoint is configured at all, so the caller can fall back to the offline
     language module and say so. A base URL without a key is a local server (vLLM, Ollama).
     """
+    from llmdp.llm.endpoint import checked_api_key, checked_base_url
+
     url = base_url or os.environ.get("OPENAI_BASE_URL") or None
     key = os.environ.get("OPENAI_API_KEY") or None
     if url is None and key is None:
         return None
+    if url is not None:
+        checked_base_url(url, "--base-url" if base_url else "OPENAI_BASE_URL")
+    if key is not None:
+        checked_api_key(key)
     return ChatClient(model or DEFAULT_MODEL, url, key, **options)
