@@ -10,6 +10,8 @@ The Python API in a few names (imported on first use, so ``import llmdp`` stays 
     with llmdp.build_agent(config) as agent:
         result, trace = llmdp.play_episode(agent, environment, game, config)
     print(result.success, result.steps, result.error)
+
+    summary = llmdp.evaluate(config)  # `llmdp eval` in-process: the typed summary.json
 """
 
 from __future__ import annotations
@@ -31,6 +33,8 @@ _LAZY = {
     "play_episode": "llmdp.eval.episodes",
     "Episode": "llmdp.episode",
     "EpisodeResult": "llmdp.eval.records",
+    "evaluate": "llmdp.eval.api",
+    "Summary": "llmdp.eval.summary_types",
 }
 
 __all__ = ["__version__", "environment", *_LAZY]

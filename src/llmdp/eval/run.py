@@ -16,8 +16,9 @@ import threading
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import Any
 
 from rich.console import Console
 
@@ -68,10 +69,40 @@ def check_endpoint_first(config: RunConfig, todo: list[Game], console: Console) 
         say(console, f"LLM: {note}", style="dim")
 
 
+@dataclass(frozen=True)
+class RunOutcome:
+    """How one run loop ended: its status, what ended it early (None: it played what it was
+    given), the summary it wrote (None when writing it failed) and the closing advice (some
+    episodes failed). `exit_code` is the command's answer."""
+
+    status: str
+    ending: BaseException | None
+    summary: dict[str, Any] | None
+    hint: str | None = None
+
+    @property
+    def exit_code(self) -> int:
+        """0 when every episode was played, 1 when some failed, repeated failures stopped the
+        run or a write failed, 130 when interrupted."""
+        if isinstance(self.ending, KeyboardInterrupt):
+            return 130
+        if isinstance(self.ending, (WriteError, RepeatedFailures)) or self.hint:
+            return 1
+        return 0
+
+
 def run(config: RunConfig, console: Console | None = None) -> int:
-    """Play the run (resuming it) and print the tables. The exit code: 0 when every episode was
-    played, 1 when some failed, repeated failures stopped the run or a write failed (a full
-    disk, a read-only file system: after the partial table), 130 when interrupted."""
+    """`llmdp eval`'s run (resuming it), the tables printed; the exit code (`RunOutcome`)."""
+    outcome = run_loop(config, console)
+    if isinstance(outcome.ending, WriteError):
+        print(f"llmdp: error: {outcome.ending} (the run stopped; re-run to resume)",
+              file=sys.stderr)
+    return outcome.exit_code
+
+
+def run_loop(config: RunConfig, console: Console | None = None) -> RunOutcome:
+    """Play the run (resuming it), write summary.json and print the tables; how it ended.
+    Bad configurations, data and endpoints raise llmdp's errors before anything is played."""
     from llmdp.eval.provenance import now
 
     started_at, clock = now(), time.monotonic()
@@ -95,16 +126,19 @@ def run(config: RunConfig, console: Console | None = None) -> int:
         folder.write_config(config.to_json())
         done, todo = _resume(config, folder, games, console)
         ending = play(config, folder, todo, done, len(games), console)
+        summary: dict[str, Any] | None = None
         with ctrl_c_deferred():
-            context = run_context(config, environment, len(split), games,
-                                  _status(ending, done, games), started_at,
+            status = _status(ending, done, games)
+            context = run_context(config, environment, len(split), games, status, started_at,
                                   time.monotonic() - clock)
             try:
-                folder.write_summary(run_summary(Run(folder.path, config.public(), tuple(done)),
-                                                 environment.task_types, context))
+                summary = run_summary(Run(folder.path, config.public(), tuple(done)),
+                                      environment.task_types, context)
+                folder.write_summary(summary)
             except WriteError as exc:
-                ending = ending or exc
-        return close(config, folder, done, ending, console, len(split))
+                ending, summary = ending or exc, None
+        hint = close(config, folder, done, ending, console, len(split))
+        return RunOutcome(status, ending, summary, hint)
 
 
 def _readable_results(folder: RunFolder) -> list[EpisodeResult]:
@@ -168,8 +202,9 @@ def play(config: RunConfig, folder: RunFolder, todo: list[Game], done: list[Epis
 
 
 def close(config: RunConfig, folder: RunFolder, done: list[EpisodeResult],
-          ending: BaseException | None, console: Console, split_games: int) -> int:
-    """The tables, then why the run ended and what to do next; the exit code."""
+          ending: BaseException | None, console: Console, split_games: int) -> str | None:
+    """The tables, then why the run ended and what to do next; the closing advice when some
+    episodes failed (None otherwise)."""
     from llmdp.eval.failures import closing_hint
     from llmdp.eval.tables import print_table
 
@@ -177,21 +212,19 @@ def close(config: RunConfig, folder: RunFolder, done: list[EpisodeResult],
                 split_games=split_games)
     say(console, f"results: {folder.results} (summary: {folder.summary.name})")
     if isinstance(ending, WriteError):
-        print(f"llmdp: error: {ending} (the run stopped; re-run to resume)", file=sys.stderr)
-        return 1
+        return None
     if isinstance(ending, KeyboardInterrupt):
         console.print("interrupted: re-run the same command to resume", style="yellow")
-        return 130
+        return None
     if isinstance(ending, RepeatedFailures):
         say(console, f"llmdp: {ending}", style="bold red")
         console.print("fix the cause, then re-run the same command with --retry-errors (or "
                       "--max-consecutive-errors 0 to never stop)", style="yellow")
-        return 1
+        return None
     hint = closing_hint(done)
     if hint:
         say(console, hint, style="yellow")
-        return 1
-    return 0
+    return hint or None
 
 
 def say(console: Console, text: str, style: str | None = None) -> None:
