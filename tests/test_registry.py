@@ -36,3 +36,76 @@ def test_argparse_choices_come_from_the_registries() -> None:
     assert choices["agent"] == registry.AGENTS.names()
     assert choices["executor"] == registry.EXECUTORS.names()
     assert choices["env"] == registry.ENVIRONMENTS.names()
+
+
+# ----- plugins: parts from other packages' entry points -----
+
+@pytest.fixture
+def site(tmp_path, monkeypatch):
+    """A folder on sys.path for distributions made in the test; entry points read afresh."""
+    folder = tmp_path / "site"
+    folder.mkdir()
+    monkeypatch.syspath_prepend(str(folder))
+    registry.installed_entry_points.cache_clear()
+    yield folder
+    registry.installed_entry_points.cache_clear()
+
+
+SAMPLER_SOURCE = ("from llmdp.sampling.uniform import RandomSampler\n"
+                  "class Mine(RandomSampler):\n    name = 'mine'\n")
+
+
+def _samplers() -> Registry:
+    return Registry("sampler", {"random": "llmdp.sampling.uniform:RandomSampler"},
+                    group="llmdp.samplers")
+
+
+def test_a_plugin_is_listed_without_being_imported_and_loads_when_chosen(site) -> None:
+    import sys
+
+    from tests.support.plugins import make_distribution
+
+    make_distribution(site, "mine-plugin", {"llmdp.samplers": {"mine": "mine_plugin:Mine"}},
+                      {"mine_plugin.py": SAMPLER_SOURCE})
+    table = _samplers()
+    assert table.names() == ["random", "mine"]
+    assert table.plugins == {"mine": "mine-plugin 0.1"}
+    assert "mine_plugin" not in sys.modules
+    assert table.get("mine").name == "mine"
+
+
+def test_a_broken_plugin_is_one_line_and_the_built_ins_still_work(site) -> None:
+    from tests.support.plugins import make_distribution
+
+    make_distribution(site, "broken", {"llmdp.samplers": {"broken": "broken_plugin:Nope"}},
+                      {"broken_plugin.py": "import no_such_module_anywhere\n"})
+    table = _samplers()
+    assert table.get("random").name == "random"
+    with pytest.raises(ConfigError) as caught:
+        table.get("broken")
+    message = str(caught.value)
+    assert "\n" not in message
+    assert message.startswith("the sampler plugin 'broken' from broken 0.1 cannot be loaded")
+    assert "ModuleNotFoundError" in message and "fix or uninstall it" in message
+
+
+def test_clashes_and_bad_names_are_left_out_with_one_warning_each(site, capsys) -> None:
+    from tests.support.plugins import make_distribution
+
+    make_distribution(site, "a-clash", {"llmdp.samplers": {
+        "random": "a_clash:X", "twice": "a_clash:X", "bad\x1b[31mname": "a_clash:X",
+        "dotless": "a_clash"}})
+    make_distribution(site, "b-clash", {"llmdp.samplers": {"twice": "b_clash:X"}})
+    table = _samplers()
+    assert table.names() == ["random", "twice"]
+    assert table["random"] == "llmdp.sampling.uniform:RandomSampler"  # the built-in wins
+    assert table.plugins == {"twice": "a-clash 0.1"}
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == len(table.problems) == 4
+    assert all(line.startswith("llmdp: warning: sampler plugin ") for line in err)
+    assert "\x1b" not in "".join(err)
+    assert any("'random' from a-clash 0.1 clashes with the built-in" in line for line in err)
+    assert any("'twice' from b-clash 0.1 clashes with the one from a-clash 0.1" in line
+               for line in err)
+    table.names()
+    assert capsys.readouterr().err == ""  # said once

@@ -4,27 +4,109 @@ Each part is imported only when it is asked for, so an optional backend (Ray, an
 fails only when chosen, and `--help` lists choices without importing them. Every lookup of an
 unknown name gives the same one-line `ConfigError`: "unknown <kind> X: choose one of ...".
 Argparse choices come from `Registry.names()`.
+
+Other packages add parts through entry points, one group per kind (``llmdp.environments``,
+``llmdp.domains``, ``llmdp.languages``, ``llmdp.samplers``, ``llmdp.selectors``,
+``llmdp.planners``, ``llmdp.agents``, ``llmdp.executors``; docs/adding-an-environment.md),
+read once, on a registry's first use, without importing them. A plugin is imported only when
+chosen; one that fails to import, clashes with a built-in or another plugin, or has a name that
+is no plain word is reported in one line (`Registry.problems`, printed once to stderr), and
+never breaks the built-in parts.
 """
 
 from __future__ import annotations
 
 import difflib
+import functools
 import importlib
+import re
+import sys
 from collections.abc import Iterator, Mapping
+from importlib import metadata
 from typing import Any
 
 from llmdp.errors import ConfigError
 
+#: A plugin's name: it becomes a command-line choice, a run folder's name and a table cell.
+PLUGIN_NAME = re.compile(r"[a-z0-9][a-z0-9_.-]{0,39}", re.IGNORECASE)
+_VALUE = re.compile(r"[A-Za-z_][\w.]*:[A-Za-z_][\w.]*")
+
+
+@functools.cache
+def installed_entry_points() -> metadata.EntryPoints:
+    """Every installed distribution's entry points, read once per process."""
+    try:
+        return metadata.entry_points()
+    except Exception:  # noqa: BLE001 - a damaged distribution must not stop llmdp
+        return metadata.EntryPoints(())
+
+
+def _shown(text: object, limit: int = 40) -> str:
+    """Someone else's text as one plain line: control characters escaped, cut to ``limit``."""
+    return str(text).encode("unicode_escape").decode("ascii")[:limit]
+
+
+def _source(entry: metadata.EntryPoint) -> str:
+    dist = getattr(entry, "dist", None)
+    if dist is None:
+        return "an unknown distribution"
+    return f"{_shown(dist.name)} {_shown(dist.version, 20)}"
+
 
 class Registry(Mapping[str, str]):
-    """Names of one kind of part (samplers, planners, ...) and where each lives."""
+    """Names of one kind of part (samplers, planners, ...) and where each lives; with a
+    ``group``, the built-ins and then the plugins of that entry-point group."""
 
-    def __init__(self, kind: str, entries: Mapping[str, str]) -> None:
+    def __init__(self, kind: str, entries: Mapping[str, str], group: str | None = None) -> None:
         self.kind = kind
-        self._entries = dict(entries)
+        self.group = group
+        self._builtin = dict(entries)
+        self._all: dict[str, str] | None = None
+        #: Plugin name -> the distribution that registered it ("name version").
+        self.plugins: dict[str, str] = {}
+        #: One line per plugin that was left out, and why.
+        self.problems: list[str] = []
+
+    @property
+    def _entries(self) -> dict[str, str]:
+        if self._all is None:
+            self._all = {**self._builtin, **self._read_plugins()}
+            for line in self.problems:
+                print(f"llmdp: warning: {line}", file=sys.stderr)
+        return self._all
+
+    def _read_plugins(self) -> dict[str, str]:
+        if not self.group:
+            return {}
+        found: dict[str, str] = {}
+        entries = installed_entry_points().select(group=self.group)
+        # By distribution, then name: which of two clashing plugins wins must not depend on
+        # the order the file system lists folders in.
+        for entry in sorted(entries, key=lambda e: (_source(e), e.name)):
+            source = _source(entry)
+            shown = _shown(entry.name)
+            problem = None
+            if not PLUGIN_NAME.fullmatch(entry.name):
+                problem = f"{self.kind} plugin {shown!r} from {source} is no plain name"
+            elif not _VALUE.fullmatch(entry.value.replace(" ", "")):
+                problem = (f"{self.kind} plugin {shown!r} from {source} points at "
+                           f"{_shown(entry.value, 60)!r}, not module:attribute")
+            elif entry.name in self._builtin:
+                problem = (f"{self.kind} plugin {shown!r} from {source} clashes with the "
+                           "built-in one of that name")
+            elif entry.name in found:
+                problem = (f"{self.kind} plugin {shown!r} from {source} clashes with the one "
+                           f"from {self.plugins[entry.name]}")
+            if problem:
+                self.problems.append(f"{problem}: left out (rename it in {source}'s entry "
+                                     "points, or uninstall it)")
+                continue
+            found[entry.name] = entry.value.replace(" ", "")
+            self.plugins[entry.name] = source
+        return found
 
     def names(self) -> list[str]:
-        """The registered names, in registration order (the CLI's choices)."""
+        """The registered names, built-ins first in registration order (the CLI's choices)."""
         return list(self._entries)
 
     def check(self, name: str) -> str:
@@ -38,12 +120,18 @@ class Registry(Mapping[str, str]):
         )
 
     def get(self, name: str) -> Any:  # type: ignore[override]
-        """The object registered under ``name``, imported now."""
-        module, _, attr = self._entries[self.check(name)].partition(":")
-        value: Any = importlib.import_module(module)
-        for part in attr.split(".") if attr else ():
-            value = getattr(value, part)
-        return value
+        """The object registered under ``name``, imported now (a plugin that fails to import
+        is a ConfigError naming its distribution)."""
+        target = self._entries[self.check(name)]
+        if name not in self.plugins:
+            return _load(target)
+        try:
+            return _load(target)
+        except Exception as exc:  # noqa: BLE001 - any failure of someone else's code
+            detail = _shown(" ".join(f"{type(exc).__name__}: {exc}".split()), 200)
+            raise ConfigError(f"the {self.kind} plugin {name!r} from {self.plugins[name]} "
+                              f"cannot be loaded ({target}: {detail}): fix or uninstall it"
+                              ) from None
 
     def __getitem__(self, name: str) -> str:
         return self._entries[self.check(name)]
@@ -55,48 +143,56 @@ class Registry(Mapping[str, str]):
         return len(self._entries)
 
 
+def _load(target: str) -> Any:
+    module, _, attr = target.partition(":")
+    value: Any = importlib.import_module(module)
+    for part in attr.split(".") if attr else ():
+        value = getattr(value, part)
+    return value
+
+
 #: Environments (`--env`): each package's `Environment` object.
 ENVIRONMENTS = Registry("environment", {
     "alfworld": "llmdp.envs.alfworld:ENVIRONMENT",
     "tw-cooking": "llmdp.envs.tw_cooking:ENVIRONMENT",
-})
+}, group="llmdp.environments")
 #: PDDL domains by their PDDL name (planner workers resolve a pool's domain with it).
 DOMAINS = Registry("PDDL domain", {
     "alfred": "llmdp.envs.alfworld.planning:DOMAIN",
     "tw-cooking": "llmdp.envs.tw_cooking.domain:DOMAIN",
-})
+}, group="llmdp.domains")
 #: Goal generation (`--language`).
 LANGUAGES = Registry("language module", {
     "offline": "llmdp.language.offline:OfflineLanguage",
     "llm": "llmdp.language.llm:LLMLanguage",
-})
+}, group="llmdp.languages")
 #: Belief samplers (`--sampler`).
 SAMPLERS = Registry("sampler", {
     "random": "llmdp.sampling.uniform:RandomSampler",
     "prior": "llmdp.sampling.prior:PriorSampler",
     "prior-top": "llmdp.sampling.prior:PriorTopSampler",
     "llm": "llmdp.sampling.llm:LLMSampler",
-})
+}, group="llmdp.samplers")
 #: Action selectors (`--selector`).
 SELECTORS = Registry("selector", {
     "shortest": "llmdp.selection.shortest:ShortestPlanSelector",
     "expected": "llmdp.selection.expected:ExpectedStepsSelector",
-})
+}, group="llmdp.selectors")
 #: Planners (`--planner`): in-process planner classes, run by the pool's workers.
 PLANNERS = Registry("planner", {
     "bfsf": "llmdp.planners.lapkt_direct:BfsfPlanner",
     "bfsf-pddl": "llmdp.planners.lapkt_pddl:BfsfPddlPlanner",
-})
+}, group="llmdp.planners")
 #: Agents (`--agent`): context managers that build a ready agent from a run's parts.
 AGENTS = Registry("agent", {
     "llmdp": "llmdp.build:llmdp_agent",
     "react": "llmdp.baselines.react:react_agent",
-})
+}, group="llmdp.agents")
 #: Executors (`--executor`): where the run loop's episodes are played.
 EXECUTORS = Registry("executor", {
     "local": "llmdp.eval.executors.local:LocalExecutor",
     "ray": "llmdp.eval.executors.ray:RayExecutor",
-})
+}, group="llmdp.executors")
 #: Subcommands of `llmdp`: modules with `add_arguments(parser)` and `main(args)`.
 COMMANDS = Registry("command", {
     "eval": "llmdp.cli.eval",
@@ -108,4 +204,5 @@ COMMANDS = Registry("command", {
     "prior": "llmdp.cli.prior",
     "bench": "llmdp.cli.bench",
     "data": "llmdp.cli.data",
+    "list": "llmdp.cli.list",
 })

@@ -23,6 +23,7 @@ HELP = {
     "prior": "fit the location prior on train games, or show what it believes",
     "bench": "speed benchmarks: planner paths, or env vs agent and workers",
     "data": "make an environment's games ahead of time (tw-cooking), or check them (alfworld)",
+    "list": "what there is: environments (splits, sizes), samplers, selectors, agents, ...",
 }
 
 

@@ -160,6 +160,8 @@ class Environment(ABC):
     #: The engine memoises the game's internals and the goal translations (`--no-fast-engine`
     #: plays it as shipped): `llmdp bench eval` then also times the engine as shipped.
     memoised_engine: bool = False
+    #: Games are generated when first used (`llmdp data` makes a split ahead of time).
+    made_on_first_use: bool = False
 
     @property
     @abstractmethod
@@ -170,6 +172,12 @@ class Environment(ABC):
     def list_games(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
         """Every game of a split (for the environment's ``settings``, e.g. tw-cooking's preset),
         sorted by name; `DataError` naming the fix if unavailable."""
+
+    def game_names(self, split: str, data: str | None = None,
+                   settings: str = "") -> list[str] | None:
+        """The names of a split's games (as `find_game` takes them), known without making or
+        reading any game; None when only `list_games` knows them."""
+        return None
 
     @abstractmethod
     def data_folder(self, data: str | None = None) -> Path:

@@ -57,6 +57,10 @@ class Alfworld(Environment):
                               "games are the data folder's; drop --settings")
         return list_games(split, data)
 
+    def game_names(self, split: str, data: str | None = None,
+                   settings: str = "") -> list[str] | None:
+        return [game.name for game in self.list_games(split, data, settings)]
+
     def data_folder(self, data: str | None = None) -> Path:
         from llmdp.envs.alfworld.games import resolve_data_dir
 

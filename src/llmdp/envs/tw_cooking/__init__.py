@@ -53,6 +53,20 @@ class TwCooking(Environment):
 
         return list_games(split, data, settings or DEFAULT_PRESET)
 
+    made_on_first_use = True
+
+    def game_names(self, split: str, data: str | None = None,
+                   settings: str = "") -> list[str] | None:
+        from llmdp.envs.tw_cooking.settings import (
+            DEFAULT_PRESET,
+            parse_settings,
+            settings_name,
+            split_seeds,
+        )
+
+        name = settings_name(parse_settings(settings or DEFAULT_PRESET))
+        return [f"{name}/seed-{seed}" for seed in split_seeds(split)]
+
     def data_folder(self, data: str | None = None) -> Path:
         from llmdp.envs.tw_cooking.games import data_folder
 
