@@ -92,3 +92,25 @@ def test_a_refused_command_has_no_effect_and_says_what_the_parser_read(env) -> N
     assert refused.no_effect and refused.info["kind"] == "unknown_object"
     looked = env.step("look")
     assert not looked.no_effect and looked.info["kind"] == "look"
+
+
+def test_interpreter_escapes_and_line_breaks_reach_the_game_as_one_plain_command(env) -> None:
+    """A backslash is a hotkey of the Z-machine interpreter (``\\help`` printed its help and
+    then waited for input forever): every command reaches the game as one plain line, and
+    the game answers it (a thread with a deadline: a hang fails the test, not the suite)."""
+    import threading
+
+    from llmdp.envs.tw_cooking.engine import engine_command
+
+    assert engine_command("\\help") == "help"
+    assert engine_command("look\ninventory\t") == "look inventory"
+    env.reset()
+    answers: list = []
+    worker = threading.Thread(
+        target=lambda: answers.extend(env.step(c) for c in ("\\help", "\\x", "look")),
+        daemon=True)
+    worker.start()
+    worker.join(timeout=120)
+    assert not worker.is_alive(), "the engine hung on an interpreter escape"
+    assert [s.steps for s in answers] == [1, 2, 3]
+    assert "Kitchen" in answers[-1].observation

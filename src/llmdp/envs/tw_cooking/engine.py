@@ -45,6 +45,13 @@ def strip_banner(text: str) -> str:
     return text[at:] if at >= 0 else text
 
 
+def engine_command(command: str) -> str:
+    """``command`` as one line the Z-machine reads as a command: its interpreter (frotz) takes a
+    backslash for one of its own hotkeys (``\\help`` prints frotz's help and then waits for
+    input forever) and a line break for the end of the command."""
+    return " ".join(str(command).replace("\\", " ").split())
+
+
 class CookingEnv(EngineBase):
     """One CookingWorld game (a `GameEnv`): `reset()`, then `step(command)` until done.
 
@@ -93,6 +100,7 @@ class CookingEnv(EngineBase):
     def step(self, command: str) -> Step:
         """Send one command; won or lost terminates, the step limit truncates."""
         self._check_playing()
+        command = engine_command(command)
         state, _score, done = self._env.step(command)
         won, lost = bool(state.won), bool(state.lost)
         terminated = bool(done) or won or lost
