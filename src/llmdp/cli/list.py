@@ -121,7 +121,8 @@ def _split_note(split: dict[str, Any], env: dict[str, Any]) -> str:
     elif split["games"] is None:
         note = "made on first use" if split["made_on_first_use"] else "not counted"
     else:
-        note = f"{split['games']} games" + (", made on first use"
+        count = split["games"]
+        note = f"{count} game{'s' if count != 1 else ''}" + (", made on first use"
                                             if split["made_on_first_use"] else "")
     return note + (" (default)" if split["name"] == env["default_split"] else "")
 

@@ -220,11 +220,11 @@ class Environment(ABC):
 
     def goal_prompt(self) -> GoalPrompt:
         """What the LLM goal writer is shown (``--language llm``)."""
-        raise self._lacks("an LLM goal prompt", "--language offline")
+        raise self._lacks("LLM goal prompt", "--language offline")
 
     def location_prior(self) -> Any:
         """The location prior of ``--sampler prior`` (a `sampling.prior.LocationModel`)."""
-        raise self._lacks("a location prior", "--sampler random")
+        raise self._lacks("location prior", "--sampler random")
 
     def react_examples(self) -> Mapping[str, Sequence[Any]]:
         """Task type -> ReAct's worked examples (each with ``game`` and ``messages()``)."""
