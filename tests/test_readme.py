@@ -13,11 +13,23 @@ def python_blocks(text: str) -> list[str]:
 
 
 def test_the_python_api_example_runs(capsys) -> None:
-    (block,) = python_blocks(README.read_text(encoding="utf-8"))
+    block = python_blocks(README.read_text(encoding="utf-8"))[0]
     exec(compile(block, str(README), "exec"), {"__name__": "readme"})
     lines = capsys.readouterr().out.splitlines()
     assert lines[0] == "True 9 None"  # the first valid_train game, won in 9 steps at seed 1
     assert lines[1].startswith("{'kind': 'end', 'success': True")
+
+
+def test_the_evaluate_and_gymnasium_examples_run(tmp_path, monkeypatch, capsys) -> None:
+    """(In a temporary folder: the evaluate example writes runs/notebook.)"""
+    monkeypatch.chdir(tmp_path)
+    evaluate, gym = python_blocks(README.read_text(encoding="utf-8"))[1:]
+    exec(compile(evaluate, str(README), "exec"), {"__name__": "readme"})
+    exec(compile(gym, str(README), "exec"), {"__name__": "readme"})
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "finished 2 1.0"
+    assert lines[1].endswith("'overall': 2}")
+    assert lines[2] == "0.0 False False 1"
 
 
 def test_version_is_the_package_s() -> None:
