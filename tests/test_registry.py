@@ -46,6 +46,7 @@ def site(tmp_path, monkeypatch):
     folder = tmp_path / "site"
     folder.mkdir()
     monkeypatch.syspath_prepend(str(folder))
+    monkeypatch.setenv(registry.SHOWN_ENV, "")  # restored (unset) after the test
     registry.installed_entry_points.cache_clear()
     yield folder
     registry.installed_entry_points.cache_clear()
@@ -108,4 +109,5 @@ def test_clashes_and_bad_names_are_left_out_with_one_warning_each(site, capsys) 
     assert any("'twice' from b-clash 0.1 clashes with the one from a-clash 0.1" in line
                for line in err)
     table.names()
+    _samplers().names()  # a worker process inherits what its parent said
     assert capsys.readouterr().err == ""  # said once

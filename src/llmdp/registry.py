@@ -71,8 +71,7 @@ class Registry(Mapping[str, str]):
     def _entries(self) -> dict[str, str]:
         if self._all is None:
             self._all = {**self._builtin, **self._read_plugins()}
-            for line in self.problems:
-                print(f"llmdp: warning: {line}", file=sys.stderr)
+            _warn_once(self.problems)
         return self._all
 
     def _read_plugins(self) -> dict[str, str]:
@@ -141,6 +140,25 @@ class Registry(Mapping[str, str]):
 
     def __len__(self) -> int:
         return len(self._entries)
+
+
+#: The warnings this process or its parent showed already (worker processes inherit it, so a
+#: run with W workers says each once, not W + 1 times).
+SHOWN_ENV = "LLMDP_PLUGIN_WARNINGS_SHOWN"
+
+
+def _warn_once(lines: list[str]) -> None:
+    import hashlib
+    import os
+
+    shown = set(os.environ.get(SHOWN_ENV, "").split(","))
+    for line in lines:
+        key = hashlib.sha256(line.encode()).hexdigest()[:12]
+        if key not in shown:
+            print(f"llmdp: warning: {line}", file=sys.stderr)
+            shown.add(key)
+    if lines:
+        os.environ[SHOWN_ENV] = ",".join(sorted(k for k in shown if k))
 
 
 def _load(target: str) -> Any:

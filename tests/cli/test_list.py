@@ -21,6 +21,7 @@ def fresh_registries(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
     site = tmp_path / "site"
     site.mkdir()
     monkeypatch.syspath_prepend(str(site))
+    monkeypatch.setenv(registry.SHOWN_ENV, "")  # restored (unset) after the test
     registry.installed_entry_points.cache_clear()
     for table in TABLES:
         monkeypatch.setattr(table, "_all", None)
