@@ -71,3 +71,16 @@ def test_a_damaged_summary_reads_as_one_data_error(tmp_path: Path) -> None:
         Summary.read(tmp_path)
     with pytest.raises(DataError):
         Summary.read(tmp_path / "absent")
+
+
+def test_ctrl_c_writes_the_partial_summary_and_raises_keyboard_interrupt(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import llmdp.eval.run as run_module
+    from tests.eval.test_run_endings import CtrlCAfterFirst, _Registry
+
+    monkeypatch.setattr(run_module, "EXECUTORS", _Registry(CtrlCAfterFirst))
+    out = tmp_path / "run"
+    with pytest.raises(KeyboardInterrupt):
+        llmdp.evaluate(**_options(out), quiet=True)
+    summary = Summary.read(out)
+    assert summary.status == "interrupted" and summary.games.finished == 1
