@@ -108,6 +108,8 @@ class Environment(ABC):
     #: The engine memoises the game's internals and the goal translations (`--no-fast-engine`
     #: plays it as shipped): `llmdp bench eval` then also times the engine as shipped.
     memoised_engine: bool = False
+    #: Games are generated when first used (`llmdp data` makes a split ahead of time).
+    made_on_first_use: bool = False
 
     @property
     @abstractmethod
@@ -118,6 +120,12 @@ class Environment(ABC):
     def list_games(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
         """Every game of a split (for the environment's ``settings``, e.g. tw-cooking's preset),
         sorted by name; `DataError` naming the fix if unavailable."""
+
+    def game_names(self, split: str, data: str | None = None,
+                   settings: str = "") -> list[str] | None:
+        """The names of a split's games (as `find_game` takes them), known without making or
+        reading any game; None when only `list_games` knows them."""
+        return None
 
     @abstractmethod
     def data_folder(self, data: str | None = None) -> Path:
@@ -160,11 +168,11 @@ class Environment(ABC):
 
     def goal_prompt(self) -> GoalPrompt:
         """What the LLM goal writer is shown (``--language llm``)."""
-        raise self._lacks("an LLM goal prompt", "--language offline")
+        raise self._lacks("LLM goal prompt", "--language offline")
 
     def location_prior(self) -> Any:
         """The location prior of ``--sampler prior`` (a `sampling.prior.LocationModel`)."""
-        raise self._lacks("a location prior", "--sampler random")
+        raise self._lacks("location prior", "--sampler random")
 
     def react_examples(self) -> Mapping[str, Sequence[Any]]:
         """Task type -> ReAct's worked examples (each with ``game`` and ``messages()``)."""
