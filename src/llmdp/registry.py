@@ -59,6 +59,7 @@ class Registry(Mapping[str, str]):
 ENVIRONMENTS = Registry("environment", {
     "alfworld": "llmdp.envs.alfworld:ENVIRONMENT",
     "tw-cooking": "llmdp.envs.tw_cooking:ENVIRONMENT",
+    "scienceworld": "llmdp.envs.scienceworld:ENVIRONMENT",
 })
 #: PDDL domains by their PDDL name (planner workers resolve a pool's domain with it).
 DOMAINS = Registry("PDDL domain", {

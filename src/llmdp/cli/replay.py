@@ -29,6 +29,7 @@ class ReplayResult:
     steps: int
     reset_s: float
     step_s: float
+    score: float | None = None  # the game's score at the end (0-100), for games that keep one
 
 
 def replay_game(environment: Environment, game: Game, fast_engine: bool = True) -> ReplayResult:
@@ -38,15 +39,16 @@ def replay_game(environment: Environment, game: Game, fast_engine: bool = True) 
     try:
         env.reset()
         reset_s = time.perf_counter() - start
-        won, steps = False, 0
+        won, steps, score = False, 0, None
+        walkthrough = env.walkthrough
         start = time.perf_counter()
-        for command in env.walkthrough:
+        for command in walkthrough:
             step = env.step(command)
             steps += 1
-            won = step.won
+            won, score = step.won, step.score
             if step.done:
                 break
-        return ReplayResult(game.name, won, steps, reset_s, time.perf_counter() - start)
+        return ReplayResult(game.name, won, steps, reset_s, time.perf_counter() - start, score)
     finally:
         env.close()
 
@@ -73,13 +75,16 @@ def main(args: argparse.Namespace) -> int:
     steps = sum(r.steps for r in results)
     for result in results:
         if not result.won:
+            score = "" if result.score is None else f" (score {result.score:g})"
             console.print(Text.assemble(("not won", "red"), f" {result.game} after "
-                                        f"{result.steps} steps"))
+                                        f"{result.steps} steps{score}"))
+    scores = [r.score for r in results if r.score is not None]
     console.print(
         f"won {won}/{len(results)}  wall {wall:.1f} s  "
         f"reset {sum(r.reset_s for r in results) / len(results):.3f} s/game  "
         f"step {1000 * sum(r.step_s for r in results) / max(steps, 1):.1f} ms/step  "
-        f"({steps / len(results):.2f} steps/game)",
-        highlight=False,
+        f"({steps / len(results):.2f} steps/game)"
+        + (f"  score {sum(scores) / len(scores):.1f}" if scores else ""),
+        highlight=False, soft_wrap=True,
     )
     return 0 if won == len(results) else 1

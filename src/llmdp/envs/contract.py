@@ -12,6 +12,7 @@ nothing, ALFWorld's "Nothing happens.") are always present.
 
 from __future__ import annotations
 
+import math
 from abc import ABC, abstractmethod
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -75,9 +76,24 @@ class Step:
         return self.terminated or self.truncated
 
     @property
+    def score(self) -> float | None:
+        """The game's score as a percentage of its maximum (``info["score"]`` out of
+        ``info["max_score"]``), or None for a game that keeps no score."""
+        return score_percent(self.info)
+
+    @property
     def no_effect(self) -> bool:
         """The command did not apply (ALFWorld's "Nothing happens.")."""
         return bool(self.info.get("no_effect"))
+
+
+def score_percent(info: Mapping[str, Any]) -> float | None:
+    """``info``'s score out of 100, if it has a score and a positive maximum."""
+    score, top = info.get("score"), info.get("max_score")
+    numbers = all(isinstance(v, int | float) and not isinstance(v, bool) for v in (score, top))
+    if not numbers or not (math.isfinite(score) and math.isfinite(top) and top > 0):  # type: ignore[arg-type, operator]
+        return None
+    return round(100.0 * score / top, 2)  # type: ignore[operator]
 
 
 class GameEnv(Protocol):

@@ -1,0 +1,98 @@
+"""ScienceWorld behind the environment contract: `ENVIRONMENT` (``--env scienceworld``).
+
+In progress: the games and folds (`games`), the simulator (`jvm`: one capped JVM per process)
+and the playable variation (`engine`) work, so `llmdp replay` and `llmdp play` do, and the
+observation parser (`observe`) reads what the game prints. The planning half (a PDDL domain,
+W and B, offline goals) is not built yet: the agent's parts refuse with one line saying so.
+``--settings`` names ScienceWorld's simplifications (``easy`` is SwiftSage's protocol).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from llmdp.envs.contract import Environment, Game, GameEnv, Reset
+from llmdp.envs.scienceworld.games import TASK_TYPES
+
+if TYPE_CHECKING:
+    from llmdp.pddl.domain import PlanningDomain
+    from llmdp.pddl.goal import Goal
+    from llmdp.pddl.model import Action
+    from llmdp.world.base import WorldModel
+
+STEP_LIMIT = 100  # TALES's protocol: 100 commands, free ones included
+NOT_YET = ("the planning agent's ScienceWorld domain is not built yet: `llmdp replay --env "
+           "scienceworld` and `llmdp play --env scienceworld` work")
+
+
+class ScienceWorld(Environment):
+    """ScienceWorld's 30 tasks, one game per (task, variation), in the simulator's folds."""
+
+    name = "scienceworld"
+    title = "ScienceWorld"
+    splits = ("test", "dev", "train")
+    default_split = "test"
+    task_types = TASK_TYPES  # the task ids, 1-1 ... 10-2
+    default_step_limit = STEP_LIMIT
+    example_commands = ("look around", "open door to kitchen", "go to kitchen",
+                        "pick up thermometer", "focus on substance in metal pot",
+                        "use thermometer on ice", "wait1", "inventory")
+    packages = ("scienceworld", "py4j")
+
+    @property
+    def domain(self) -> PlanningDomain:
+        raise self._not_yet()
+
+    def list_games(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
+        from llmdp.envs.scienceworld.games import list_games
+
+        self.data_folder(data)
+        return list_games(split, settings)
+
+    def data_folder(self, data: str | None = None) -> Path:
+        """The simulator's package folder: ScienceWorld's games are made by its jar."""
+        from llmdp.envs.scienceworld.games import jar_path
+        from llmdp.errors import ConfigError
+
+        folder = jar_path().parent.resolve()
+        if data and Path(data).expanduser().resolve() != folder:
+            raise ConfigError(f"ScienceWorld has no data folder (its games come from the "
+                              f"scienceworld package, {folder}): drop --data")
+        return folder
+
+    def find_game(self, game: str, data: str | None = None) -> Game:
+        from llmdp.envs.scienceworld.games import find_game
+
+        return find_game(game)
+
+    def make(self, game: Game, *, step_limit: int | None = None,
+             fast_engine: bool = True) -> GameEnv:
+        from llmdp.envs.scienceworld.engine import ScienceWorldEnv
+
+        return ScienceWorldEnv(game, step_limit or self.default_step_limit)
+
+    def task_type_of(self, task: str) -> str:
+        return ""
+
+    def new_world(self, reset: Reset, goal: Goal) -> WorldModel:
+        raise self._not_yet()
+
+    def to_command(self, action: Action, world: WorldModel, admissible: Sequence[str]) -> str:
+        raise self._not_yet()
+
+    def to_action(self, command: str, world: WorldModel) -> Action | None:
+        return None
+
+    def offline_goal(self, task: str) -> str:
+        raise self._not_yet()
+
+    def _not_yet(self) -> Exception:
+        from llmdp.errors import ConfigError
+
+        return ConfigError(NOT_YET)
+
+
+#: The one instance the registry hands out.
+ENVIRONMENT = ScienceWorld()

@@ -1,0 +1,58 @@
+"""One ScienceWorld JVM shared by the ScienceWorld tests, and a deadline on every test that uses it.
+
+A py4j call blocks until the JVM answers; the watchdog kills the JVM past the deadline, so the
+call raises (the test fails) instead of hanging.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Iterator
+
+import pytest
+
+from llmdp.envs.scienceworld import jvm
+
+START_DEADLINE_S = 120.0
+TEST_DEADLINE_S = 120.0
+
+
+def _watchdog(seconds: float, target: list[jvm.Simulator]) -> threading.Timer:
+    def kill() -> None:
+        for sim in target:
+            sim._proc.kill()
+
+    timer = threading.Timer(seconds, kill)
+    timer.daemon = True
+    timer.start()
+    return timer
+
+
+@pytest.fixture(scope="session")
+def simulator() -> Iterator[jvm.Simulator]:
+    """This process's simulator, started once for these tests and stopped after them."""
+    box: list[jvm.Simulator] = []
+    started = threading.Event()
+
+    def start() -> None:
+        box.append(jvm.shared())
+        started.set()
+
+    thread = threading.Thread(target=start, daemon=True)
+    thread.start()
+    if not started.wait(START_DEADLINE_S):
+        pytest.fail(f"the ScienceWorld JVM did not start within {START_DEADLINE_S:.0f} s")
+    try:
+        yield box[0]
+    finally:
+        jvm.close_shared()
+
+
+@pytest.fixture
+def deadline(simulator: jvm.Simulator) -> Iterator[jvm.Simulator]:
+    """The simulator, killed if the test runs past its deadline."""
+    timer = _watchdog(TEST_DEADLINE_S, [simulator])
+    try:
+        yield simulator
+    finally:
+        timer.cancel()
