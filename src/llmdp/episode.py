@@ -196,6 +196,7 @@ class Episode:
     completion_tokens: int = 0
     planner_calls: int = 0
     planner_s: float = 0.0
+    score: float | None = None  # the game's score at the end (0-100), if it keeps one
     trace: list[Record] = field(default_factory=list)
 
     @property

@@ -94,7 +94,7 @@ GOOD = {"game": "g", "task_type": "put", "success": True, "steps": 3}
     {"llm_tokens": -3}, {"prompt_tokens": "9"}, {"completion_tokens": 1.5},
     {"planner_calls": -1}, {"seed": "1"}, {"seed": 1.0}, {"planner_s": True},
     {"planner_s": "0.5"}, {"wall_s": -0.1}, {"wall_s": float("inf")},
-    {"planner_s": float("nan")},
+    {"planner_s": float("nan")}, {"score": "100"}, {"score": True}, {"score": float("nan")},
 ], ids=lambda change: "-".join(f"{k}={v!r}" for k, v in change.items()))
 def test_a_field_of_the_wrong_type_or_range_is_no_record(change: dict) -> None:
     assert checked_result(GOOD) is not None
@@ -109,12 +109,12 @@ def test_each_required_field_is_required(missing: str) -> None:
 def test_optional_fields_in_range_are_kept() -> None:
     data = {**GOOD, "llm_tokens": 0, "prompt_tokens": 5, "completion_tokens": 2,
             "planner_calls": 4, "planner_s": 0, "wall_s": 1.5, "error": "boom", "seed": -2,
-            "agent": "react", "extra": {"k": 1}, "unknown_field": "ignored"}
+            "agent": "react", "extra": {"k": 1}, "unknown_field": "ignored", "score": -100}
     result = checked_result(data)
     assert result == EpisodeResult(game="g", task_type="put", success=True, steps=3,
                                    prompt_tokens=5, completion_tokens=2, planner_calls=4,
                                    planner_s=0, wall_s=1.5, error="boom", seed=-2,
-                                   agent="react", extra={"k": 1})
+                                   agent="react", extra={"k": 1}, score=-100)
     assert checked_result([GOOD]) is None and checked_result("g") is None
 
 

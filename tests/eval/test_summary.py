@@ -37,6 +37,7 @@ def test_summary_json_sums_up_the_run(limited_run: Path) -> None:
     assert summary["errors"] == {"total": 0, "failures": 0, "by_kind": {}}
     assert summary["wall_s"]["run"] >= summary["wall_s"]["episodes"] > 0
     assert summary["label"] == "LLM-DP (offline, prior, expected, n=3)"
+    assert summary["score"] is None  # ALFWorld keeps no score
 
 
 def test_summary_json_says_where_the_numbers_came_from(limited_run: Path) -> None:
@@ -79,3 +80,17 @@ def test_report_format_json_gives_rows_and_each_runs_summary(limited_run: Path, 
     assert two["runs"][0]["provenance"]["split"] == "valid_train"  # from its summary.json
     assert llmdp(["report", str(limited_run), "--out", str(tmp_path / "r.json")]) == 0
     assert json.loads((tmp_path / "r.json").read_text())["rows"][0]["coverage"] == "2/200 games"
+
+
+def test_the_mean_score_is_over_the_episodes_that_report_one() -> None:
+    from llmdp.eval.records import EpisodeResult
+    from llmdp.eval.summary import mean_scores
+
+    def result(task_type: str, score: float | None) -> EpisodeResult:
+        return EpisodeResult(game=f"{task_type}-{score}", task_type=task_type, success=False,
+                             steps=1, score=score)
+
+    results = [result("1-1", 100), result("1-1", 50), result("4-1", -100), result("4-1", None)]
+    assert mean_scores(results, ["1-1", "4-1", "5-1"]) == {
+        "1-1": 75.0, "4-1": -100.0, "5-1": None, "overall": 16.67}
+    assert mean_scores([result("put", None)], ["put"]) is None

@@ -62,7 +62,7 @@ def play_episode(agent: Agent, environment: Environment, game: Game,
         success=episode.success, steps=episode.steps, llm_tokens=episode.llm_tokens,
         prompt_tokens=episode.prompt_tokens, completion_tokens=episode.completion_tokens,
         planner_calls=episode.planner_calls, planner_s=round(episode.planner_s, 4),
-        wall_s=wall, error=episode.error,
+        wall_s=wall, error=episode.error, score=episode.score,
     )
     trace = list(episode.trace)
     if trace and isinstance(trace[0], EpisodeStart):

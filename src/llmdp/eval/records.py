@@ -40,6 +40,8 @@ class EpisodeResult:
     agent: str = "llmdp"
     seed: int = 1
     extra: dict = field(default_factory=dict)
+    #: The game's score at the end, out of 100 (null for games that keep no score).
+    score: float | None = None
 
     def to_json(self) -> str:
         return json.dumps(scrub(asdict(self)), sort_keys=True)
@@ -69,6 +71,10 @@ def checked_result(data: Any) -> EpisodeResult | None:
     if not all(type(get(k, 0)) is int and get(k, 0) >= 0 for k in _COUNTS):
         return None
     if type(get("seed", 1)) is not int:
+        return None
+    score = get("score")
+    if score is not None and (isinstance(score, bool) or not isinstance(score, int | float)
+                              or not math.isfinite(score)):
         return None
     for k in _SECONDS:
         value = get(k, 0.0)

@@ -10,17 +10,19 @@ is what `llmdp report --format json` does, taking the provenance from the stored
 
 from __future__ import annotations
 
+import statistics
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 from llmdp.eval.failures import failures, kinds
-from llmdp.eval.figures import Row, Run, RunFigures, Stat, Summary, with_defaults
+from llmdp.eval.figures import OVERALL, Row, Run, RunFigures, Stat, Summary, with_defaults
 from llmdp.eval.labels import config_label
 from llmdp.eval.provenance import games_hash, git_state, host, now, versions
 
 if TYPE_CHECKING:
     from llmdp.config import RunConfig
     from llmdp.envs.contract import Environment, Game
+    from llmdp.eval.records import EpisodeResult
 
 FORMAT = "llmdp-summary/1"
 REPORT_FORMAT = "llmdp-report/1"
@@ -66,6 +68,7 @@ def run_summary(run: Run, task_types: Sequence[str],
         "won": figures.won,
         "success": figures.success,
         "steps": figures.steps,
+        "score": mean_scores(results, task_types),
         "tokens": {"total": figures.tokens,
                    "prompt": sum(r.prompt_tokens for r in results),
                    "completion": sum(r.completion_tokens for r in results),
@@ -78,6 +81,19 @@ def run_summary(run: Run, task_types: Sequence[str],
         "provenance": context.get("provenance"),
         "config": run.config,
     }
+
+
+def mean_scores(results: Sequence[EpisodeResult],
+                task_types: Sequence[str]) -> dict[str, float | None] | None:
+    """The mean final game score per task type and overall, over the episodes that report
+    one; None when no episode does (an environment without a score)."""
+    scored = [r for r in results if r.score is not None]
+    if not scored:
+        return None
+    columns = {c: [r.score for r in scored if r.task_type == c] for c in task_types}
+    columns[OVERALL] = [r.score for r in scored]
+    return {c: (round(statistics.fmean(v), 2) if v else None)  # type: ignore[arg-type]
+            for c, v in columns.items()}
 
 
 def _stat(stat: Stat) -> dict[str, Any]:

@@ -62,13 +62,14 @@ def test_one_game_of_each_preset_is_won_offline(preset: str, tmp_path: Path) -> 
     (result,) = _results(out)
     assert result["game"] == game.name and result["success"], result
     assert result["llm_tokens"] == 0 and result["error"] is None
+    assert result["score"] == 100.0  # the game's points, out of its maximum
     assert 0 < result["steps"] <= 100
     trace = _trace(out)
     commands = [r["action"] for r in trace if r.get("kind") == "step" and r.get("action")]
     assert "examine cookbook" in commands and commands[-2:] == ["prepare meal", "eat meal"]
     goals = [r["goal"] for r in trace if r.get("goal")]
     assert goals[0] == "(:goal (exists (?b - book) (read ?b)))" and "meal-eaten" in goals[-1]
-    assert (out / "summary.json").is_file()
+    assert json.loads((out / "summary.json").read_text())["score"]["overall"] == 100.0
 
 
 def test_the_llm_reads_the_recipe_into_the_goal(tmp_path: Path, monkeypatch) -> None:
@@ -99,7 +100,7 @@ def test_react_plays_a_cooking_game(tmp_path: Path, monkeypatch) -> None:
     assert stats["exit_code"] == 0, stats
     (result,) = _results(out)
     assert result["agent"] == "react" and result["success"], result
-    assert result["steps"] == len(walkthrough)
+    assert result["steps"] == len(walkthrough) and result["score"] == 100.0
     assert cook.asked == {"think": 1, "act": len(walkthrough)}
     assert result["prompt_tokens"] == stats["prompt_tokens"] > 0
     assert result["completion_tokens"] == stats["completion_tokens"] > 0
