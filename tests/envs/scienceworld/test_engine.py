@@ -78,7 +78,7 @@ def test_variation_counts_and_folds_are_the_simulators(deadline: jvm.Simulator) 
         deadline.load(task.name, 0)
         for fold, method in (("train", "getVariationsTrain"), ("dev", "getVariationsDev"),
                              ("test", "getVariationsTest")):
-            assert [int(v) for v in deadline.call(method)] == list(task.fold(fold)), \
+            assert [int(v) for v in deadline.strings(method)] == list(task.fold(fold)), \
                 (task_id, fold)
 
 

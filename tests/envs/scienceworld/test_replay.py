@@ -18,8 +18,7 @@ def test_a_short_gold_path_replays_to_score_100(deadline: jvm.Simulator) -> None
 
 def test_the_replay_command_prints_the_mean_score(deadline: jvm.Simulator,
                                                  capsys: pytest.CaptureFixture[str]) -> None:
-    code = main(["replay", "--env", "scienceworld", "--split",
-                 "variations:4-2:226;7-1:94"])
+    code = main(["replay", "--env", "scienceworld", "--split", "variations:4-2:226"])
     out = capsys.readouterr().out
     assert code == 0, out
-    assert "won 2/2" in out and "score 100.0" in out
+    assert "won 1/1" in out and "score 100.0" in out

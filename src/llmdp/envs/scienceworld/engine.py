@@ -6,6 +6,9 @@ around``, ``inventory``, ``task`` take no simulated time, so the simulator's own
 100, won) or failed (a wrong ``focus on`` scores -100, lost). ``info["score"]`` is the game's
 score (0-100, -100 when failed) with ``info["max_score"]`` 100. The valid commands are costly
 (0.1-0.3 s), so `Step.admissible` is empty and `valid_actions` computes them on demand.
+``info["kind"]`` is the answer's kind (`observe.Kind`); ``no_effect`` holds for an unknown or
+refused command, one already done, and the ambiguity prompt (``info["ambiguous"]``: the game
+now waits for a number).
 The first observation is the task sentence, then what ``look around`` prints.
 """
 
@@ -14,10 +17,9 @@ from __future__ import annotations
 from llmdp.envs.contract import EngineBase, Game, Reset, Step
 from llmdp.envs.scienceworld import STEP_LIMIT, jvm
 from llmdp.envs.scienceworld.games import Variation, parse_name
+from llmdp.envs.scienceworld.observe import NO_EFFECT, Kind, kind_of
 
 MAX_SCORE = 100
-UNKNOWN_ACTION = "No known action matches that input."
-AMBIGUOUS = "Ambiguous request"
 
 
 class ScienceWorldEnv(EngineBase):
@@ -43,7 +45,7 @@ class ScienceWorldEnv(EngineBase):
             if self._steps:
                 raise RuntimeError("ask for the walkthrough before the episode's first step")
             sim = self._load(gold=True)
-            self._walkthrough = tuple(str(a) for a in sim.call("getGoldActionSequence"))
+            self._walkthrough = tuple(sim.strings("getGoldActionSequence"))
             sim.call("reset")
         return self._walkthrough
 
@@ -68,8 +70,9 @@ class ScienceWorldEnv(EngineBase):
         lost = score < 0 or (completed and not won)
         terminated = won or lost
         truncated = self._counted(terminated)
-        info = {"won": won, "lost": lost, "no_effect": observation.startswith(UNKNOWN_ACTION),
-                "ambiguous": observation.startswith(AMBIGUOUS), "score": score,
+        kind = kind_of(observation)
+        info = {"won": won, "lost": lost, "no_effect": kind in NO_EFFECT, "kind": str(kind),
+                "ambiguous": kind is Kind.AMBIGUOUS, "score": score,
                 "max_score": MAX_SCORE, "moves": int(sim.call("getNumMoves"))}
         if lost:
             info["lost_reason"] = observation[:200] or "the task failed (score -100)"

@@ -48,9 +48,11 @@ class Simulator:
             port, proc = launch_gateway(classpath=JAR_PATH, javaopts=list(java_options),
                                         die_on_exit=True, cwd=BASEPATH, return_proc=True,
                                         create_new_process_group=True)
-            self._gateway = JavaGateway(gateway_parameters=GatewayParameters(auto_field=True,
-                                                                             port=port),
-                                        java_process=proc)
+            # No py4j finalizers: they call the JVM from the garbage collector at any moment
+            # (even after it stopped); `strings` frees each list it reads instead.
+            parameters = GatewayParameters(auto_field=True, port=port,
+                                           enable_memory_management=False)
+            self._gateway = JavaGateway(gateway_parameters=parameters, java_process=proc)
             self.server: Any = self._gateway.jvm.scienceworld.runtime.pythonapi.PythonInterface()
         except Exception as exc:  # py4j raises several kinds when the JVM does not come up
             raise SimulatorError(f"the ScienceWorld JVM did not start ({type(exc).__name__}: "
@@ -69,6 +71,14 @@ class Simulator:
                                  f"({type(exc).__name__}: {message}): the episode is lost; "
                                  "a new simulator starts with the next one") from None
 
+    def strings(self, method: str, *args: Any) -> list[str]:
+        """A server call that answers a Java list, read into Python and freed in the JVM."""
+        answer = self.call(method, *args)
+        try:
+            return [str(item) for item in answer]
+        finally:
+            self._gateway.detach(answer)
+
     def load(self, task: str, variation: int, simplifications: str = "",
              gold: bool = False) -> None:
         """Load one variation of a task (and make its gold path, for replay only)."""
@@ -77,7 +87,7 @@ class Simulator:
 
     def valid_actions(self) -> list[str]:
         """Every valid command now (slow: 0.1-0.3 s; only when something needs it)."""
-        return [str(a) for a in self.call("getValidActionObjectCombinations")]
+        return self.strings("getValidActionObjectCombinations")
 
     def alive(self) -> bool:
         return self._proc.poll() is None
