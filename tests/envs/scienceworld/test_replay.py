@@ -1,10 +1,14 @@
-"""`llmdp replay --env scienceworld`: gold paths replayed in-process, their score reported."""
+"""`llmdp replay --env scienceworld` (gold paths replayed in-process, their score reported)
+and `llmdp play --env scienceworld`."""
 
 from __future__ import annotations
 
+import argparse
+import io
+
 import pytest
 
-from llmdp.cli import main
+from llmdp.cli import main, play
 from llmdp.cli.replay import replay_game
 from llmdp.envs.scienceworld import ENVIRONMENT, jvm
 from llmdp.envs.scienceworld.games import find_game
@@ -22,3 +26,15 @@ def test_the_replay_command_prints_the_mean_score(deadline: jvm.Simulator,
     out = capsys.readouterr().out
     assert code == 0, out
     assert "won 1/1" in out and "score 100.0" in out
+
+
+def test_a_person_can_play_a_variation_to_the_win(deadline: jvm.Simulator) -> None:
+    commands = ["open door to hallway", "go to hallway", "open door to living room",
+                "go to living room", "focus on couch", "move couch to orange box"]
+    out = io.StringIO()
+    args = argparse.Namespace(game="4-2-find-non-living-thing/var-225", env="scienceworld",
+                              data=None, step_limit=None)
+    code = play.main(args, stdin=io.StringIO("\n".join(commands) + "\n"), stdout=out,
+                     suggest=lambda state: "no hint")
+    assert code == 0, out.getvalue()[-500:]
+    assert "You move the couch to the orange box." in out.getvalue()
