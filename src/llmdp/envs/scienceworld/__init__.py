@@ -2,7 +2,8 @@
 
 In progress: the games and folds (`games`), the simulator (`jvm`: one capped JVM per process)
 and the playable variation (`engine`) work, so `llmdp replay` and `llmdp play` do, and the
-observation parser (`observe`) reads what the game prints. The planning half (a PDDL domain,
+observation parser (`observe`) reads what the game prints, the task reader (`tasks`) its task
+sentences. The planning half (a PDDL domain,
 W and B, offline goals) is not built yet: the agent's parts refuse with one line saying so.
 ``--settings`` names ScienceWorld's simplifications (``easy`` is SwiftSage's protocol).
 """
@@ -74,7 +75,14 @@ class ScienceWorld(Environment):
         return ScienceWorldEnv(game, step_limit or self.default_step_limit)
 
     def task_type_of(self, task: str) -> str:
-        return ""
+        """The task id a task sentence states (``4-1``), or "" if it is unreadable."""
+        from llmdp.envs.scienceworld.tasks import read_task
+        from llmdp.errors import TaskParseError
+
+        try:
+            return read_task(task).task_id
+        except TaskParseError:
+            return ""
 
     def new_world(self, reset: Reset, goal: Goal) -> WorldModel:
         raise self._not_yet()
