@@ -1,11 +1,11 @@
 """ScienceWorld behind the environment contract: `ENVIRONMENT` (``--env scienceworld``).
 
 In progress: the games and folds (`games`), the simulator (`jvm`: one capped JVM per process)
-and the playable variation (`engine`) work, so `llmdp replay` and `llmdp play` do, and the
+and the playable variation (`engine`) work, so `llmdp replay` and `llmdp play` do; the
 observation parser (`observe`) reads what the game prints, the task reader (`tasks`) its task
-sentences. The planning half (a PDDL domain,
-W and B, offline goals) is not built yet: the agent's parts refuse with one line saying so.
-``--settings`` names ScienceWorld's simplifications (``easy`` is SwiftSage's protocol).
+sentences, and `house` keeps the rooms, doors and inventory seen so far. The planning half (a
+PDDL domain, W and B, offline goals) is not built yet: the agent's parts refuse with one line
+saying so. ``--settings`` names ScienceWorld's simplifications (``easy`` is SwiftSage's).
 """
 
 from __future__ import annotations
