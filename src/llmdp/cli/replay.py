@@ -14,7 +14,7 @@ from rich.console import Console
 from rich.progress import track
 from rich.text import Text
 
-from llmdp.config import DEFAULTS, add_run_options, check_selection
+from llmdp.config import DEFAULTS, add_run_options, check_selection, check_values
 from llmdp.envs.contract import Environment, Game
 from llmdp.eval.selection import select_games
 from llmdp.registry import ENVIRONMENTS
@@ -32,10 +32,12 @@ class ReplayResult:
     score: float | None = None  # the game's score at the end (0-100), for games that keep one
 
 
-def replay_game(environment: Environment, game: Game, fast_engine: bool = True) -> ReplayResult:
-    """Play one game's walkthrough through the environment."""
+def replay_game(environment: Environment, game: Game, fast_engine: bool = True,
+                step_limit: int | None = None) -> ReplayResult:
+    """Play one game's walkthrough through the environment (cut at the step limit: the
+    environment's unless given)."""
     start = time.perf_counter()
-    env = environment.make(game, fast_engine=fast_engine)
+    env = environment.make(game, fast_engine=fast_engine, step_limit=step_limit)
     try:
         env.reset()
         reset_s = time.perf_counter() - start
@@ -54,7 +56,8 @@ def replay_game(environment: Environment, game: Game, fast_engine: bool = True) 
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    add_run_options(parser, ["env", "split", "settings", "data", "limit", "first", "fast_engine"])
+    add_run_options(parser, ["env", "split", "settings", "data", "limit", "first", "fast_engine",
+                             "step_limit"])
 
 
 def main(args: argparse.Namespace) -> int:
@@ -62,11 +65,12 @@ def main(args: argparse.Namespace) -> int:
     environment = ENVIRONMENTS.get(args.env or DEFAULTS.env)
     split = args.split or environment.default_split
     check_selection(args.limit, args.first)
+    check_values({"step_limit": args.step_limit})
     split_games = environment.list_games(split, args.data, args.settings or "")
     games = select_games(split_games, environment.task_types, args.limit, args.first)
     start = time.perf_counter()
     results = [
-        replay_game(environment, game, args.fast_engine)
+        replay_game(environment, game, args.fast_engine, args.step_limit)
         for game in track(games, description=f"replay {split}", console=console,
                           disable=not console.is_terminal)
     ]

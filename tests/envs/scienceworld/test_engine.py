@@ -39,7 +39,7 @@ def test_the_gold_path_wins_with_score_100(deadline: jvm.Simulator) -> None:
         if step.done:
             break
     assert step.won and step.terminated and not step.truncated
-    assert step.info["score"] == 100 and step.score == 100.0
+    assert step.info["score"] == step.info["best_score"] == 100 and step.score == 100.0
     assert step.steps == len(walkthrough)
 
 
@@ -57,7 +57,7 @@ def test_a_wrong_focus_loses_with_score_minus_100(deadline: jvm.Simulator) -> No
     env.reset()
     step = env.step("focus on air")  # air is no living thing
     assert step.terminated and not step.won and step.info["lost"]
-    assert step.info["score"] == -100 and step.score == -100.0
+    assert step.info["score"] == -100 and step.score == -100.0 and step.info["best_score"] == 0
     assert "focus on the air" in step.info["lost_reason"]
 
 

@@ -38,3 +38,13 @@ def test_a_person_can_play_a_variation_to_the_win(deadline: jvm.Simulator) -> No
                      suggest=lambda state: "no hint")
     assert code == 0, out.getvalue()[-500:]
     assert "You move the couch to the orange box." in out.getvalue()
+
+
+def test_the_step_limit_cuts_a_replay_and_the_score_says_how_far_it_got(
+        deadline: jvm.Simulator, capsys: pytest.CaptureFixture[str]) -> None:
+    code = main(["replay", "--env", "scienceworld", "--split", "variations:4-2:227",
+                 "--step-limit", "2"])
+    out = capsys.readouterr().out
+    assert code == 1, out
+    assert "not won 4-2-find-non-living-thing/var-227 after 2 steps (score " in out
+    assert "won 0/1" in out

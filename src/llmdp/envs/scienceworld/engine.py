@@ -4,7 +4,8 @@ The protocol is TALES's: every command counts toward the step limit, the free on
 around``, ``inventory``, ``task`` take no simulated time, so the simulator's own move count,
 ``info["moves"]``, skips them). The game ends (terminated) when the task is completed (score
 100, won) or failed (a wrong ``focus on`` scores -100, lost). ``info["score"]`` is the game's
-score (0-100, -100 when failed) with ``info["max_score"]`` 100. The valid commands are costly
+score (0-100, -100 when failed) with ``info["max_score"]`` 100, and ``info["best_score"]`` the
+highest it reached in the episode (TALES reports that one). The valid commands are costly
 (0.1-0.3 s), so `Step.admissible` is empty and `valid_actions` computes them on demand.
 ``info["kind"]`` is the answer's kind (`observe.Kind`); ``no_effect`` holds for an unknown or
 refused command, one already done, and the ambiguity prompt (``info["ambiguous"]``: the game
@@ -29,6 +30,7 @@ class ScienceWorldEnv(EngineBase):
         super().__init__(game, step_limit)
         self.variation: Variation = parse_name(game.name)
         self._walkthrough: tuple[str, ...] | None = None
+        self._best = 0
 
     def _load(self, gold: bool = False) -> jvm.Simulator:
         sim = jvm.shared()
@@ -53,6 +55,7 @@ class ScienceWorldEnv(EngineBase):
         """Start (or restart) the episode: the variation loaded afresh."""
         sim = self._load()
         self._started()
+        self._best = 0
         task = str(sim.call("getTaskDescription")).strip()
         look = str(sim.call("freeActionLook")).strip()
         info = {"score": 0, "max_score": MAX_SCORE, "moves": 0,
@@ -70,10 +73,12 @@ class ScienceWorldEnv(EngineBase):
         lost = score < 0 or (completed and not won)
         terminated = won or lost
         truncated = self._counted(terminated)
+        self._best = max(self._best, score)
         kind = kind_of(observation)
         info = {"won": won, "lost": lost, "no_effect": kind in NO_EFFECT, "kind": str(kind),
                 "ambiguous": kind is Kind.AMBIGUOUS, "score": score,
-                "max_score": MAX_SCORE, "moves": int(sim.call("getNumMoves"))}
+                "max_score": MAX_SCORE, "best_score": self._best,
+                "moves": int(sim.call("getNumMoves"))}
         if lost:
             info["lost_reason"] = observation[:200] or "the task failed (score -100)"
         return Step(observation, terminated, truncated, (), self._steps, info)
