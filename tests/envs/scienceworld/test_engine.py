@@ -87,6 +87,16 @@ def test_the_jvm_heap_is_capped(deadline: jvm.Simulator) -> None:
     assert b"-Xmx512m" in command and b"-XX:+UseSerialGC" in command
 
 
+def test_a_game_loaded_over_another_stops_the_first(deadline: jvm.Simulator) -> None:
+    first = ScienceWorldEnv(find_game(SHORT))
+    first.reset()
+    second = ScienceWorldEnv(find_game("7-1-lifespan-longest-lived/var-93"))
+    second.reset()
+    with pytest.raises(RuntimeError, match="one game at a time per process"):
+        first.step("look around")
+    assert second.step("look around").steps == 1
+
+
 def test_a_dead_jvm_fails_the_episode_and_the_next_one_starts_a_new_jvm(
         deadline: jvm.Simulator) -> None:
     env = ScienceWorldEnv(find_game(SHORT))

@@ -37,6 +37,7 @@ class ScienceWorldEnv(EngineBase):
         v = self.variation
         sim.load(v.task.name, v.index, v.simplifications, gold)
         self._env = sim
+        sim.owner = self
         return sim
 
     @property
@@ -66,6 +67,9 @@ class ScienceWorldEnv(EngineBase):
         """Send one command; completion or failure terminates, the step limit truncates."""
         self._check_playing()
         sim = self._env
+        if sim.owner is not self:
+            raise RuntimeError("another ScienceWorld game was loaded in this process's "
+                               "simulator since reset(): play one game at a time per process")
         observation = str(sim.call("step", command)).strip()
         score = round(MAX_SCORE * float(sim.call("getScore")))
         completed = bool(sim.call("getCompleted"))

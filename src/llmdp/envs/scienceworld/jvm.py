@@ -60,6 +60,7 @@ class Simulator:
         self.pid: int = proc.pid
         self._proc = proc
         self.loaded: tuple[str, int, str] | None = None
+        self.owner: object = None  # the game that loaded the variation now in the JVM
 
     def call(self, method: str, *args: Any) -> Any:
         """One server call; a dead or broken JVM becomes one SimulatorError line."""
