@@ -173,6 +173,7 @@ def _load(target: str) -> Any:
 ENVIRONMENTS = Registry("environment", {
     "alfworld": "llmdp.envs.alfworld:ENVIRONMENT",
     "tw-cooking": "llmdp.envs.tw_cooking:ENVIRONMENT",
+    "scienceworld": "llmdp.envs.scienceworld:ENVIRONMENT",
 }, group="llmdp.environments")
 #: PDDL domains by their PDDL name (planner workers resolve a pool's domain with it).
 DOMAINS = Registry("PDDL domain", {

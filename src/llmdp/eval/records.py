@@ -43,6 +43,8 @@ class EpisodeResult:
     agent: str = "llmdp"
     seed: int = 1
     extra: dict = field(default_factory=dict)
+    #: The game's score at the end, out of 100 (null for games that keep no score).
+    score: float | None = None
 
     def __post_init__(self) -> None:
         # The reason quotes LLM answers and game text, and is shown in the run's tables.
@@ -81,6 +83,10 @@ def checked_result(data: Any) -> EpisodeResult | None:
     if not all(type(get(k, 0)) is int and 0 <= get(k, 0) <= MAX_COUNT for k in _COUNTS):
         return None
     if type(get("seed", 1)) is not int or abs(get("seed", 1)) > MAX_COUNT:
+        return None
+    score = get("score")
+    if score is not None and (isinstance(score, bool) or not isinstance(score, int | float)
+                              or not math.isfinite(score) or abs(score) > 100):
         return None
     for k in _SECONDS:
         value = get(k, 0.0)
