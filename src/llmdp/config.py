@@ -97,6 +97,30 @@ class RunConfig:
     llm_timeout: float = option(LLM_TIMEOUT_S, "seconds one LLM request may take, connecting "
                                 "and reading included, before it is retried", positive=True,
                                 maximum=LLM_MAX_TIMEOUT_S, metavar="S")
+    max_tokens: int | None = option(None, "the token limit of every LLM answer (default: each "
+                                    "call's own, e.g. 200 for a goal, raised to 4096 for a model "
+                                    "that reasons first)", minimum=1, maximum=1_000_000,
+                                    type=int, metavar="N")
+    temperature: float | None = option(None, "sampling temperature of LLM calls (default 0; "
+                                       "not sent to a model that refuses it)", minimum=0,
+                                       maximum=2, type=float, metavar="T")
+    reasoning_effort: str | None = option(None, "reasoning models: the effort sent as "
+                                          "reasoning_effort (default: none sent)",
+                                          choices=("none", "minimal", "low", "medium", "high"))
+    constrain: str = option("off", "decode goals and LLM belief answers under a grammar from "
+                            "the domain (grammar: GBNF for llama.cpp, vLLM), a JSON schema "
+                            "(json: response_format), whichever the endpoint honours (auto, "
+                            "probed once), or not (off)",
+                            choices=("auto", "grammar", "json", "off"))
+    price_in: float | None = option(None, "price per million prompt tokens, for the cost line "
+                                    "(no built-in prices)", minimum=0, type=float,
+                                    metavar="P")
+    price_out: float | None = option(None, "price per million completion tokens (reasoning "
+                                     "included), for the cost line", minimum=0, type=float,
+                                     metavar="P")
+    endpoint_shape: str | None = option(None, "what the endpoint check learned of the model "
+                                        "(set by the run, not on the command line)",
+                                        hidden=True)
     llm_retries: int = option(5, "retries of an LLM call (rate limits, 5xx, dropped "
                               "connections)", minimum=0, maximum=100, metavar="K")
     resample_every_replan: bool = option(False, "--sampler llm: ask the LLM again at every "
@@ -162,6 +186,8 @@ NOT_IDENTITY = {"out", "limit", "first", "workers", "data", "retry_errors", "pro
                 "cache", "no_cache", "llm_timeout", "llm_retries",
                 "executor", "ray_address",  # where episodes run, not what they compute
                 "fast_engine",  # the memoised engine gives the same text, only sooner
+                "price_in", "price_out",  # what tokens cost, not which tokens
+                "endpoint_shape",  # learned anew by each run's endpoint check
                 "label"}  # the row name in tables and reports
 
 
@@ -201,7 +227,7 @@ def add_run_options(parser: argparse.ArgumentParser, names: Iterable[str] | None
 
     wanted = set(names) if names is not None else None
     for f in fields(RunConfig):
-        if wanted is not None and f.name not in wanted:
+        if (wanted is not None and f.name not in wanted) or f.metadata.get("hidden"):
             continue
         meta = dict(f.metadata)
         kwargs: dict[str, Any] = {"dest": f.name, "help": meta["help"]}
@@ -214,7 +240,9 @@ def add_run_options(parser: argparse.ArgumentParser, names: Iterable[str] | None
             kwargs["default"] = None if default == "" else default
             kwargs["type"] = meta.get("type") or (type(default) if isinstance(default, int | float)
                                                   else str)
-            if "choices" in meta:
+            if isinstance(meta.get("choices"), tuple):
+                kwargs["choices"] = meta["choices"]
+            elif "choices" in meta:
                 kwargs["choices"] = getattr(registry, meta["choices"]).names()
             if "metavar" in meta:
                 kwargs["metavar"] = meta["metavar"]

@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 from llmdp.cli import main as llmdp
+from llmdp.llm.probe import PROBE_TOKENS
 from tests.support.openai_server import Reply
 
 EVAL = ["eval", "--split", "valid_train", "--limit", "1", "--workers", "1", "--no-progress",
@@ -84,21 +85,37 @@ def test_an_unknown_model_is_named_with_what_the_server_lists(openai_server, no_
     assert code == 2
     err = capsys.readouterr().err
     assert "HTTP 404" in err and "--model gpt-nope" in err and "(it lists: scripted)" in err
-    assert len(openai_server.chat_requests) == 1  # the 1-token chat, and nothing after it
-    assert openai_server.chat_requests[0].params.get("max_tokens") == 1
+    assert len(openai_server.chat_requests) == 1  # the short chat, and nothing after it
+    assert openai_server.chat_requests[0].params.get("max_tokens") == PROBE_TOKENS
 
 
-def test_a_served_model_costs_one_free_request(openai_server, no_endpoint_env, monkeypatch,
-                                               tmp_path: Path) -> None:
+def test_a_served_model_costs_the_free_list_and_one_short_chat(openai_server, no_endpoint_env,
+                                                               tmp_path: Path) -> None:
     from llmdp.config import RunConfig
     from llmdp.llm.probe import check_endpoint
 
     config = RunConfig(out=str(tmp_path), language="llm", model="scripted",
                        base_url=openai_server.url)
+    openai_server.push("OK")
     assert "serves scripted" in check_endpoint(config)
-    assert [r.path for r in openai_server.requests] == ["/v1/models"]
+    assert [r.path for r in openai_server.requests] == ["/v1/models", "/v1/chat/completions"]
+    assert openai_server.chat_requests[0].params == {"max_tokens": PROBE_TOKENS,
+                                                     "temperature": 0.0}
     openai_server.models_reply = Reply.error(503, "loading")  # up but failing: a note only
     assert "HTTP 503" in check_endpoint(config)
+    assert len(openai_server.chat_requests) == 1  # no chat to a failing server
+
+
+def test_a_served_model_whose_chat_fails_is_a_note(openai_server, no_endpoint_env,
+                                                   tmp_path: Path) -> None:
+    from llmdp.config import RunConfig
+    from llmdp.llm.probe import learn_endpoint
+
+    config = RunConfig(out=str(tmp_path), language="llm", model="scripted",
+                       base_url=openai_server.url)
+    openai_server.push(Reply.error(429, "slow down"))
+    note, shape = learn_endpoint(config)
+    assert "serves scripted" in note and "HTTP 429" in note and shape is None
 
 
 def test_offline_runs_and_finished_runs_ask_nothing(no_endpoint_env, tmp_path: Path) -> None:

@@ -58,14 +58,20 @@ def ctrl_c_deferred() -> Iterator[None]:
             raise KeyboardInterrupt
 
 
-def check_endpoint_first(config: RunConfig, todo: list[Game], console: Console) -> None:
+def check_endpoint_first(config: RunConfig, todo: list[Game], console: Console) -> RunConfig:
     """One cheap request before any episode when a part of the run needs the LLM: a dead
-    endpoint stops here in seconds (LLMError, exit 2) instead of failing every game slowly."""
-    from llmdp.llm.probe import check_endpoint, needs_endpoint
+    endpoint stops here in seconds (LLMError, exit 2) instead of failing every game slowly.
+    The configuration comes back with what the check learned of the model (`endpoint_shape`),
+    so that every process of the run shapes its requests so from the first."""
+    from llmdp.llm.probe import learn_endpoint, needs_endpoint
 
     if todo and config.endpoint_check and needs_endpoint(config):
-        note = check_endpoint(config)
-        say(console, f"LLM: {note}", style="dim")
+        note, shape = learn_endpoint(config)
+        for line in note.splitlines():
+            say(console, f"LLM: {line}", style="dim")
+        if shape is not None:
+            return replace(config, endpoint_shape=shape.to_json())
+    return config
 
 
 def run(config: RunConfig, console: Console | None = None) -> int:
@@ -88,7 +94,8 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     check_resume(config, folder.path)
     check_cache(config)
     memory_from_env()  # a bad $LLMDP_PLANNER_MEMORY_MB would kill every worker as it starts
-    check_endpoint_first(config, pending_games(games, _readable_results(folder)), console)
+    config = check_endpoint_first(config, pending_games(games, _readable_results(folder)),
+                                  console)
     folder.prepare()
     with folder.lock():
         check_resume(config, folder.path)  # again: another eval may have written meanwhile

@@ -209,7 +209,9 @@ class CachedChatClient:
     """A ChatModel that answers repeated temperature-0 requests from a ResponseCache.
 
     A hit costs 0 tokens and is marked ``cached=True``; requests at another temperature go
-    straight to the model, since their answers are meant to differ.
+    straight to the model, since their answers are meant to differ. The key holds the request
+    as shaped for the model (token field, effort, constraint), so a change of any of them is
+    another answer.
     """
 
     def __init__(self, client: Any, cache: ResponseCache | None) -> None:
@@ -229,18 +231,29 @@ class CachedChatClient:
 
     def complete(self, messages: Sequence[Message], **params: Any) -> Completion:
         """The cached answer if there is one, else the model's (then stored)."""
-        full = self.client.request_params(params)
-        if self.cache is None or full.get("temperature") != 0:
+        if self.cache is None or not _deterministic(self.client, params):
             return self.client.complete(messages, **params)
-        key = cache_key(self.model, messages, full, self.endpoint)
+        key = cache_key(self.model, messages, self.client.request_params(params), self.endpoint)
         hit = self.cache.get(key)
         if hit is not None:
             self.hits += 1
             return Completion(hit.text, 0, 0, cached=True, estimated=hit.estimated, attempts=0)
         self.misses += 1
         answer = self.client.complete(messages, **params)
-        self.cache.put(key, self.model, answer)
+        if not answer.cut:  # a cut answer is a failure to fix (--max-tokens), not to replay
+            # Keyed on what was finally sent: a refused parameter reshapes the request.
+            shaped = cache_key(self.model, messages, self.client.request_params(params),
+                               self.endpoint)
+            self.cache.put(shaped, self.model, answer)
         return answer
+
+
+def _deterministic(client: Any, params: Mapping[str, Any]) -> bool:
+    """A temperature-0 request (asked for; a reasoning model may take no temperature)."""
+    check = getattr(client, "deterministic", None)
+    if check is not None:
+        return bool(check(params))
+    return client.request_params(params).get("temperature") == 0
 
 
 def with_cache(client: ChatModel, cache: ResponseCache | None) -> ChatModel:

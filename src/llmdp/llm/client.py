@@ -21,6 +21,8 @@ from typing import Any, Protocol
 from urllib.parse import parse_qsl, urlsplit, urlunsplit
 
 from llmdp.errors import LLMError
+from llmdp.llm.answers import message_reasoning, split_reasoning
+from llmdp.llm.shaping import EXTRA_BODY, RequestShape, refused_parameter
 from llmdp.llm.transport import (
     MAX_ANSWER_BYTES,
     AnswerTooLarge,
@@ -28,7 +30,12 @@ from llmdp.llm.transport import (
     DeadlineExceeded,
     call_with_deadline,
 )
-from llmdp.llm.usage import checked_usage, count_message_tokens, count_tokens
+from llmdp.llm.usage import (
+    checked_reasoning_tokens,
+    checked_usage,
+    count_message_tokens,
+    count_tokens,
+)
 from llmdp.redact import add_secret, clean_text, public_url, url_credentials
 
 DEFAULT_MODEL = "gpt-4o-mini"
@@ -38,13 +45,15 @@ OPENAI_BASE_URL = "https://api.openai.com/v1"
 # Local servers (vLLM, Ollama, llama.cpp) accept any bearer token; the SDK insists on one.
 PLACEHOLDER_KEY = "no-key"
 RETRYABLE_STATUS = frozenset({408, 409, 429})
+MAX_RESHAPES = 6  # refused parameters one call may learn about before its 400 is final
 
 Message = Mapping[str, Any]
 
 
 @dataclass(frozen=True)
 class Completion:
-    """One answer: its text and token usage (0 tokens when it came from the cache)."""
+    """One answer: its text (reasoning set aside), token usage (0 tokens when it came from the
+    cache) and why it ended (``length``: cut at the token limit)."""
 
     text: str
     prompt_tokens: int
@@ -52,11 +61,25 @@ class Completion:
     cached: bool = False
     estimated: bool = False  # usage counted offline because the server reported none
     attempts: int = 1
+    reasoning: str = ""  # think blocks and reasoning_content: kept for the trace, never parsed
+    reasoning_tokens: int = 0  # part of completion_tokens (billed as output)
+    finish_reason: str | None = None
+    max_tokens: int | None = None  # the limit the request carried
 
     @property
     def tokens(self) -> int:
         """Prompt plus completion tokens."""
         return self.prompt_tokens + self.completion_tokens
+
+    @property
+    def cut(self) -> bool:
+        """Whether the answer stopped at the token limit rather than where the model ended it."""
+        return self.finish_reason == "length"
+
+    def cut_message(self) -> str:
+        """What to say of a cut answer."""
+        limit = f" ({self.max_tokens} tokens)" if self.max_tokens else ""
+        return f"the answer was cut at the token limit{limit}: raise --max-tokens"
 
 
 class ChatModel(Protocol):
@@ -91,6 +114,16 @@ class ClientStats:
     attempts: int = 0
     retries: int = 0
     failures: int = 0
+    reshaped: int = 0  # requests refused for a parameter, then sent again without it
+
+
+class _Refused(Exception):
+    """A 400 naming a parameter the request can do without; carries the better shape."""
+
+    def __init__(self, shape: RequestShape, refused: str) -> None:
+        super().__init__(refused)
+        self.shape = shape
+        self.refused = refused
 
 
 class _Retryable(Exception):
@@ -114,6 +147,22 @@ def request_url(url: str) -> tuple[str, dict[str, str]]:
     parts = urlsplit(url)
     base = urlunsplit((parts.scheme, parts.netloc, parts.path.rstrip("/"), "", ""))
     return base, dict(parse_qsl(parts.query, keep_blank_values=True))
+
+
+def is_azure(url: str) -> bool:
+    """Whether the base URL is Azure OpenAI's (its host, or its deployments path)."""
+    parts = urlsplit(url)
+    host = (parts.hostname or "").lower()
+    return (host.endswith((".openai.azure.com", ".cognitiveservices.azure.com",
+                           ".services.ai.azure.com"))
+            or "/openai/deployments/" in parts.path)
+
+
+def auth_headers(url: str, key: str) -> dict[str, str]:
+    """The key's header: Azure OpenAI's ``api-key``, everyone else's bearer token."""
+    if is_azure(url):
+        return {"api-key": key}
+    return {"Authorization": f"Bearer {key}"}
 
 
 def parse_retry_after(headers: Mapping[str, str] | None) -> float | None:
@@ -151,6 +200,8 @@ class ChatClient:
         sleep: Callable[[float], None] = time.sleep,
         seed: int | None = None,
         max_answer_bytes: int = MAX_ANSWER_BYTES,
+        shape: RequestShape | None = None,
+        max_tokens: int | None = None,
     ) -> None:
         if not model:
             raise LLMError("no model name given: pass --model (e.g. --model gpt-4o-mini)")
@@ -164,6 +215,9 @@ class ChatClient:
             add_secret(secret)
         self.timeout_s = timeout_s
         self.temperature = temperature
+        self.shape = shape or RequestShape()
+        self.max_tokens = max_tokens  # --max-tokens: every call's limit, whatever it asks
+        self.learned: list[str] = []  # one line per refused parameter, for the console
         self.retry = retry or RetryPolicy()
         self.stats = ClientStats()
         self._api_key = api_key or PLACEHOLDER_KEY
@@ -189,30 +243,49 @@ class ChatClient:
         add_secret(self._api_key)
 
     def request_params(self, params: Mapping[str, Any]) -> dict[str, Any]:
-        """The parameters actually sent (defaults filled in); the cache keys on these."""
-        full = {"temperature": self.temperature}
+        """The parameters actually sent (defaults filled in, shaped for the model); the cache
+        keys on these."""
+        full: dict[str, Any] = {"temperature": self.temperature}
         full.update(params)
-        return full
+        if "max_tokens" in full or self.max_tokens is not None:
+            full["max_tokens"] = self.shape.budget(full.get("max_tokens"), self.max_tokens)
+        return self.shape.wire(full)
+
+    def deterministic(self, params: Mapping[str, Any]) -> bool:
+        """Whether the call asks for temperature 0 (its answer may be replayed), whether or not
+        the model takes a temperature at all."""
+        return params.get("temperature", self.temperature) == 0
 
     def complete(self, messages: Sequence[Message], **params: Any) -> Completion:
         """Ask the model once, retrying transient failures; raise LLMError after the last one."""
         sent = [dict(m) for m in messages]
-        full = self.request_params(params)
         self.stats.calls += 1
         last: _Retryable | None = None
         attempts = self.retry.max_retries + 1
-        for attempt in range(attempts):
-            if attempt:
+        attempt = reshapes = 0
+        while attempt < attempts:
+            if attempt and last is not None:
                 self.stats.retries += 1
-                delay = last.retry_after if last and last.retry_after is not None else None
+                delay = last.retry_after if last.retry_after is not None else None
                 if delay is None:
                     delay = self.retry.backoff(attempt - 1, self._rng)
                 self._sleep(min(delay, self.retry.retry_after_max_s))
             self.stats.attempts += 1
+            full = self.request_params(params)
             try:
                 return self._attempt(sent, full, attempt + 1)
             except _Retryable as failure:
                 last = failure
+                attempt += 1
+            except _Refused as refusal:  # sent again at once, shaped; not a retry
+                reshapes += 1
+                self.stats.reshaped += 1
+                self.learn(refusal.shape, refusal.refused)
+                last = None
+                if reshapes > MAX_RESHAPES:
+                    raise LLMError(f"LLM endpoint {self.endpoint} (model {self.model}) refused "
+                                   f"{reshapes} parameters in a row; last: {refusal.refused}. "
+                                   "Fix: check --model and --base-url") from None
         self.stats.failures += 1
         assert last is not None
         raise LLMError(
@@ -227,12 +300,16 @@ class ChatClient:
             import openai
 
             base, query = request_url(self.base_url)
+            headers: dict[str, Any] | None = None
+            if is_azure(self.base_url):  # the key goes in api-key; no bearer token beside it
+                headers = {"api-key": self._api_key, "Authorization": openai.Omit()}
             self._openai = openai.OpenAI(
                 base_url=base,
                 api_key=self._api_key,
                 timeout=self.timeout_s,
                 max_retries=0,
                 default_query=query or None,
+                default_headers=headers,
                 http_client=self._http.client(),
             )
         return self._openai
@@ -247,9 +324,20 @@ class ChatClient:
         """One request, whole or DeadlineExceeded: connect, headers and body within the timeout."""
         client = self._client()
         self._http.start(self.timeout_s)
+        typed = {k: v for k, v in params.items() if k not in EXTRA_BODY}
+        extra = {k: v for k, v in params.items() if k in EXTRA_BODY}
+        if extra:
+            typed["extra_body"] = extra
         return call_with_deadline(
-            lambda: client.chat.completions.create(model=self.model, messages=messages, **params),
+            lambda: client.chat.completions.create(model=self.model, messages=messages, **typed),
             self.timeout_s, self._abandon)
+
+    def learn(self, shape: RequestShape, refused: str) -> None:
+        """Shape every later request so: the model refused ``refused``."""
+        if shape == self.shape:
+            return
+        self.shape = shape
+        self.learned.append(f"the model refused {refused!r}: now sending {shape.describe()}")
 
     def _attempt(
         self, messages: list[dict[str, Any]], params: dict[str, Any], n: int
@@ -277,12 +365,25 @@ class ChatClient:
                 "(--base-url / OPENAI_BASE_URL) and reachable",
             ) from exc
         except openai.APIStatusError as exc:
+            refusal = self._refusal(exc, params)
+            if refusal is not None:
+                raise refusal from None
             # from None: the SDK's exception chain holds request objects we never want printed.
             raise self._status_failure(exc) from None
         except (ValueError, openai.APIResponseValidationError) as exc:
             # json.JSONDecodeError is a ValueError: the body was not JSON at all.
             raise self._malformed(f"unreadable body ({type(exc).__name__})") from exc
-        return self._completion(response, messages, n)
+        return self._completion(response, messages, n, params)
+
+    def _refusal(self, exc: Any, params: dict[str, Any]) -> _Refused | None:
+        """A 400/422 naming a sent parameter the shape can do without, or None."""
+        if int(exc.status_code) not in (400, 422):
+            return None
+        refused = refused_parameter(getattr(exc, "body", None), params)
+        if refused is None:
+            return None
+        shape = self.shape.learn(refused)
+        return None if shape is None else _Refused(shape, refused)
 
     def _status_failure(self, exc: Any) -> Exception:
         status = int(exc.status_code)
@@ -323,27 +424,41 @@ class ChatClient:
             f"check that --base-url {self.endpoint} is an OpenAI-compatible /v1 endpoint",
         )
 
-    def _completion(self, response: Any, messages: list[dict[str, Any]], n: int) -> Completion:
+    def _completion(self, response: Any, messages: list[dict[str, Any]], n: int,
+                    params: Mapping[str, Any]) -> Completion:
         if isinstance(response, str):
             raise self._malformed(f"plain text body {response[:60]!r}")
         try:
-            text = response.choices[0].message.content
+            choice = response.choices[0]
+            message = choice.message
+            text = message.content
         except (AttributeError, IndexError, KeyError, TypeError) as exc:
             raise self._malformed("no choices[0].message") from exc
         if text is None:
             text = ""
         if not isinstance(text, str):
             raise self._malformed("message content is not text")
-        text = clean_text(text)
-        usage = checked_usage(getattr(response, "usage", None))
+        answer, thought = split_reasoning(clean_text(text))
+        beside = clean_text(message_reasoning(message))
+        reasoning = "\n".join(r for r in (beside, thought) if r)
+        finish = getattr(choice, "finish_reason", None)
+        shaped = {"reasoning": reasoning, "finish_reason": finish if isinstance(finish, str)
+                  else None, "max_tokens": _limit(params), "attempts": n}
+        raw_usage = getattr(response, "usage", None)
+        usage = checked_usage(raw_usage)
         if usage is not None:
-            return Completion(text, *usage, attempts=n)
+            told = checked_reasoning_tokens(raw_usage)
+            thinking = told if told is not None else count_tokens(reasoning)
+            return Completion(answer, *usage, reasoning_tokens=min(thinking, usage[1]),
+                              **shaped)
+        thinking = count_tokens(reasoning)
         return Completion(
-            text,
+            answer,
             count_message_tokens(messages),
-            count_tokens(text),
+            count_tokens(answer) + thinking,
             estimated=True,
-            attempts=n,
+            reasoning_tokens=thinking,
+            **shaped,
         )
 
     def _server_message(self, exc: Any) -> str:
@@ -365,6 +480,11 @@ class ChatClient:
         if key and key != PLACEHOLDER_KEY and len(key) >= 4:
             text = text.replace(key, "[redacted]")
         return clean_text(text)
+
+
+def _limit(params: Mapping[str, Any]) -> int | None:
+    value = params.get("max_completion_tokens", params.get("max_tokens"))
+    return value if type(value) is int else None
 
 
 def from_env(

@@ -22,11 +22,17 @@ NO_ENDPOINT = (
 def build_chat(config: RunConfig) -> ChatModel:
     """The configured chat model (model, endpoint, timeout, retries) behind the response
     cache (unless --no-cache)."""
+    from llmdp.llm.probe import choose_constraint, overrides
+
     options: dict[str, Any] = {"timeout_s": float(config.llm_timeout),
-                               "retry": RetryPolicy(max_retries=int(config.llm_retries))}
+                               "retry": RetryPolicy(max_retries=int(config.llm_retries)),
+                               **overrides(config)}
     client = from_env(config.model, config.base_url, **options)
     if client is None:
         raise ConfigError(NO_ENDPOINT)
+    if config.endpoint_shape is None and config.constrain != "off":
+        # No endpoint check told this run which constraint the server honours: find out once.
+        client.shape = choose_constraint(client, config.constrain)[0]
     if config.no_cache:
         return client
     return with_cache(client, ResponseCache(config.cache))

@@ -58,3 +58,17 @@ def checked_usage(usage: Any) -> tuple[int, int] | None:
     if all(type(c) is int and 0 <= c <= MAX_CALL_TOKENS for c in counts):
         return counts[0], counts[1]
     return None
+
+
+def checked_reasoning_tokens(usage: Any) -> int | None:
+    """The reasoning tokens a server reports (``completion_tokens_details.reasoning_tokens``,
+    OpenAI's; part of the completion tokens), or None when it reports no plausible count."""
+    if isinstance(usage, Mapping):
+        details = usage.get("completion_tokens_details")
+    else:
+        details = getattr(usage, "completion_tokens_details", None)
+    if isinstance(details, Mapping):
+        value = details.get("reasoning_tokens")
+    else:
+        value = getattr(details, "reasoning_tokens", None)
+    return value if type(value) is int and 0 <= value <= MAX_CALL_TOKENS else None
