@@ -17,7 +17,7 @@ from dataclasses import dataclass, replace
 from llmdp.envs.contract import Environment, GameEnv
 from llmdp.episode import Episode, EpisodeStart, LLMCall, Pending, PlanRecord, StepRecord
 from llmdp.errors import GoalError, LLMDPError
-from llmdp.language.base import LanguageModel
+from llmdp.language.base import GoalAnswer, LanguageModel
 from llmdp.pddl.goal import Goal, parse_goal
 from llmdp.pddl.model import Action, Problem
 from llmdp.planners.base import PlanResult
@@ -160,11 +160,10 @@ class LLMDPAgent:
         except LLMDPError as exc:
             episode.error = f"goal: {exc}"
             return False
-        episode.prompt_tokens += answer.prompt_tokens
-        episode.completion_tokens += answer.completion_tokens
+        calls = goal_calls(answer)
+        episode.count(calls)
         episode.goal = record.goal = answer.goal_text
-        if answer.prompt_tokens or answer.completion_tokens:
-            record.add_calls([LLMCall("goal", answer.prompt_tokens, answer.completion_tokens)])
+        record.add_calls(calls)
         try:
             goal = parse_goal(answer.goal_text, self.environment.domain)
         except GoalError as exc:
@@ -177,14 +176,14 @@ class LLMDPAgent:
 
     def _goal(self, task: str, episode: Episode) -> Goal:
         answer = self.language.goal(task)
-        episode.prompt_tokens += answer.prompt_tokens
-        episode.completion_tokens += answer.completion_tokens
+        calls = goal_calls(answer)
+        episode.count(calls)
         episode.goal = answer.goal_text
         start = episode.trace[0]
         assert isinstance(start, EpisodeStart)
         start.goal = answer.goal_text
-        if answer.prompt_tokens or answer.completion_tokens:
-            start.llm_calls = [LLMCall("goal", answer.prompt_tokens, answer.completion_tokens)]
+        if calls:
+            start.llm_calls = calls
         try:
             return parse_goal(answer.goal_text, self.environment.domain)
         except GoalError as exc:
@@ -234,11 +233,24 @@ def _count_failed_goal(exc: LLMDPError, episode: Episode) -> None:
     completion = getattr(exc, "completion_tokens", 0)
     if not (prompt or completion):
         return
-    episode.prompt_tokens += prompt
-    episode.completion_tokens += completion
+    call = LLMCall("goal", prompt, completion,
+                   reasoning_tokens=getattr(exc, "reasoning_tokens", 0))
+    episode.count([call])
     start = episode.trace[0]
     assert isinstance(start, EpisodeStart)
-    start.llm_calls = [*(start.llm_calls or []), LLMCall("goal", prompt, completion)]
+    start.llm_calls = [*(start.llm_calls or []), call]
+
+
+def goal_calls(answer: GoalAnswer) -> list[LLMCall]:
+    """The goal's LLM calls as the trace records them (none for a goal that cost nothing);
+    the model's reasoning, if any, kept beside them."""
+    if not (answer.prompt_tokens or answer.completion_tokens):
+        return []
+    detail: dict[str, object] = {"reasoning": answer.reasoning} if answer.reasoning else {}
+    if answer.repairs:
+        detail["repairs"] = answer.repairs
+    return [LLMCall("goal", answer.prompt_tokens, answer.completion_tokens,
+                    detail=detail, reasoning_tokens=answer.reasoning_tokens)]
 
 
 def _plan_record(result: PlanResult) -> PlanRecord:

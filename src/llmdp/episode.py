@@ -60,6 +60,7 @@ class LLMCall:
     completion_tokens: int = 0
     cached: bool | None = None
     detail: dict[str, Any] = field(default_factory=dict)
+    reasoning_tokens: int = 0  # of the completion tokens, those the model spent thinking
 
     @property
     def tokens(self) -> int:
@@ -71,6 +72,8 @@ class LLMCall:
                                "completion_tokens": self.completion_tokens}
         if self.cached is not None:
             out["cached"] = self.cached
+        if self.reasoning_tokens:
+            out["reasoning_tokens"] = self.reasoning_tokens
         return out
 
 
@@ -197,6 +200,8 @@ class Episode:
     planner_calls: int = 0
     planner_s: float = 0.0
     trace: list[Record] = field(default_factory=list)
+    reasoning_tokens: int = 0  # part of completion_tokens
+    goal_repairs: int = 0  # invalid goals sent back to the LLM with the validator's message
 
     @property
     def llm_tokens(self) -> int:
@@ -211,6 +216,9 @@ class Episode:
         for call in calls:
             self.prompt_tokens += call.prompt_tokens
             self.completion_tokens += call.completion_tokens
+            self.reasoning_tokens += call.reasoning_tokens
+            if call.purpose == "goal":
+                self.goal_repairs += int(call.detail.get("repairs", 0))
 
 
 def failed_trace(game: str, reason: str, traceback: str | None = None) -> list[Record]:

@@ -18,10 +18,11 @@ class GoalError(LLMDPError):
     them."""
 
     def __init__(self, message: str = "", *, prompt_tokens: int = 0,
-                 completion_tokens: int = 0) -> None:
+                 completion_tokens: int = 0, reasoning_tokens: int = 0) -> None:
         super().__init__(message)
         self.prompt_tokens = prompt_tokens
         self.completion_tokens = completion_tokens
+        self.reasoning_tokens = reasoning_tokens
 
 
 class TaskParseError(LLMDPError):

@@ -20,6 +20,13 @@ Hostile replies, for the client's defences: ``Reply.drip(text, part)`` sends the
 the body one byte at a time (``drip_s`` apart); ``echo_key=True`` puts the request's bearer
 token wherever the text says ``{key}``; ``usage=`` any JSON value sends that as ``usage``.
 
+Provider modes (``provider="vllm"`` etc., `tests.support.providers`) make it answer as that
+kind of endpoint does: its refusals, its constraint fields, its reasoning, Azure's URLs and
+key header; answers past the request's token limit are then cut (``finish_reason: length``).
+A handler with a ``constrained(messages, kind)`` method is told when the request's grammar
+(``kind="grammar"``) or JSON schema (``"json"``) is honoured, to answer as constrained
+decoding would; a language of one answer (``root ::= "yes"``) is answered by the server.
+
 It is bounded: it listens on 127.0.0.1 only, makes no outgoing traffic, stops itself after
 ``lifetime_s`` and refuses requests beyond ``max_requests``.
 """
@@ -37,6 +44,18 @@ from dataclasses import dataclass, field, replace
 from functools import cache
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
+
+from tests.support.providers import (
+    AZURE_DENIED,
+    AZURE_NOT_FOUND,
+    PROVIDERS,
+    Provider,
+    azure_route,
+    literal_answer,
+)
+
+AZURE_API_VERSION = "2024-10-21"
+DEFAULT_THOUGHT = "The task names an object and a place; the goal needs both, typed."
 
 Handler = Callable[[list[dict[str, Any]]], "str | Reply"]
 
@@ -81,6 +100,8 @@ class Reply:
     drip: str = ""  # "headers" or "body": send that part one byte at a time
     drip_s: float = 0.0  # seconds between dripped bytes
     echo_key: bool = False  # replace "{key}" in the text by the request's bearer token
+    reasoning: str | None = None  # a provider mode's thinking before this answer
+    finish_reason: str = "stop"
 
     @classmethod
     def error(
@@ -153,8 +174,14 @@ class ScriptedOpenAIServer:
         models: Iterable[str] = ("scripted",),
         lifetime_s: float = 120.0,
         max_requests: int = 10_000,
+        provider: Provider | str | None = None,
+        api_key: str | None = None,
     ) -> None:
         self.handler = handler
+        self.provider = PROVIDERS[provider] if isinstance(provider, str) else provider
+        self.api_key = api_key  # Azure mode: the api-key header it takes
+        self.reported_reasoning_tokens = 0
+        self.usage_log: list[tuple[list[dict[str, Any]], int, int]] = []
         self.models = tuple(models)
         self.models_reply: Reply | None = None  # set: GET /models answers this instead
         self.lifetime_s = lifetime_s
@@ -223,8 +250,18 @@ class ScriptedOpenAIServer:
 
     @property
     def url(self) -> str:
-        """Base URL for the client: ``http://127.0.0.1:PORT/v1``."""
+        """Base URL for the client: ``http://127.0.0.1:PORT/v1`` (Azure mode: the deployment's
+        URL with its ``api-version``)."""
+        if self.provider is not None and self.provider.azure:
+            return (f"http://127.0.0.1:{self.port}/openai/deployments/{self.models[0]}"
+                    f"?api-version={AZURE_API_VERSION}")
         return f"http://127.0.0.1:{self.port}/v1"
+
+    def tokens_except(self, skip: Callable[[list[dict[str, Any]]], bool]) -> tuple[int, int]:
+        """(prompt, completion) tokens reported for the requests ``skip`` does not match."""
+        with self._lock:
+            kept = [(p, c) for messages, p, c in self.usage_log if not skip(messages)]
+        return sum(p for p, _ in kept), sum(c for _, c in kept)
 
     # -- scripting and inspection -----------------------------------------------------------
     def push(self, *replies: str | Reply) -> None:
@@ -255,18 +292,29 @@ class ScriptedOpenAIServer:
             self._requests.append(request)
             return len(self._requests)
 
-    def _next_reply(self, messages: list[dict[str, Any]]) -> str | Reply:
+    def _next_reply(self, messages: list[dict[str, Any]],
+                    constraint: tuple[str, Any] | None = None) -> str | Reply:
+        if constraint is not None:
+            forced = literal_answer(*constraint)
+            if forced is not None:
+                return forced
         with self._lock:
             if self._queue:
                 return self._queue.popleft()
         if self.handler is not None:
+            constrained = getattr(self.handler, "constrained", None)
+            if constrained is not None:
+                return constrained(messages, constraint[0] if constraint else None)
             return self.handler(messages)
         return Reply.error(400, "scripted server: no scripted reply left")
 
-    def _count_usage(self, prompt: int, completion: int) -> None:
+    def _count_usage(self, prompt: int, completion: int, reasoning: int = 0,
+                     messages: list[dict[str, Any]] | None = None) -> None:
         with self._lock:
             self.reported_prompt_tokens += prompt
             self.reported_completion_tokens += completion
+            self.reported_reasoning_tokens += reasoning
+            self.usage_log.append((list(messages or []), prompt, completion))
 
 
 def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:
@@ -322,7 +370,14 @@ def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:
         def do_GET(self) -> None:
             self._read()
             route = self.path.partition("?")[0].rstrip("/")
-            if route.endswith("/models") and server.models_reply is not None:
+            provider = server.provider
+            if provider is not None and provider.azure:  # a deployment lists no models
+                self._json(404, AZURE_NOT_FOUND)
+            elif route.endswith("/models") and provider is not None and provider.listed:
+                data = [{"id": m, "object": "model", "created": 0, "owned_by": "tests"}
+                        for m in provider.listed]
+                self._json(200, {"object": "list", "data": data})
+            elif route.endswith("/models") and server.models_reply is not None:
                 reply = server.models_reply
                 self._send(reply.status, reply.body or b"{}", reply.content_type, reply.headers)
             elif route.endswith("/models"):
@@ -334,15 +389,40 @@ def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:
             else:
                 self._json(404, {"error": {"message": f"no route {self.path}", "type": "scripted"}})
 
+        def _provider_refusal(self, request: Request) -> bool:
+            """Answer as the provider refuses this request (True), or take it (False)."""
+            provider = server.provider
+            if provider is None:
+                return False
+            if provider.azure:
+                headers = {k.lower(): v for k, v in request.headers.items()}
+                if azure_route(request.path) is None or "api-version=" not in request.path:
+                    self._json(404, AZURE_NOT_FOUND)
+                    return True
+                key = headers.get("api-key")
+                if not key or (server.api_key is not None and key != server.api_key):
+                    self._json(401, AZURE_DENIED)
+                    return True
+            refusal = provider.refusal(request.body if isinstance(request.body, dict) else {})
+            if refusal is not None:
+                self._json(400, refusal)
+                return True
+            return False
+
         def do_POST(self) -> None:
             request = self._read()
-            if not request.route.endswith("/chat/completions"):
+            azure = server.provider is not None and server.provider.azure
+            if not request.route.endswith("/chat/completions") and not azure:
                 self._json(404, {"error": {"message": f"no route {self.path}", "type": "scripted"}})
                 return
             if self._n > server.max_requests or server._stopping.is_set():
                 self._json(400, {"error": {"message": "scripted server: request budget spent"}})
                 return
-            reply = server._next_reply(request.messages)
+            if self._provider_refusal(request):
+                return
+            body = request.body if isinstance(request.body, dict) else {}
+            constraint = server.provider.constraint(body) if server.provider else None
+            reply = server._next_reply(request.messages, constraint)
             if isinstance(reply, str):
                 reply = Reply(text=reply)
             if reply.delay_s and server._stopping.wait(reply.delay_s):
@@ -369,29 +449,76 @@ def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:
             )
 
         def _completion(self, request: Request, reply: Reply) -> bytes:
+            message: dict[str, Any] = {"role": "assistant", "content": reply.text}
+            finish, completion, hidden = reply.finish_reason, count_tokens(reply.text), 0
+            if server.provider is not None:
+                message, finish, completion, hidden = _as_provider(
+                    server.provider, request.body or {}, reply)
             payload: dict[str, Any] = {
                 "id": f"chatcmpl-scripted-{self._n}",
                 "object": "chat.completion",
                 "created": int(time.time()),
                 "model": (request.body or {}).get("model", "scripted"),
-                "choices": [
-                    {
-                        "index": 0,
-                        "message": {"role": "assistant", "content": reply.text},
-                        "finish_reason": "stop",
-                    }
-                ],
+                "choices": [{"index": 0, "message": message, "finish_reason": finish}],
             }
             if reply.usage is not True and reply.usage is not False:
                 payload["usage"] = reply.usage
             elif reply.usage:
-                prompt, completion = prompt_tokens(request.messages), count_tokens(reply.text)
-                server._count_usage(prompt, completion)
+                prompt = prompt_tokens(request.messages)
+                server._count_usage(prompt, completion, hidden, request.messages)
                 payload["usage"] = {
                     "prompt_tokens": prompt,
                     "completion_tokens": completion,
                     "total_tokens": prompt + completion,
                 }
+                if server.provider is not None and server.provider.reasoning == "hidden":
+                    payload["usage"]["completion_tokens_details"] = {"reasoning_tokens": hidden}
             return json.dumps(payload).encode()
 
     return _Handler
+
+
+def _cut(text: str, tokens: int) -> str:
+    """The first ``tokens`` cl100k_base tokens of ``text``."""
+    if tokens <= 0:
+        return ""
+    encoding = _encoding()
+    return str(encoding.decode(encoding.encode_ordinary(text)[:tokens]))
+
+
+def _as_provider(provider: Provider, body: dict[str, Any],
+                 reply: Reply) -> tuple[dict[str, Any], str, int, int]:
+    """(message, finish_reason, completion tokens, reasoning tokens) as ``provider`` answers:
+    its thinking where it puts it, and cut at the request's token limit."""
+    limit = provider.limit(body)
+    thought = reply.reasoning if reply.reasoning is not None else DEFAULT_THOUGHT
+    finish = reply.finish_reason
+    message: dict[str, Any] = {"role": "assistant"}
+    if provider.reasoning == "hidden":  # OpenAI: thinking only billed, never shown
+        hidden = provider.reasoning_tokens
+        answer_budget = None if limit is None else limit - hidden
+        text = reply.text
+        if answer_budget is not None and count_tokens(text) > answer_budget:
+            text, finish = _cut(text, answer_budget), "length"
+        message["content"] = text
+        return message, finish, hidden + count_tokens(text), hidden
+    if provider.reasoning == "think":
+        text = f"<think>\n{thought}\n</think>\n\n{reply.text}"
+        if limit is not None and count_tokens(text) > limit:
+            text, finish = _cut(text, limit), "length"
+        message["content"] = text
+        return message, finish, count_tokens(text), 0
+    if provider.reasoning == "reasoning_content":
+        spent = count_tokens(thought)
+        text = reply.text
+        if limit is not None and spent >= limit:
+            thought, text, finish = _cut(thought, limit), "", "length"
+        elif limit is not None and spent + count_tokens(text) > limit:
+            text, finish = _cut(text, limit - spent), "length"
+        message["content"], message["reasoning_content"] = text, thought
+        return message, finish, count_tokens(thought) + count_tokens(text), 0
+    text = reply.text
+    if limit is not None and count_tokens(text) > limit:
+        text, finish = _cut(text, limit), "length"
+    message["content"] = text
+    return message, finish, count_tokens(text), 0

@@ -7,7 +7,13 @@ seeded by the request itself, so the same question always gets the same answer. 
 is answered with a line that no parser accepts, so a test notices.
 
 Reads the request text, not our prompt builders, so a change of prompt wording that a real
-model would not follow either shows up here as a failure.
+model would not follow either shows up here as a failure. Under a provider mode that honours a
+constraint (`constrained`), goals come as the JSON object of the goal schema when decoding is
+under a schema, and belief rankings inside ``{"ranking": [...]}``.
+
+`SloppyModel` answers ill-formed goals (a parenthesis short) unless its decoding is constrained
+or it is asked for a correction; `DraftingModel` drafts a wrong goal inside ``<think>`` and
+gives the right one after it.
 """
 
 from __future__ import annotations
@@ -21,6 +27,7 @@ from collections import Counter
 from typing import Any
 
 from llmdp.envs.alfworld.goals import translate
+from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not
 
 TASK = re.compile(r"^\s*Your task is to:\s*(.+)$", re.IGNORECASE | re.DOTALL)
 OPTIONS = re.compile(r"^Options for \?x:\s*(.+)$", re.MULTILINE)
@@ -37,11 +44,21 @@ class KnowingModel:
         self._lock = threading.Lock()
 
     def __call__(self, messages: list[dict[str, Any]]) -> str:
+        return self.constrained(messages, None)
+
+    def goal(self, task: str, messages: list[dict[str, Any]], kind: str | None) -> str:
+        """The answer to a goal request: the right goal, as PDDL or (under a schema) JSON."""
+        text = translate(task)
+        return goal_json(text) if kind == "json" else text
+
+    def constrained(self, messages: list[dict[str, Any]], kind: str | None) -> str:
+        """The answer when decoding is under a grammar (``kind="grammar"``), a JSON schema
+        (``"json"``) or nothing (None)."""
         last = str(messages[-1].get("content", "")) if messages else ""
-        task = TASK.match(last)
+        task = TASK.match(last.split("\nReply with the goal as JSON", 1)[0])
         if task:
             self._count("goal")
-            return translate(task.group(1).strip())
+            return self.goal(task.group(1).strip(), messages, kind)
         options, many = OPTIONS.search(last), HOW_MANY.search(last)
         if options and many:
             self._count("belief")
@@ -52,10 +69,53 @@ class KnowingModel:
             ranking = random.Random(digest).sample(names, min(int(many.group(1)), len(names)))
             if self.hallucinate:
                 ranking = [self.hallucinate, *ranking[:-1]]
-            return json.dumps(ranking)
+            return json.dumps({"ranking": ranking} if kind == "json" else ranking)
         self._count("other")
         return "I do not understand the question."
 
     def _count(self, kind: str) -> None:
         with self._lock:
             self.asked[kind] += 1
+
+
+class SloppyModel(KnowingModel):
+    """Drops the goal's last parenthesis unless constrained or asked to correct it."""
+
+    def goal(self, task: str, messages: list[dict[str, Any]], kind: str | None) -> str:
+        text = super().goal(task, messages, kind)
+        if kind is None and not any("That goal is invalid" in str(m.get("content", ""))
+                                    for m in messages):
+            return text[:-1]
+        return text
+
+
+class DraftingModel(KnowingModel):
+    """Thinks aloud in ``<think>``, drafting a wrong goal (a mug in a fridge), then answers."""
+
+    WRONG = "(:goal (exists (?m - mug ?f - fridge) (inReceptacle ?m ?f)))"
+
+    def goal(self, task: str, messages: list[dict[str, Any]], kind: str | None) -> str:
+        right = super().goal(task, messages, kind)
+        return f"<think>\nA first draft: {self.WRONG}\nNo: reread the task.\n</think>\n{right}"
+
+
+def goal_json(text: str) -> str:
+    """A PDDL goal as the JSON object of `language.constrain.goal_schema`."""
+    from tests.support.alfred import parse_goal
+
+    formula: Formula = parse_goal(text).formula
+    variables: list[dict[str, str]] = []
+    if isinstance(formula, Exists):
+        variables = [{"var": v, "type": t} for v, t in formula.variables]
+        formula = formula.body
+    parts = formula.parts if isinstance(formula, And) else (formula,)
+    facts = []
+    for part in parts:
+        negated = isinstance(part, Not)
+        atom = part.arg if isinstance(part, Not) else part
+        if isinstance(atom, Equals):
+            facts.append({"predicate": "=", "args": [atom.left, atom.right], "negated": negated})
+        elif isinstance(atom, Atom):
+            facts.append({"predicate": atom.predicate, "args": list(atom.args),
+                          "negated": negated})
+    return json.dumps({"exists": variables, "facts": facts})

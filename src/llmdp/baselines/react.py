@@ -23,6 +23,7 @@ from llmdp.config import RunConfig
 from llmdp.envs.contract import Environment, GameEnv, Reset
 from llmdp.episode import Episode, EpisodeStart, LLMCall, Pending, ReactStep
 from llmdp.errors import ConfigError, DataError, LLMError
+from llmdp.llm.answers import trace_reasoning
 from llmdp.llm.client import ChatModel, Completion
 from llmdp.llm.usage import count_message_tokens
 
@@ -232,11 +233,15 @@ class _Episode:
             return None
 
     def _count(self, completion: Completion, answer: Answer) -> None:
-        self.episode.prompt_tokens += completion.prompt_tokens
-        self.episode.completion_tokens += completion.completion_tokens
-        detail = {"estimated": True} if completion.estimated else {}
-        self.calls.append(LLMCall(answer.kind, completion.prompt_tokens,
-                                  completion.completion_tokens, completion.cached, detail))
+        detail: dict[str, object] = {"estimated": True} if completion.estimated else {}
+        if completion.reasoning:
+            detail["reasoning"] = trace_reasoning(completion.reasoning)
+        if completion.cut:
+            detail["cut"] = completion.cut_message()
+        call = LLMCall(answer.kind, completion.prompt_tokens, completion.completion_tokens,
+                       completion.cached, detail, reasoning_tokens=completion.reasoning_tokens)
+        self.episode.count([call])
+        self.calls.append(call)
 
     def _think(self, answer: Answer) -> bool:
         self.thoughts.append(answer.text)

@@ -61,6 +61,7 @@ def play_episode(agent: Agent, environment: Environment, game: Game,
         game=game.name, task_type=game.task_type, agent=config.agent, seed=config.seed,
         success=episode.success, steps=episode.steps, llm_tokens=episode.llm_tokens,
         prompt_tokens=episode.prompt_tokens, completion_tokens=episode.completion_tokens,
+        reasoning_tokens=episode.reasoning_tokens, goal_repairs=episode.goal_repairs,
         planner_calls=episode.planner_calls, planner_s=round(episode.planner_s, 4),
         wall_s=wall, error=episode.error,
     )

@@ -33,6 +33,8 @@ class EpisodeResult:
     llm_tokens: int = 0
     prompt_tokens: int = 0
     completion_tokens: int = 0
+    reasoning_tokens: int = 0  # of the completion tokens, those spent thinking
+    goal_repairs: int = 0  # invalid LLM goals sent back for a correction
     planner_calls: int = 0
     planner_s: float = 0.0
     wall_s: float = 0.0
@@ -51,7 +53,8 @@ class EpisodeResult:
 
 
 _REQUIRED = ("game", "task_type", "success", "steps")
-_COUNTS = ("steps", "llm_tokens", "prompt_tokens", "completion_tokens", "planner_calls")
+_COUNTS = ("steps", "llm_tokens", "prompt_tokens", "completion_tokens", "reasoning_tokens",
+           "goal_repairs", "planner_calls")
 _SECONDS = ("planner_s", "wall_s")
 
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
+from llmdp.eval.costs import run_cost, token_counts
 from llmdp.eval.failures import failures, kinds
 from llmdp.eval.figures import Row, Run, RunFigures, Stat, Summary, with_defaults
 from llmdp.eval.labels import config_label
@@ -66,10 +67,10 @@ def run_summary(run: Run, task_types: Sequence[str],
         "won": figures.won,
         "success": figures.success,
         "steps": figures.steps,
-        "tokens": {"total": figures.tokens,
-                   "prompt": sum(r.prompt_tokens for r in results),
-                   "completion": sum(r.completion_tokens for r in results),
+        "tokens": {"total": figures.tokens, **token_counts(results),
                    "per_episode": figures.tokens_per_episode},
+        "goal_repairs": sum(r.goal_repairs for r in results),
+        "cost": run_cost(results, run.config),
         "errors": {"total": figures.errors, "failures": len(failures(results)),
                    "by_kind": kinds(results)},
         "wall_s": {"run": context.get("run_wall_s"),

@@ -15,6 +15,7 @@ from rich.console import Console
 from rich.table import Table as RichTable
 from rich.text import Text
 
+from llmdp.eval.costs import token_line
 from llmdp.eval.failures import not_won
 from llmdp.eval.figures import (
     ReportError,
@@ -214,6 +215,9 @@ def print_table(
     known = {"games": {"split": split_games}} if split_games else {}
     summary = summarize_runs([Run(None, dict(config or {}), tuple(results), known)])
     print_summary(summary, console)
+    line = token_line(results, config or {})
+    if line:
+        console.print(line, markup=False, highlight=False)
 
 
 def _joined(cell: Cell, pm: str = " ± ") -> str:

@@ -19,6 +19,9 @@ class GoalAnswer:
     prompt_tokens: int = 0
     completion_tokens: int = 0
     cached: bool = False
+    reasoning_tokens: int = 0  # part of completion_tokens
+    reasoning: str = ""  # what the model thought before answering (for the trace)
+    repairs: int = 0  # invalid answers sent back with the validator's message
 
     @property
     def tokens(self) -> int:

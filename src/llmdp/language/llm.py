@@ -4,6 +4,10 @@ The prompt: the domain's predicates as the system message, the environment's fix
 examples as user/assistant turns (`GoalPrompt`; ALFWorld's three are in `envs.alfworld.goals`),
 then the task. An answer the validator rejects is sent back once with
 the validator's message; a second invalid answer is a GoalError that carries the reason.
+The model's reasoning (think blocks, ``reasoning_content``) is set aside by the client and
+never read as the goal; an answer cut at the token limit is said to be, not repaired. When the
+endpoint constrains decoding (``--constrain``), goals are asked for under the domain's grammar
+or JSON schema (`language.constrain`); a JSON answer is written back as PDDL first.
 """
 
 from __future__ import annotations
@@ -14,7 +18,10 @@ from typing import TYPE_CHECKING, Any
 
 from llmdp.errors import GoalError
 from llmdp.language.base import GoalAnswer, GoalPrompt
+from llmdp.language.constrain import JSON_HINT, goal_constraint, json_goal_text
+from llmdp.llm.answers import trace_reasoning
 from llmdp.llm.client import ChatModel, Completion
+from llmdp.llm.shaping import Constraint
 from llmdp.pddl.domain import PlanningDomain
 
 if TYPE_CHECKING:
@@ -131,6 +138,7 @@ class LLMLanguage:
         self.predicates = predicates
         self.max_tokens = max_tokens
         self.last_completions: tuple[Completion, ...] = ()
+        self._constraint: Constraint | None = None
 
     @classmethod
     def build(cls, parts: Parts) -> LLMLanguage:
@@ -144,41 +152,77 @@ class LLMLanguage:
 
         return parse_goal(text, self.domain)
 
+    @property
+    def constrain(self) -> str:
+        """``grammar``, ``json`` or ``off``: how the client's endpoint constrains answers."""
+        shape = getattr(self.client, "shape", None)
+        return getattr(shape, "mode", "off")
+
+    def _ask(self, messages: list[dict[str, str]]) -> Completion:
+        mode = self.constrain
+        if mode == "off":
+            return self.client.complete(messages, max_tokens=self.max_tokens)
+        if self._constraint is None:
+            self._constraint = goal_constraint(self.domain)
+        if mode == "json":
+            messages = [*messages[:-1], {"role": "user",
+                                         "content": f"{messages[-1]['content']}\n{JSON_HINT}"}]
+        return self.client.complete(messages, max_tokens=self.max_tokens,
+                                    constraint=self._constraint)
+
+    def _goal_text(self, answer: Completion) -> str:
+        if self.constrain == "json":
+            written = json_goal_text(answer.text)
+            if written is not None:
+                return written
+        return extract_goal(answer.text)
+
     def goal(self, task: str) -> GoalAnswer:
         """A validated PDDL goal for ``task``; one corrected retry, then GoalError."""
         messages = goal_messages(task, self.prompt, self.domain, self.predicates)
-        first = self.client.complete(messages, max_tokens=self.max_tokens)
+        first = self._ask(messages)
         completions = [first]
         self.last_completions = tuple(completions)
-        goal_text = extract_goal(first.text)
+        goal_text = self._goal_text(first)
         try:
             self.validate(goal_text)
         except GoalError as exc:
+            if first.cut:
+                raise self._failure(task, first.cut_message(), completions) from None
             repair = [
                 *messages,
                 {"role": "assistant", "content": first.text},
                 {"role": "user", "content": REPAIR.format(reason=_one_line(exc))},
             ]
-            second = self.client.complete(repair, max_tokens=self.max_tokens)
+            second = self._ask(repair)
             completions.append(second)
             self.last_completions = tuple(completions)
-            goal_text = extract_goal(second.text)
+            goal_text = self._goal_text(second)
             try:
                 self.validate(goal_text)
             except GoalError as again:
-                raise GoalError(
-                    f"the LLM ({self.client.model}) gave no valid goal for "
-                    f"{task_line(task, self.prompt.task_prefix)!r}, even after one correction: "
-                    f"{_one_line(again)} "
-                    f"(answer: {_one_line(goal_text)[:160]!r}). Fix: use a stronger --model, "
-                    "or --language offline",
-                    prompt_tokens=sum(c.prompt_tokens for c in completions),
-                    completion_tokens=sum(c.completion_tokens for c in completions),
-                ) from None
+                why = (second.cut_message() if second.cut else
+                       f"even after one correction: {_one_line(again)} "
+                       f"(answer: {_one_line(goal_text)[:160]!r}). Fix: use a stronger "
+                       "--model, or --language offline")
+                raise self._failure(task, why, completions) from None
+        thoughts = [c.reasoning for c in completions if c.reasoning]
         return GoalAnswer(
             goal_text=goal_text,
             prompt_tokens=sum(c.prompt_tokens for c in completions),
             completion_tokens=sum(c.completion_tokens for c in completions),
+            reasoning_tokens=sum(c.reasoning_tokens for c in completions),
+            reasoning=trace_reasoning("\n".join(thoughts)),
+            repairs=len(completions) - 1,
+        )
+
+    def _failure(self, task: str, why: str, completions: list[Completion]) -> GoalError:
+        return GoalError(
+            f"the LLM ({self.client.model}) gave no valid goal for "
+            f"{task_line(task, self.prompt.task_prefix)!r}: {why}",
+            prompt_tokens=sum(c.prompt_tokens for c in completions),
+            completion_tokens=sum(c.completion_tokens for c in completions),
+            reasoning_tokens=sum(c.reasoning_tokens for c in completions),
         )
 
 

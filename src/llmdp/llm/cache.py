@@ -229,6 +229,11 @@ class CachedChatClient:
         """The wrapped client's endpoint (redacted)."""
         return getattr(self.client, "endpoint", "")
 
+    @property
+    def shape(self) -> Any:
+        """The wrapped client's request shape (`shaping.RequestShape`), if it has one."""
+        return getattr(self.client, "shape", None)
+
     def complete(self, messages: Sequence[Message], **params: Any) -> Completion:
         """The cached answer if there is one, else the model's (then stored)."""
         if self.cache is None or not _deterministic(self.client, params):

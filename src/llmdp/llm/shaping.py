@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from typing import Any
 
@@ -183,3 +183,17 @@ def refused_parameter(body: Any, sent: Mapping[str, Any]) -> str | None:
         if name in sent and name not in CORE_FIELDS:
             return name
     return None
+
+
+def choice_constraint(options: Sequence[str], n: int) -> Constraint:
+    """A list of exactly ``n`` of ``options`` (a belief answer): as GBNF, and as a schema
+    whose ``ranking`` holds the list (OpenAI's schemas must be objects)."""
+    item = " | ".join(json.dumps(json.dumps(o)) for o in options)
+    items = ' ", " '.join(["item"] * n)
+    grammar = f'root ::= "[" {items} "]"\nitem ::= {item}'
+    schema = {"type": "object",
+              "properties": {"ranking": {"type": "array",
+                                         "items": {"type": "string", "enum": list(options)},
+                                         "minItems": n, "maxItems": n}},
+              "required": ["ranking"], "additionalProperties": False}
+    return Constraint(grammar, schema, name="ranking")

@@ -21,7 +21,9 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from llmdp.episode import LLMCall
+from llmdp.llm.answers import trace_reasoning
 from llmdp.llm.client import ChatModel
+from llmdp.llm.shaping import choice_constraint
 from llmdp.sampling.base import Beliefs, BeliefSampler, World, dedupe
 from llmdp.world.base import PLACEHOLDER_MARK
 
@@ -49,6 +51,9 @@ class Ranking:
     completion_tokens: int
     cached: bool
     answer: str  # the model's raw text, for the trace
+    reasoning_tokens: int = 0  # part of completion_tokens
+    reasoning: str = ""  # what the model thought first, for the trace
+    cut: str = ""  # why the answer stopped short (the token limit), if it did
 
     @property
     def tokens(self) -> int:
@@ -174,7 +179,10 @@ def rank_candidates(
         return Ranking((), 0, 0, 0, 0, False, "")
     messages = belief_messages(known_facts_text, predicate, obj, options, n)
     # A value is a few tokens, with quotes and commas around it.
-    answer = client.complete(messages, max_tokens=max_tokens or 16 + 12 * n)
+    params: dict[str, object] = {"max_tokens": max_tokens or 16 + 12 * n}
+    if getattr(getattr(client, "shape", None), "mode", "off") != "off":
+        params["constraint"] = choice_constraint(options, n)  # only options, exactly n
+    answer = client.complete(messages, **params)
     values, hallucinated, filled = choose_values(
         parse_list(answer.text, options), options, n, rng or random.Random(0)
     )
@@ -186,6 +194,9 @@ def rank_candidates(
         completion_tokens=answer.completion_tokens,
         cached=answer.cached,
         answer=answer.text,
+        reasoning_tokens=answer.reasoning_tokens,
+        reasoning=trace_reasoning(answer.reasoning),
+        cut=answer.cut_message() if answer.cut else "",
     )
 
 
@@ -296,10 +307,16 @@ class LLMSampler(BeliefSampler):
             self.client, known_facts(self._world), self._predicate(), cls, candidates, size, rng=rng
         )
         self._rankings[cls] = ranking.values
+        detail: dict[str, object] = {
+            "object": cls, "options": len(candidates), "values": list(ranking.values),
+            "hallucinated": ranking.hallucinated, "filled": ranking.filled}
+        if ranking.reasoning:
+            detail["reasoning"] = ranking.reasoning
+        if ranking.cut:
+            detail["cut"] = ranking.cut
         self._calls.append(LLMCall(
             "belief", ranking.prompt_tokens, ranking.completion_tokens, ranking.cached,
-            {"object": cls, "options": len(candidates), "values": list(ranking.values),
-             "hallucinated": ranking.hallucinated, "filled": ranking.filled},
+            detail, reasoning_tokens=ranking.reasoning_tokens,
         ))
         return ranking.values
 
