@@ -181,7 +181,7 @@ class ScriptedOpenAIServer:
         self.provider = PROVIDERS[provider] if isinstance(provider, str) else provider
         self.api_key = api_key  # Azure mode: the api-key header it takes
         self.reported_reasoning_tokens = 0
-        self.usage_log: list[tuple[list[dict[str, Any]], int, int]] = []
+        self.usage_log: list[tuple[list[dict[str, Any]], int, int, int]] = []
         self.models = tuple(models)
         self.models_reply: Reply | None = None  # set: GET /models answers this instead
         self.lifetime_s = lifetime_s
@@ -257,11 +257,12 @@ class ScriptedOpenAIServer:
                     f"?api-version={AZURE_API_VERSION}")
         return f"http://127.0.0.1:{self.port}/v1"
 
-    def tokens_except(self, skip: Callable[[list[dict[str, Any]]], bool]) -> tuple[int, int]:
-        """(prompt, completion) tokens reported for the requests ``skip`` does not match."""
+    def tokens_except(self, skip: Callable[[list[dict[str, Any]]], bool]) -> tuple[int, int, int]:
+        """(prompt, completion, reasoning) tokens reported for the requests ``skip`` does not
+        match."""
         with self._lock:
-            kept = [(p, c) for messages, p, c in self.usage_log if not skip(messages)]
-        return sum(p for p, _ in kept), sum(c for _, c in kept)
+            kept = [usage for messages, *usage in self.usage_log if not skip(messages)]
+        return (sum(u[0] for u in kept), sum(u[1] for u in kept), sum(u[2] for u in kept))
 
     # -- scripting and inspection -----------------------------------------------------------
     def push(self, *replies: str | Reply) -> None:
@@ -314,7 +315,7 @@ class ScriptedOpenAIServer:
             self.reported_prompt_tokens += prompt
             self.reported_completion_tokens += completion
             self.reported_reasoning_tokens += reasoning
-            self.usage_log.append((list(messages or []), prompt, completion))
+            self.usage_log.append((list(messages or []), prompt, completion, reasoning))
 
 
 def _make_handler(server: ScriptedOpenAIServer) -> type[BaseHTTPRequestHandler]:

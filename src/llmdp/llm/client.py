@@ -300,16 +300,12 @@ class ChatClient:
             import openai
 
             base, query = request_url(self.base_url)
-            headers: dict[str, Any] | None = None
-            if is_azure(self.base_url):  # the key goes in api-key; no bearer token beside it
-                headers = {"api-key": self._api_key, "Authorization": openai.Omit()}
             self._openai = openai.OpenAI(
                 base_url=base,
                 api_key=self._api_key,
                 timeout=self.timeout_s,
                 max_retries=0,
                 default_query=query or None,
-                default_headers=headers,
                 http_client=self._http.client(),
             )
         return self._openai
@@ -328,6 +324,10 @@ class ChatClient:
         extra = {k: v for k, v in params.items() if k in EXTRA_BODY}
         if extra:
             typed["extra_body"] = extra
+        if is_azure(self.base_url):  # the key goes in api-key, with no bearer token beside it
+            import openai
+
+            typed["extra_headers"] = {"api-key": self._api_key, "Authorization": openai.Omit()}
         return call_with_deadline(
             lambda: client.chat.completions.create(model=self.model, messages=messages, **typed),
             self.timeout_s, self._abandon)
