@@ -79,14 +79,21 @@ class KnowingModel:
 
 
 class SloppyModel(KnowingModel):
-    """Drops the goal's last parenthesis unless constrained or asked to correct it."""
+    """Drops the goal's last parenthesis unless constrained; asked to correct it, answers the
+    task's goal whole."""
+
+    def constrained(self, messages: list[dict[str, Any]], kind: str | None) -> str:
+        last = str(messages[-1].get("content", "")) if messages else ""
+        if last.startswith("That goal is invalid"):
+            self._count("repair")
+            asked = [TASK.match(str(m.get("content", ""))) for m in messages[:-1]]
+            task = [m for m in asked if m][-1]
+            return super().goal(task.group(1).strip(), messages, kind)
+        return super().constrained(messages, kind)
 
     def goal(self, task: str, messages: list[dict[str, Any]], kind: str | None) -> str:
         text = super().goal(task, messages, kind)
-        if kind is None and not any("That goal is invalid" in str(m.get("content", ""))
-                                    for m in messages):
-            return text[:-1]
-        return text
+        return text[:-1] if kind is None else text
 
 
 class DraftingModel(KnowingModel):
