@@ -33,7 +33,9 @@ def test_summary_json_sums_up_the_run(limited_run: Path) -> None:
     assert summary["episodes"] == {**{t: 0 for t in TASK_TYPES}, "clean": 1, "cool": 1,
                                    "overall": 2}  # spread: one game of each of two types
     assert summary["success"]["overall"] == summary["won"]["overall"] / 2
-    assert summary["tokens"] == {"total": 0, "prompt": 0, "completion": 0, "per_episode": 0.0}
+    assert summary["tokens"] == {"total": 0, "prompt": 0, "completion": 0, "reasoning": 0,
+                                 "per_episode": 0.0}
+    assert summary["goal_repairs"] == 0 and summary["cost"] is None  # no prices given
     assert summary["errors"] == {"total": 0, "failures": 0, "by_kind": {}}
     assert summary["wall_s"]["run"] >= summary["wall_s"]["episodes"] > 0
     assert summary["label"] == "LLM-DP (offline, prior, expected, n=3)"

@@ -485,3 +485,53 @@ def test_an_existing_cache_file_keeps_the_mode_its_owner_gave_it(tmp_path):
     cache = ResponseCache(path)
     assert cache.get("k").text == "t"
     assert mode(path) == 0o640
+
+
+def test_the_shape_and_the_constraint_are_in_the_key(openai_server, tmp_path):
+    from llmdp.llm.shaping import Constraint, RequestShape
+
+    openai_server.push("plain", "reasoning", "constrained", "other grammar")
+    path = tmp_path / "c.sqlite"
+    grammar = Constraint('root ::= "a"', {"type": "object"})
+    answers = [
+        cached_client(openai_server, path).complete(ASK, max_tokens=20).text,
+        cached_client(openai_server, path, shape=RequestShape(
+            "max_completion_tokens", False, True)).complete(ASK, max_tokens=20).text,
+        cached_client(openai_server, path, shape=RequestShape(constrain="llama.cpp")).complete(
+            ASK, max_tokens=20, constraint=grammar).text,
+        cached_client(openai_server, path, shape=RequestShape(constrain="llama.cpp")).complete(
+            ASK, max_tokens=20, constraint=Constraint('root ::= "b"', {})).text,
+    ]
+    assert answers == ["plain", "reasoning", "constrained", "other grammar"]
+    # A reasoning model takes no temperature, yet its temperature-0 call is replayed.
+    again = cached_client(openai_server, path, shape=RequestShape(
+        "max_completion_tokens", False, True)).complete(ASK, max_tokens=20)
+    assert again.cached and again.text == "reasoning" and len(openai_server.chat_requests) == 4
+
+
+def test_an_answer_cut_at_the_limit_is_not_replayed(openai_server, tmp_path):
+    from tests.support.openai_server import Reply
+
+    openai_server.push(Reply(text="(:goal (hol", finish_reason="length"), "(:goal (holds ?t))")
+    llm = cached_client(openai_server, tmp_path / "c.sqlite")
+    assert llm.complete(ASK, max_tokens=5).cut
+    second = llm.complete(ASK, max_tokens=5)
+    assert not second.cached and not second.cut and len(llm.cache) == 1
+
+
+def test_a_parameter_refused_mid_run_keys_the_answer_on_the_request_sent(openai_server,
+                                                                         tmp_path):
+    import json as _json
+
+    from tests.support.openai_server import Reply
+    from tests.support.providers import MAX_TOKENS_REFUSED
+
+    openai_server.push(Reply(status=400, body=_json.dumps(MAX_TOKENS_REFUSED).encode()), "ok")
+    path = tmp_path / "c.sqlite"
+    llm = cached_client(openai_server, path)
+    assert llm.complete(ASK, max_tokens=20).text == "ok"
+    assert llm.client.stats.reshaped == 1 and llm.client.learned
+    assert llm.complete(ASK, max_tokens=20).cached  # the next call is shaped so, and a hit
+    sent = [r.params for r in openai_server.chat_requests]
+    assert sent == [{"max_tokens": 20, "temperature": 0.0},
+                    {"max_completion_tokens": 4096, "temperature": 0.0}]

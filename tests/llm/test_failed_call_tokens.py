@@ -6,7 +6,7 @@ import json
 from pathlib import Path
 
 from llmdp.cli import main as llmdp
-from tests.support.openai_server import Reply
+from tests.support.openai_server import Reply, is_probe
 from tests.support.scripted_model import TASK, KnowingModel
 
 ARGS = ["eval", "--split", "valid_train", "--limit", "1", "--workers", "1", "--no-progress",
@@ -19,7 +19,8 @@ def _record(out: Path) -> dict:
 
 
 def _spent(server) -> int:
-    return server.reported_prompt_tokens + server.reported_completion_tokens
+    """The tokens the server billed the episodes (not the endpoint check's short chat)."""
+    return sum(server.tokens_except(is_probe)[:2])
 
 
 def test_a_goal_refused_twice_still_costs_its_tokens(openai_server, tmp_path, monkeypatch):
@@ -28,7 +29,8 @@ def test_a_goal_refused_twice_still_costs_its_tokens(openai_server, tmp_path, mo
     out = tmp_path / "run"
     assert llmdp([*ARGS, "--base-url", openai_server.url, "--out", str(out)]) == 0
     record = _record(out)
-    assert record["error"].startswith("goal:") and len(openai_server.chat_requests) == 2
+    asked = [r for r in openai_server.chat_requests if not is_probe(r.messages)]
+    assert record["error"].startswith("goal:") and len(asked) == 2
     assert record["llm_tokens"] == _spent(openai_server) > 0
     trace = (out / "traces").glob("*.jsonl")
     start = json.loads(next(trace).read_text().splitlines()[0])

@@ -19,6 +19,7 @@ from llmdp.envs.alfworld import ENVIRONMENT
 from llmdp.envs.alfworld.games import Game, list_games
 from llmdp.episode import trace_lines
 from llmdp.eval.episodes import play_episode
+from tests.support.openai_server import is_probe
 from tests.support.scripted_model import KnowingModel
 
 
@@ -87,12 +88,14 @@ def test_llmdp_eval_through_the_server_then_all_from_the_cache(openai_server, no
     # Trials of one task in one room ask the same questions: later ones may be all cached.
     assert next(iter(first.values()))["llm_tokens"] > 0
     asked = len(openai_server.chat_requests)
-    assert sum(r["llm_tokens"] for r in first.values()) == (
-        openai_server.reported_prompt_tokens + openai_server.reported_completion_tokens)
+    # Every token the server billed is an episode's, but the endpoint check's short chat.
+    assert sum(r["llm_tokens"] for r in first.values()) == sum(
+        openai_server.tokens_except(is_probe)[:2])
 
     assert llmdp([*common, *llm, "--out", str(tmp_path / "second")]) == 0
     second = _results(tmp_path / "second")
-    assert len(openai_server.chat_requests) == asked  # no LLM call at all
+    # No episode's call reached the server: the only chat is the endpoint check's.
+    assert [is_probe(r.messages) for r in openai_server.chat_requests[asked:]] == [True]
     assert all(r["llm_tokens"] == 0 for r in second.values())
     for game, result in first.items():
         assert (second[game]["success"], second[game]["steps"]) == (

@@ -13,8 +13,7 @@ import pytest
 
 from llmdp.cli import main as llmdp
 from llmdp.envs.alfworld.goals import translate
-from llmdp.llm.probe import PROBE
-from tests.support.openai_server import ScriptedOpenAIServer
+from tests.support.openai_server import ScriptedOpenAIServer, is_probe
 from tests.support.providers import PROVIDERS
 from tests.support.scripted_model import KnowingModel
 
@@ -38,11 +37,6 @@ def endpoint_env(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setenv("OPENAI_API_KEY", KEY)
     monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
     monkeypatch.setenv("no_proxy", "127.0.0.1,localhost")
-
-
-def is_probe(messages: list[dict]) -> bool:
-    """The endpoint check's chat (its tokens are the run's, not an episode's)."""
-    return [m.get("content") for m in messages] == [m["content"] for m in PROBE]
 
 
 def results(out: Path) -> list[dict]:

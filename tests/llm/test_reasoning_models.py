@@ -82,9 +82,15 @@ def test_a_refused_parameter_is_refused_once_per_run_workers_included(
     with ScriptedOpenAIServer(handler=model, provider="openai-reasoning",
                               lifetime_s=120.0) as server:
         code = play(server, tmp_path / "run", "--limit", "2", "--workers", "2",
-                    "--language", "llm", "--sampler", "llm")
+                    "--language", "llm", "--sampler", "llm", "--price-in", "0.5",
+                    "--price-out", "2")
         requests = server.chat_requests
-    assert code == 0 and len(results(tmp_path / "run")) == 2
+    done = results(tmp_path / "run")
+    assert code == 0 and len(done) == 2
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    prompt, completion = (sum(r[k] for r in done) for k in ("prompt_tokens", "completion_tokens"))
+    assert summary["cost"]["total"] == round((prompt * 0.5 + completion * 2) / 1e6, 6) > 0
+    assert summary["tokens"]["reasoning"] == sum(r["reasoning_tokens"] for r in done) > 0
     assert model.asked["goal"] == 2
     assert sum("max_tokens" in r.params for r in requests) == 1  # the endpoint check's
     assert sum("temperature" in r.params for r in requests) == 2  # its first two tries

@@ -523,3 +523,11 @@ def _as_provider(provider: Provider, body: dict[str, Any],
         text, finish = _cut(text, limit), "length"
     message["content"] = text
     return message, finish, count_tokens(text), 0
+
+
+def is_probe(messages: list[dict[str, Any]]) -> bool:
+    """Whether a request is the endpoint check's short chat (its tokens are the run's, not an
+    episode's)."""
+    from llmdp.llm.probe import PROBE
+
+    return [m.get("content") for m in messages] == [m["content"] for m in PROBE]

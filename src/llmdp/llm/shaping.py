@@ -121,6 +121,8 @@ class RequestShape:
             return replace(self, reasoning_effort=None)
         if refused in CONSTRAINT_FIELDS and self.constrain != "off":
             return replace(self, constrain="off")
+        if refused in ("temperature", "reasoning_effort", *CONSTRAINT_FIELDS):
+            return None  # already shaped away: the 400 is about something else
         if refused and refused not in self.dropped and refused not in CORE_FIELDS:
             return replace(self, dropped=(*self.dropped, refused))
         return None
