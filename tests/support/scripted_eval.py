@@ -8,7 +8,8 @@ walkthrough-playing ReAct model of tests/support/scripted_react.py for ``--agent
 on 127.0.0.1, runs
 ``python -m llmdp.cli eval EVAL-ARGS --base-url <server> --model scripted`` in a subprocess
 (no API key, loopback never proxied), and prints one JSON line: the eval's exit code, the chat
-requests the server received and the tokens it reported (cl100k_base). This is how the closing
+requests the server received and the tokens it reported (cl100k_base) for the episodes (the
+endpoint check's short chats are counted apart). This is how the closing
 numbers of the LLM issue were measured; the test suite runs the same path on a few games.
 """
 
@@ -23,7 +24,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from tests.support.openai_server import ScriptedOpenAIServer
+from tests.support.openai_server import ScriptedOpenAIServer, is_probe
 from tests.support.scripted_model import KnowingModel
 
 
@@ -34,17 +35,22 @@ def run(eval_args: list[str], lifetime_s: float = 3600.0, seed: int = 0,
     env = {k: v for k, v in os.environ.items() if k not in ("OPENAI_API_KEY", "OPENAI_BASE_URL")}
     env.update(NO_PROXY="127.0.0.1,localhost", no_proxy="127.0.0.1,localhost")
     start = time.perf_counter()
-    with ScriptedOpenAIServer(handler=model, lifetime_s=lifetime_s) as server:
+    def handler(messages: list[dict]) -> Any:  # the endpoint check's chat is not the model's
+        return "OK" if is_probe(messages) else model(messages)
+
+    with ScriptedOpenAIServer(handler=handler, lifetime_s=lifetime_s) as server:
         command = [sys.executable, "-m", "llmdp.cli", "eval", *eval_args,
                    "--base-url", server.url, "--model", "scripted"]
         code = subprocess.run(command, env=env, cwd=Path.cwd()).returncode
         stopped_early = server.stopped
+        prompt, completion, _ = server.tokens_except(is_probe)  # the episodes' tokens
         return {
             "exit_code": code,
             "chat_requests": len(server.chat_requests),
+            "endpoint_check_chats": sum(is_probe(r.messages) for r in server.chat_requests),
             "asked": dict(model.asked),
-            "prompt_tokens": server.reported_prompt_tokens,
-            "completion_tokens": server.reported_completion_tokens,
+            "prompt_tokens": prompt,
+            "completion_tokens": completion,
             "server_outlived_run": not stopped_early,
             "wall_s": round(time.perf_counter() - start, 1),
         }
