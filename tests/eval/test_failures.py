@@ -20,7 +20,7 @@ from llmdp.eval.failures import (
     signature,
 )
 from llmdp.eval.records import EpisodeResult
-from tests.support.openai_server import Reply
+from tests.support.openai_server import Reply, is_probe
 from tests.support.scripted_model import KnowingModel
 
 LLM_DOWN = ("goal: LLM endpoint http://127.0.0.1:5/v1 (model m) failed after 1 attempt: HTTP 500 "
@@ -96,6 +96,8 @@ def test_a_server_failing_mid_run_stops_it_after_k_episodes(openai_server, monke
     served = {"n": 0}
 
     def first_then_down(messages):
+        if is_probe(messages):  # the endpoint check's chat, before the run
+            return "OK"
         served["n"] += 1
         return knowing(messages) if served["n"] == 1 else Reply.error(500, "overloaded")
 
