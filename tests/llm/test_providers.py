@@ -13,11 +13,11 @@ import pytest
 
 from llmdp.cli import main as llmdp
 from llmdp.envs.alfworld.goals import translate
+from tests.llm.conftest import KEY
 from tests.support.openai_server import ScriptedOpenAIServer, is_probe
 from tests.support.providers import PROVIDERS
 from tests.support.scripted_model import KnowingModel
 
-KEY = "sk-matrix-key-5678"
 EVAL = ["eval", "--split", "valid_train", "--workers", "1", "--no-progress", "--no-cache"]
 # What `--constrain auto` settles on for each mode (the first style the endpoint obeys).
 CONSTRAINED_BY = {"openai-chat": "response_format", "openai-reasoning": "response_format",
@@ -29,14 +29,6 @@ CONSTRAINED_BY = {"openai-chat": "response_format", "openai-reasoning": "respons
 @pytest.fixture(scope="module")
 def data_dir() -> Path:
     return Path(os.environ["ALFWORLD_DATA"])
-
-
-@pytest.fixture
-def endpoint_env(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.delenv("OPENAI_BASE_URL", raising=False)
-    monkeypatch.setenv("OPENAI_API_KEY", KEY)
-    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
-    monkeypatch.setenv("no_proxy", "127.0.0.1,localhost")
 
 
 def results(out: Path) -> list[dict]:

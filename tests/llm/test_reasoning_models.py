@@ -9,22 +9,12 @@ import json
 from dataclasses import asdict
 from pathlib import Path
 
-import pytest
-
 from llmdp.cli import main as llmdp
 from llmdp.config import RunConfig
 from llmdp.envs.alfworld.goals import translate
-from tests.llm.test_providers import EVAL, KEY, episode_starts, results
+from tests.llm.test_providers import EVAL, episode_starts, results
 from tests.support.openai_server import ScriptedOpenAIServer
 from tests.support.scripted_model import DraftingModel, KnowingModel, SloppyModel
-
-
-@pytest.fixture
-def endpoint_env(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.delenv("OPENAI_BASE_URL", raising=False)
-    monkeypatch.setenv("OPENAI_API_KEY", KEY)
-    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
-    monkeypatch.setenv("no_proxy", "127.0.0.1,localhost")
 
 
 def play(server: ScriptedOpenAIServer, out: Path, *args: str) -> int:
