@@ -75,3 +75,22 @@ def test_a_belief_answer_s_grammar_lists_exactly_n_options() -> None:
     assert c.grammar == 'root ::= "[" item ", " item "]"\nitem ::= "\\"sofa_1\\"" | "\\"bed 2\\""'
     ranking = c.schema["properties"]["ranking"]
     assert ranking["items"]["enum"] == ["sofa_1", "bed 2"] and ranking["minItems"] == 2
+
+
+def test_a_server_that_keeps_refusing_gets_one_reshape_then_the_error(openai_server) -> None:
+    import json
+
+    import pytest
+
+    from llmdp.errors import LLMError
+    from llmdp.llm.client import ChatClient, RetryPolicy
+    from tests.support.openai_server import Reply
+
+    refusal = json.dumps(TEMPERATURE_REFUSED).encode()
+    openai_server.handler = lambda messages: Reply(status=400, body=refusal)
+    client = ChatClient("scripted", openai_server.url, "sk-test", retry=RetryPolicy(3, 0.01),
+                        sleep=lambda _: None)
+    with pytest.raises(LLMError, match="HTTP 400"):
+        client.complete([{"role": "user", "content": "hi"}], max_tokens=5)
+    assert len(openai_server.chat_requests) == 2  # once as asked, once without temperature
+    assert client.stats.reshaped == 1 and not client.shape.send_temperature

@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING, Any
 from llmdp.errors import ConfigError
 from llmdp.llm.cache import ResponseCache, with_cache
 from llmdp.llm.client import ChatModel, RetryPolicy, from_env
+from llmdp.llm.shaping import RequestShape
 
 if TYPE_CHECKING:
     from llmdp.config import RunConfig
@@ -57,4 +58,6 @@ def describe(chat: ChatModel) -> str:
     cache = getattr(chat, "cache", None)
     where = getattr(chat, "endpoint", "")
     stored = "off" if cache is None else str(cache.path)
-    return f"model {chat.model} at {where}; response cache: {stored}"
+    shape = getattr(chat, "shape", None)
+    sends = f"; sends {shape.describe()}" if shape is not None and shape != RequestShape() else ""
+    return f"model {chat.model} at {where}{sends}; response cache: {stored}"
