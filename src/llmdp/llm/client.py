@@ -18,11 +18,10 @@ import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
-from urllib.parse import parse_qsl, urlsplit, urlunsplit
 
 from llmdp.errors import LLMError
-from llmdp.llm.answers import message_reasoning, split_reasoning
-from llmdp.llm.shaping import EXTRA_BODY, RequestShape, refused_parameter
+from llmdp.llm.completion import Completion, MalformedAnswer, read_completion
+from llmdp.llm.shaping import EXTRA_BODY, RequestShape
 from llmdp.llm.transport import (
     MAX_ANSWER_BYTES,
     AnswerTooLarge,
@@ -30,13 +29,11 @@ from llmdp.llm.transport import (
     DeadlineExceeded,
     call_with_deadline,
 )
-from llmdp.llm.usage import (
-    checked_reasoning_tokens,
-    checked_usage,
-    count_message_tokens,
-    count_tokens,
-)
-from llmdp.redact import add_secret, clean_text, public_url, url_credentials
+from llmdp.llm.urls import auth_headers, is_azure, redact_url, request_url
+from llmdp.redact import add_secret, clean_text, url_credentials
+
+__all__ = ["ChatClient", "ChatModel", "Completion", "RetryPolicy", "auth_headers", "from_env",
+           "is_azure", "redact_url", "request_url"]
 
 DEFAULT_MODEL = "gpt-4o-mini"
 DEFAULT_TIMEOUT_S = 60.0  # seconds for one whole request (`--llm-timeout`)
@@ -48,38 +45,6 @@ RETRYABLE_STATUS = frozenset({408, 409, 429})
 MAX_RESHAPES = 6  # refused parameters one call may learn about before its 400 is final
 
 Message = Mapping[str, Any]
-
-
-@dataclass(frozen=True)
-class Completion:
-    """One answer: its text (reasoning set aside), token usage (0 tokens when it came from the
-    cache) and why it ended (``length``: cut at the token limit)."""
-
-    text: str
-    prompt_tokens: int
-    completion_tokens: int
-    cached: bool = False
-    estimated: bool = False  # usage counted offline because the server reported none
-    attempts: int = 1
-    reasoning: str = ""  # think blocks and reasoning_content: kept for the trace, never parsed
-    reasoning_tokens: int = 0  # part of completion_tokens (billed as output)
-    finish_reason: str | None = None
-    max_tokens: int | None = None  # the limit the request carried
-
-    @property
-    def tokens(self) -> int:
-        """Prompt plus completion tokens."""
-        return self.prompt_tokens + self.completion_tokens
-
-    @property
-    def cut(self) -> bool:
-        """Whether the answer stopped at the token limit rather than where the model ended it."""
-        return self.finish_reason == "length"
-
-    def cut_message(self) -> str:
-        """What to say of a cut answer."""
-        limit = f" ({self.max_tokens} tokens)" if self.max_tokens else ""
-        return f"the answer was cut at the token limit{limit}: raise --max-tokens"
 
 
 class ChatModel(Protocol):
@@ -134,35 +99,6 @@ class _Retryable(Exception):
         self.reason = reason
         self.fix = fix
         self.retry_after = retry_after
-
-
-def redact_url(url: str) -> str:
-    """The URL without user info, query or fragment, so that errors never leak credentials."""
-    return public_url(url) or ""
-
-
-def request_url(url: str) -> tuple[str, dict[str, str]]:
-    """The base URL requests are built on (no query: the SDK appends paths to it) and the
-    query fields to send with every request (``?api_key=...`` stays a query field)."""
-    parts = urlsplit(url)
-    base = urlunsplit((parts.scheme, parts.netloc, parts.path.rstrip("/"), "", ""))
-    return base, dict(parse_qsl(parts.query, keep_blank_values=True))
-
-
-def is_azure(url: str) -> bool:
-    """Whether the base URL is Azure OpenAI's (its host, or its deployments path)."""
-    parts = urlsplit(url)
-    host = (parts.hostname or "").lower()
-    return (host.endswith((".openai.azure.com", ".cognitiveservices.azure.com",
-                           ".services.ai.azure.com"))
-            or "/openai/deployments/" in parts.path)
-
-
-def auth_headers(url: str, key: str) -> dict[str, str]:
-    """The key's header: Azure OpenAI's ``api-key``, everyone else's bearer token."""
-    if is_azure(url):
-        return {"api-key": key}
-    return {"Authorization": f"Bearer {key}"}
 
 
 def parse_retry_after(headers: Mapping[str, str] | None) -> float | None:
@@ -377,13 +313,8 @@ class ChatClient:
 
     def _refusal(self, exc: Any, params: dict[str, Any]) -> _Refused | None:
         """A 400/422 naming a sent parameter the shape can do without, or None."""
-        if int(exc.status_code) not in (400, 422):
-            return None
-        refused = refused_parameter(getattr(exc, "body", None), params)
-        if refused is None:
-            return None
-        shape = self.shape.learn(refused)
-        return None if shape is None else _Refused(shape, refused)
+        found = self.shape.reshaped(int(exc.status_code), getattr(exc, "body", None), params)
+        return None if found is None else _Refused(*found)
 
     def _status_failure(self, exc: Any) -> Exception:
         status = int(exc.status_code)
@@ -426,40 +357,10 @@ class ChatClient:
 
     def _completion(self, response: Any, messages: list[dict[str, Any]], n: int,
                     params: Mapping[str, Any]) -> Completion:
-        if isinstance(response, str):
-            raise self._malformed(f"plain text body {response[:60]!r}")
         try:
-            choice = response.choices[0]
-            message = choice.message
-            text = message.content
-        except (AttributeError, IndexError, KeyError, TypeError) as exc:
-            raise self._malformed("no choices[0].message") from exc
-        if text is None:
-            text = ""
-        if not isinstance(text, str):
-            raise self._malformed("message content is not text")
-        answer, thought = split_reasoning(clean_text(text))
-        beside = clean_text(message_reasoning(message))
-        reasoning = "\n".join(r for r in (beside, thought) if r)
-        finish = getattr(choice, "finish_reason", None)
-        shaped = {"reasoning": reasoning, "finish_reason": finish if isinstance(finish, str)
-                  else None, "max_tokens": _limit(params), "attempts": n}
-        raw_usage = getattr(response, "usage", None)
-        usage = checked_usage(raw_usage)
-        if usage is not None:
-            told = checked_reasoning_tokens(raw_usage)
-            thinking = told if told is not None else count_tokens(reasoning)
-            return Completion(answer, *usage, reasoning_tokens=min(thinking, usage[1]),
-                              **shaped)
-        thinking = count_tokens(reasoning)
-        return Completion(
-            answer,
-            count_message_tokens(messages),
-            count_tokens(answer) + thinking,
-            estimated=True,
-            reasoning_tokens=thinking,
-            **shaped,
-        )
+            return read_completion(response, messages, n, params)
+        except MalformedAnswer as exc:
+            raise self._malformed(str(exc)) from exc
 
     def _server_message(self, exc: Any) -> str:
         body = getattr(exc, "body", None)
@@ -480,11 +381,6 @@ class ChatClient:
         if key and key != PLACEHOLDER_KEY and len(key) >= 4:
             text = text.replace(key, "[redacted]")
         return clean_text(text)
-
-
-def _limit(params: Mapping[str, Any]) -> int | None:
-    value = params.get("max_completion_tokens", params.get("max_tokens"))
-    return value if type(value) is int else None
 
 
 def from_env(

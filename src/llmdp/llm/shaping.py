@@ -127,6 +127,16 @@ class RequestShape:
             return replace(self, dropped=(*self.dropped, refused))
         return None
 
+    def reshaped(self, status: int, body: Any,
+                 sent: Mapping[str, Any]) -> tuple[RequestShape, str] | None:
+        """For an HTTP error that refuses a sent parameter (400 or 422 naming it) which the
+        request can do without: the better shape and the parameter; else None."""
+        if status not in (400, 422):
+            return None
+        refused = refused_parameter(body, sent)
+        shape = self.learn(refused) if refused is not None else None
+        return None if shape is None or refused is None else (shape, refused)
+
     def describe(self) -> str:
         """What is sent, in a few words, for the console."""
         parts = [self.token_param, "temperature" if self.send_temperature else "no temperature"]
