@@ -9,6 +9,8 @@ import json
 from dataclasses import asdict
 from pathlib import Path
 
+import pytest
+
 from llmdp.cli import main as llmdp
 from llmdp.config import RunConfig
 from llmdp.envs.alfworld.goals import translate
@@ -104,3 +106,19 @@ def test_what_the_check_learned_reaches_a_worker_s_client(endpoint_env) -> None:
     assert client.request_params({"max_tokens": 200}) == {"max_completion_tokens": 300,
                                                           "reasoning_effort": "low"}
     assert config.identity() == RunConfig(**{**asdict(config), "endpoint_shape": None}).identity()
+
+
+def test_a_constraint_asked_for_by_name_stops_the_run_when_not_honoured(endpoint_env,
+                                                                         tmp_path) -> None:
+    from llmdp.errors import LLMError
+    from llmdp.llm.probe import learn_endpoint
+
+    with ScriptedOpenAIServer(handler=KnowingModel(), provider="think",
+                              lifetime_s=60.0) as server:
+        config = RunConfig(out=str(tmp_path), language="llm", model="scripted",
+                           base_url=server.url, constrain="grammar")
+        with pytest.raises(LLMError, match="does not constrain its answers to a grammar"):
+            learn_endpoint(config)
+        note, shape = learn_endpoint(RunConfig(**{**asdict(config), "constrain": "auto"}))
+    assert shape is not None and shape.constrain == "off" and shape.reasoning
+    assert "honours none of" in note and "reasons before it answers" in note

@@ -33,3 +33,19 @@ def test_an_episode_counts_its_calls_as_the_trace_records_them():
     assert calls[0].to_dict() == {"purpose": "goal", "prompt_tokens": 500,
                                   "completion_tokens": 40}
     assert calls[1].to_dict()["object"] == "mug" and calls[2].to_dict()["cached"] is True
+
+
+def test_reasoning_tokens_are_read_only_when_plausible() -> None:
+    from types import SimpleNamespace
+
+    from llmdp.llm.usage import checked_reasoning_tokens
+
+    assert checked_reasoning_tokens({"completion_tokens_details": {"reasoning_tokens": 64}}) == 64
+    details = SimpleNamespace(reasoning_tokens=7)
+    assert checked_reasoning_tokens(SimpleNamespace(completion_tokens_details=details)) == 7
+    for bad in (None, {}, {"completion_tokens_details": None},
+                {"completion_tokens_details": {"reasoning_tokens": -1}},
+                {"completion_tokens_details": {"reasoning_tokens": True}},
+                {"completion_tokens_details": {"reasoning_tokens": 10**12}},
+                {"completion_tokens_details": {"reasoning_tokens": "64"}}):
+        assert checked_reasoning_tokens(bad) is None
