@@ -42,3 +42,19 @@ def test_a_text_past_the_counters_limits_is_counted_not_refused():
     assert abs(count_tokens("hello world " * 125_000) - exact * 125) <= exact  # 1.5 M chars
     assert count_tokens("\U0001f600" * 600_000) > 600_000  # four bytes each, a token or more
     assert count_tokens("a" * 10**6) > 0
+
+
+def test_reasoning_tokens_are_read_only_when_plausible() -> None:
+    from types import SimpleNamespace
+
+    from llmdp.llm.usage import checked_reasoning_tokens
+
+    assert checked_reasoning_tokens({"completion_tokens_details": {"reasoning_tokens": 64}}) == 64
+    details = SimpleNamespace(reasoning_tokens=7)
+    assert checked_reasoning_tokens(SimpleNamespace(completion_tokens_details=details)) == 7
+    for bad in (None, {}, {"completion_tokens_details": None},
+                {"completion_tokens_details": {"reasoning_tokens": -1}},
+                {"completion_tokens_details": {"reasoning_tokens": True}},
+                {"completion_tokens_details": {"reasoning_tokens": 10**12}},
+                {"completion_tokens_details": {"reasoning_tokens": "64"}}):
+        assert checked_reasoning_tokens(bad) is None

@@ -36,6 +36,8 @@ class EpisodeResult:
     llm_tokens: int = 0
     prompt_tokens: int = 0
     completion_tokens: int = 0
+    reasoning_tokens: int = 0  # of the completion tokens, those spent thinking
+    goal_repairs: int = 0  # invalid LLM goals sent back for a correction
     planner_calls: int = 0
     planner_s: float = 0.0
     wall_s: float = 0.0
@@ -61,7 +63,8 @@ class EpisodeResult:
 
 
 _REQUIRED = ("game", "task_type", "success", "steps")
-_COUNTS = ("steps", "llm_tokens", "prompt_tokens", "completion_tokens", "planner_calls")
+_COUNTS = ("steps", "llm_tokens", "prompt_tokens", "completion_tokens", "reasoning_tokens",
+           "goal_repairs", "planner_calls")
 _SECONDS = ("planner_s", "wall_s")
 _SHOWN = ("game", "task_type", "agent")  # in tables and plots: no control characters
 # Beyond any real episode, and small enough that sums and means of a million stay finite floats.

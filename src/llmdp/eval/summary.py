@@ -14,6 +14,7 @@ import statistics
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
+from llmdp.eval.costs import run_cost, token_counts
 from llmdp.eval.failures import failures, kinds
 from llmdp.eval.figures import OVERALL, Row, Run, RunFigures, Stat, Summary, with_defaults
 from llmdp.eval.labels import config_label
@@ -69,10 +70,10 @@ def run_summary(run: Run, task_types: Sequence[str],
         "success": figures.success,
         "steps": figures.steps,
         "score": mean_scores(results, task_types),
-        "tokens": {"total": figures.tokens,
-                   "prompt": sum(r.prompt_tokens for r in results),
-                   "completion": sum(r.completion_tokens for r in results),
+        "tokens": {"total": figures.tokens, **token_counts(results),
                    "per_episode": figures.tokens_per_episode},
+        "goal_repairs": sum(r.goal_repairs for r in results),
+        "cost": run_cost(results, run.config),
         "errors": {"total": figures.errors, "failures": len(failures(results)),
                    "by_kind": kinds(results)},
         "wall_s": {"run": context.get("run_wall_s"),

@@ -9,7 +9,6 @@ pickle, and every text that leaves the client (answers, errors) is cleaned (`red
 
 from __future__ import annotations
 
-import email.utils
 import json
 import os
 import random
@@ -18,9 +17,10 @@ import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Protocol
-from urllib.parse import parse_qsl, urlsplit, urlunsplit
 
 from llmdp.errors import LLMError
+from llmdp.llm.completion import Completion, MalformedAnswer, read_completion
+from llmdp.llm.shaping import EXTRA_BODY, RequestShape
 from llmdp.llm.transport import (
     MAX_ANSWER_BYTES,
     AnswerTooLarge,
@@ -28,8 +28,12 @@ from llmdp.llm.transport import (
     DeadlineExceeded,
     call_with_deadline,
 )
-from llmdp.llm.usage import checked_usage, count_message_tokens, count_tokens
-from llmdp.redact import add_secret, clean_text, public_url, url_credentials
+from llmdp.llm.urls import auth_headers, is_azure, redact_url, request_url
+from llmdp.llm.waiting import parse_retry_after, retry_delay
+from llmdp.redact import add_secret, clean_text, url_credentials
+
+__all__ = ["ChatClient", "ChatModel", "Completion", "RetryPolicy", "auth_headers", "from_env",
+           "is_azure", "redact_url", "request_url"]
 
 DEFAULT_MODEL = "gpt-4o-mini"
 DEFAULT_TIMEOUT_S = 60.0  # seconds for one whole request (`--llm-timeout`)
@@ -38,25 +42,9 @@ OPENAI_BASE_URL = "https://api.openai.com/v1"
 # Local servers (vLLM, Ollama, llama.cpp) accept any bearer token; the SDK insists on one.
 PLACEHOLDER_KEY = "no-key"
 RETRYABLE_STATUS = frozenset({408, 409, 429})
+MAX_RESHAPES = 6  # refused parameters one call may learn about before its 400 is final
 
 Message = Mapping[str, Any]
-
-
-@dataclass(frozen=True)
-class Completion:
-    """One answer: its text and token usage (0 tokens when it came from the cache)."""
-
-    text: str
-    prompt_tokens: int
-    completion_tokens: int
-    cached: bool = False
-    estimated: bool = False  # usage counted offline because the server reported none
-    attempts: int = 1
-
-    @property
-    def tokens(self) -> int:
-        """Prompt plus completion tokens."""
-        return self.prompt_tokens + self.completion_tokens
 
 
 class ChatModel(Protocol):
@@ -91,6 +79,16 @@ class ClientStats:
     attempts: int = 0
     retries: int = 0
     failures: int = 0
+    reshaped: int = 0  # requests refused for a parameter, then sent again without it
+
+
+class _Refused(Exception):
+    """A 400 naming a parameter the request can do without; carries the better shape."""
+
+    def __init__(self, shape: RequestShape, refused: str) -> None:
+        super().__init__(refused)
+        self.shape = shape
+        self.refused = refused
 
 
 class _Retryable(Exception):
@@ -101,39 +99,6 @@ class _Retryable(Exception):
         self.reason = reason
         self.fix = fix
         self.retry_after = retry_after
-
-
-def redact_url(url: str) -> str:
-    """The URL without user info, query or fragment, so that errors never leak credentials."""
-    return public_url(url) or ""
-
-
-def request_url(url: str) -> tuple[str, dict[str, str]]:
-    """The base URL requests are built on (no query: the SDK appends paths to it) and the
-    query fields to send with every request (``?api_key=...`` stays a query field)."""
-    parts = urlsplit(url)
-    base = urlunsplit((parts.scheme, parts.netloc, parts.path.rstrip("/"), "", ""))
-    return base, dict(parse_qsl(parts.query, keep_blank_values=True))
-
-
-def parse_retry_after(headers: Mapping[str, str] | None) -> float | None:
-    """Seconds a server asks us to wait (``retry-after-ms``, ``Retry-After`` seconds or date)."""
-    if not headers:
-        return None
-    for name, divisor in (("retry-after-ms", 1000.0), ("retry-after", 1.0)):
-        value = headers.get(name)
-        if value is None:
-            continue
-        try:
-            seconds = float(value) / divisor
-        except ValueError:
-            parsed = email.utils.parsedate_tz(value) if divisor == 1.0 else None
-            if parsed is None:
-                continue
-            seconds = email.utils.mktime_tz(parsed) - time.time()
-        if seconds == seconds:  # not NaN
-            return max(0.0, seconds)
-    return None
 
 
 class ChatClient:
@@ -151,6 +116,8 @@ class ChatClient:
         sleep: Callable[[float], None] = time.sleep,
         seed: int | None = None,
         max_answer_bytes: int = MAX_ANSWER_BYTES,
+        shape: RequestShape | None = None,
+        max_tokens: int | None = None,
     ) -> None:
         if not model:
             raise LLMError("no model name given: pass --model (e.g. --model gpt-4o-mini)")
@@ -164,6 +131,9 @@ class ChatClient:
             add_secret(secret)
         self.timeout_s = timeout_s
         self.temperature = temperature
+        self.shape = shape or RequestShape()
+        self.max_tokens = max_tokens  # --max-tokens: every call's limit, whatever it asks
+        self.learned: list[str] = []  # one line per refused parameter, for the console
         self.retry = retry or RetryPolicy()
         self.stats = ClientStats()
         self._api_key = api_key or PLACEHOLDER_KEY
@@ -189,28 +159,46 @@ class ChatClient:
         add_secret(self._api_key)
 
     def request_params(self, params: Mapping[str, Any]) -> dict[str, Any]:
-        """The parameters actually sent (defaults filled in); the cache keys on these."""
-        full = {"temperature": self.temperature}
+        """The parameters actually sent (defaults filled in, shaped for the model); the cache
+        keys on these."""
+        full: dict[str, Any] = {"temperature": self.temperature}
         full.update(params)
-        return full
+        if "max_tokens" in full or self.max_tokens is not None:
+            full["max_tokens"] = self.shape.budget(full.get("max_tokens"), self.max_tokens)
+        return self.shape.wire(full)
+
+    def deterministic(self, params: Mapping[str, Any]) -> bool:
+        """Whether the call asks for temperature 0 (its answer may be replayed), whether or not
+        the model takes a temperature at all."""
+        return params.get("temperature", self.temperature) == 0
 
     def complete(self, messages: Sequence[Message], **params: Any) -> Completion:
         """Ask the model once, retrying transient failures; raise LLMError after the last one."""
         sent = [dict(m) for m in messages]
-        full = self.request_params(params)
         self.stats.calls += 1
         last: _Retryable | None = None
         attempts = self.retry.max_retries + 1
-        for attempt in range(attempts):
-            if attempt:
-                assert last is not None
+        attempt = reshapes = 0
+        while attempt < attempts:
+            if attempt and last is not None:
                 self.stats.retries += 1
                 self._sleep(self._retry_delay(last, attempt))
             self.stats.attempts += 1
+            full = self.request_params(params)
             try:
                 return self._attempt(sent, full, attempt + 1)
             except _Retryable as failure:
                 last = failure
+                attempt += 1
+            except _Refused as refusal:  # sent again at once, shaped; not a retry
+                reshapes += 1
+                self.stats.reshaped += 1
+                self.learn(refusal.shape, refusal.refused)
+                last = None
+                if reshapes > MAX_RESHAPES:
+                    raise LLMError(f"LLM endpoint {self.endpoint} (model {self.model}) refused "
+                                   f"{reshapes} parameters in a row; last: {refusal.refused}. "
+                                   "Fix: check --model and --base-url") from None
         self.stats.failures += 1
         assert last is not None
         raise LLMError(
@@ -221,8 +209,6 @@ class ChatClient:
         )
 
     def _retry_delay(self, last: _Retryable, retry: int) -> float:
-        from llmdp.llm.waiting import retry_delay
-
         try:
             return retry_delay(last.retry_after, self.retry.backoff(retry - 1, self._rng),
                                self.retry.retry_after_max_s, endpoint=self.endpoint,
@@ -256,9 +242,24 @@ class ChatClient:
         """One request, whole or DeadlineExceeded: connect, headers and body within the timeout."""
         client = self._client()
         self._http.start(self.timeout_s)
+        typed = {k: v for k, v in params.items() if k not in EXTRA_BODY}
+        extra = {k: v for k, v in params.items() if k in EXTRA_BODY}
+        if extra:
+            typed["extra_body"] = extra
+        if is_azure(self.base_url):  # the key goes in api-key, with no bearer token beside it
+            import openai
+
+            typed["extra_headers"] = {"api-key": self._api_key, "Authorization": openai.Omit()}
         return call_with_deadline(
-            lambda: client.chat.completions.create(model=self.model, messages=messages, **params),
+            lambda: client.chat.completions.create(model=self.model, messages=messages, **typed),
             self.timeout_s, self._abandon)
+
+    def learn(self, shape: RequestShape, refused: str) -> None:
+        """Shape every later request so: the model refused ``refused``."""
+        if shape == self.shape:
+            return
+        self.shape = shape
+        self.learned.append(f"the model refused {refused!r}: now sending {shape.describe()}")
 
     def _attempt(
         self, messages: list[dict[str, Any]], params: dict[str, Any], n: int
@@ -286,12 +287,20 @@ class ChatClient:
                 "(--base-url / OPENAI_BASE_URL) and reachable",
             ) from exc
         except openai.APIStatusError as exc:
+            refusal = self._refusal(exc, params)
+            if refusal is not None:
+                raise refusal from None
             # from None: the SDK's exception chain holds request objects we never want printed.
             raise self._status_failure(exc) from None
         except (ValueError, openai.APIResponseValidationError) as exc:
             # json.JSONDecodeError is a ValueError: the body was not JSON at all.
             raise self._malformed(f"unreadable body ({type(exc).__name__})") from exc
-        return self._completion(response, messages, n)
+        return self._completion(response, messages, n, params)
+
+    def _refusal(self, exc: Any, params: dict[str, Any]) -> _Refused | None:
+        """A 400/422 naming a sent parameter the shape can do without, or None."""
+        found = self.shape.reshaped(int(exc.status_code), getattr(exc, "body", None), params)
+        return None if found is None else _Refused(*found)
 
     def _status_failure(self, exc: Any) -> Exception:
         status = int(exc.status_code)
@@ -332,28 +341,12 @@ class ChatClient:
             f"check that --base-url {self.endpoint} is an OpenAI-compatible /v1 endpoint",
         )
 
-    def _completion(self, response: Any, messages: list[dict[str, Any]], n: int) -> Completion:
-        if isinstance(response, str):
-            raise self._malformed(f"plain text body {response[:60]!r}")
+    def _completion(self, response: Any, messages: list[dict[str, Any]], n: int,
+                    params: Mapping[str, Any]) -> Completion:
         try:
-            text = response.choices[0].message.content
-        except (AttributeError, IndexError, KeyError, TypeError) as exc:
-            raise self._malformed("no choices[0].message") from exc
-        if text is None:
-            text = ""
-        if not isinstance(text, str):
-            raise self._malformed("message content is not text")
-        text = clean_text(text)
-        usage = checked_usage(getattr(response, "usage", None))
-        if usage is not None:
-            return Completion(text, *usage, attempts=n)
-        return Completion(
-            text,
-            count_message_tokens(messages),
-            count_tokens(text),
-            estimated=True,
-            attempts=n,
-        )
+            return read_completion(response, messages, n, params)
+        except MalformedAnswer as exc:
+            raise self._malformed(str(exc)) from exc
 
     def _server_message(self, exc: Any) -> str:
         body = getattr(exc, "body", None)

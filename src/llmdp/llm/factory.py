@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING, Any
 from llmdp.errors import ConfigError
 from llmdp.llm.cache import ResponseCache, with_cache
 from llmdp.llm.client import ChatModel, RetryPolicy, from_env
+from llmdp.llm.shaping import RequestShape
 
 if TYPE_CHECKING:
     from llmdp.config import RunConfig
@@ -22,11 +23,17 @@ NO_ENDPOINT = (
 def build_chat(config: RunConfig) -> ChatModel:
     """The configured chat model (model, endpoint, timeout, retries) behind the response
     cache (unless --no-cache)."""
+    from llmdp.llm.probe import choose_constraint, overrides
+
     options: dict[str, Any] = {"timeout_s": float(config.llm_timeout),
-                               "retry": RetryPolicy(max_retries=int(config.llm_retries))}
+                               "retry": RetryPolicy(max_retries=int(config.llm_retries)),
+                               **overrides(config)}
     client = from_env(config.model, config.base_url, **options)
     if client is None:
         raise ConfigError(NO_ENDPOINT)
+    if config.endpoint_shape is None and config.constrain != "off":
+        # No endpoint check told this run which constraint the server honours: find out once.
+        client.shape = choose_constraint(client, config.constrain)[0]
     if config.no_cache:
         return client
     return with_cache(client, ResponseCache(config.cache))
@@ -51,4 +58,6 @@ def describe(chat: ChatModel) -> str:
     cache = getattr(chat, "cache", None)
     where = getattr(chat, "endpoint", "")
     stored = "off" if cache is None else str(cache.path)
-    return f"model {chat.model} at {where}; response cache: {stored}"
+    shape = getattr(chat, "shape", None)
+    sends = f"; sends {shape.describe()}" if shape is not None and shape != RequestShape() else ""
+    return f"model {chat.model} at {where}{sends}; response cache: {stored}"

@@ -9,7 +9,10 @@ what the server asked, since its retries would only be refused again.
 
 from __future__ import annotations
 
+import email.utils
 import sys
+import time
+from collections.abc import Mapping
 
 from llmdp.errors import LLMError
 from llmdp.redact import clean_text
@@ -38,3 +41,23 @@ def retry_delay(asked: float | None, backoff: float, cap: float, *, endpoint: st
 def say(line: str) -> None:
     """One line on stderr (workers share it with the run), cleaned of secrets."""
     print(clean_text(" ".join(line.split())), file=sys.stderr, flush=True)
+
+
+def parse_retry_after(headers: Mapping[str, str] | None) -> float | None:
+    """Seconds a server asks us to wait (``retry-after-ms``, ``Retry-After`` seconds or date)."""
+    if not headers:
+        return None
+    for name, divisor in (("retry-after-ms", 1000.0), ("retry-after", 1.0)):
+        value = headers.get(name)
+        if value is None:
+            continue
+        try:
+            seconds = float(value) / divisor
+        except ValueError:
+            parsed = email.utils.parsedate_tz(value) if divisor == 1.0 else None
+            if parsed is None:
+                continue
+            seconds = email.utils.mktime_tz(parsed) - time.time()
+        if seconds == seconds:  # not NaN
+            return max(0.0, seconds)
+    return None
