@@ -17,7 +17,7 @@ def test_the_console_says_what_a_resume_keeps_and_retries(tmp_path: Path, capsys
     assert "resuming" not in fresh and "retrying" not in fresh
     folder = out
     assert llmdp([*args, "--limit", "3"]) == 0
-    resumed = capsys.readouterr().out.replace("\n", "")
+    resumed = capsys.readouterr().out
     assert f"resuming {folder}: 2 of 3 games" in resumed
     assert "eval 3/3 (100%)" in resumed  # the progress counts the games done before the resume
     lines = (folder / "results.jsonl").read_text().splitlines()
@@ -25,5 +25,5 @@ def test_the_console_says_what_a_resume_keeps_and_retries(tmp_path: Path, capsys
     first.update(success=False, error="worker process died (exit code -9) during this episode")
     (folder / "results.jsonl").write_text("\n".join([json.dumps(first), *lines[1:]]) + "\n")
     assert llmdp([*args, "--limit", "3", "--retry-errors"]) == 0
-    retried = capsys.readouterr().out.replace("\n", "")
+    retried = capsys.readouterr().out
     assert "retrying 1 episode(s) that ended in an error" in retried

@@ -25,9 +25,9 @@ import tempfile
 import time
 from pathlib import Path
 
-from rich.console import Console
 from rich.table import Table
 
+from llmdp.console import LogConsole
 from llmdp.registry import ENVIRONMENTS
 
 
@@ -105,7 +105,7 @@ def main(argv: list[str] | None = None) -> int:
                         ("--data", args.data)):
         common += [flag, value] if value else []
     limit = ["--limit", str(args.limit)] if args.limit else []
-    console = Console()
+    console = LogConsole()
     rows: list[tuple[str, float, str]] = []
     if args.repeats < 1:
         parser.error("--repeats must be at least 1")

@@ -17,6 +17,7 @@ import time
 from rich.console import Console
 
 from llmdp.config import DEFAULTS
+from llmdp.console import LogConsole
 from llmdp.errors import ConfigError, DataError
 
 ENVS = ("alfworld", "tw-cooking")
@@ -44,7 +45,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    console = Console(highlight=False)
+    console = LogConsole(highlight=False)
     if args.env == "alfworld":
         if args.preset or args.settings or args.workers is not None:
             raise ConfigError("--preset, --settings and --workers are tw-cooking options: "

@@ -38,8 +38,7 @@ def main(args: argparse.Namespace) -> int:
 
 def sweep(args: argparse.Namespace) -> int:
     """`--seeds`: one configuration per seed, every one checked before the first runs."""
-    from rich.console import Console
-
+    from llmdp.console import LogConsole
     from llmdp.eval.sweep import parse_seeds, report, run_all
 
     if not isinstance(args.seed, _Unset):
@@ -48,7 +47,7 @@ def sweep(args: argparse.Namespace) -> int:
     configs = [RunConfig.from_args(_with(args, seed=seed,
                                          out=str(out / f"s{seed}") if out else None))
                for seed in parse_seeds(args.seeds)]
-    console = Console()
+    console = LogConsole()
     code = run_all(configs, console)
     if code != 130:
         report([c.out for c in configs], console, markdown=out / "report.md" if out else None)

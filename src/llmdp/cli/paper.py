@@ -70,12 +70,11 @@ def configs(args: argparse.Namespace) -> tuple[Path, list[RunConfig]]:
 
 
 def main(args: argparse.Namespace) -> int:
-    from rich.console import Console
-
+    from llmdp.console import LogConsole
     from llmdp.eval.sweep import report, run_all
 
     out, planned = configs(args)
-    console = Console()
+    console = LogConsole()
     code = run_all(planned, console)
     if code != 130:
         report([c.out for c in planned], console, markdown=out / "table1.md", html=args.html)

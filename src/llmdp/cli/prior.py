@@ -15,6 +15,7 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
+from llmdp.console import LogConsole
 from llmdp.envs.alfworld import priors
 from llmdp.envs.alfworld.games import SPLITS, list_games, read_game_file
 from llmdp.envs.alfworld.names import to_pddl
@@ -140,7 +141,7 @@ def show_command(args: argparse.Namespace, console: Console) -> int:
 
 
 def main(args: argparse.Namespace) -> int:
-    console = Console()
+    console = LogConsole()
     if args.prior_command == "fit":
         return fit_command(args, console)
     return show_command(args, console)

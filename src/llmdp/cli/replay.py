@@ -10,11 +10,11 @@ import argparse
 import time
 from dataclasses import dataclass
 
-from rich.console import Console
 from rich.progress import track
 from rich.text import Text
 
 from llmdp.config import DEFAULTS, add_run_options, check_selection
+from llmdp.console import LogConsole
 from llmdp.envs.contract import Environment, Game
 from llmdp.eval.selection import select_games
 from llmdp.registry import ENVIRONMENTS
@@ -56,7 +56,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    console = Console()
+    console = LogConsole()
     environment = ENVIRONMENTS.get(args.env or DEFAULTS.env)
     split = args.split or environment.default_split
     check_selection(args.limit, args.first)

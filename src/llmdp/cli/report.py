@@ -6,8 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from rich.console import Console
-
+from llmdp.console import LogConsole
 from llmdp.eval.tables import FORMATS, print_summary, render, summarize
 from llmdp.files import write_text_atomically
 
@@ -36,7 +35,7 @@ def main(args: argparse.Namespace) -> int:
             if figures.run.skipped:
                 print(f"llmdp: note: left out {figures.run.skipped} damaged or duplicate line(s) "
                       f"of {figures.run.path}/results.jsonl", file=sys.stderr)
-    console = Console()
+    console = LogConsole()
     fmt = args.format or _format_of(args.out)
     if args.out is not None:
         write_text_atomically(args.out, render(summary, fmt))

@@ -23,6 +23,7 @@ from rich.progress import (
 )
 from rich.progress import Progress as RichProgress
 
+from llmdp.console import LogConsole
 from llmdp.eval.records import EpisodeResult
 from llmdp.eval.tables import fmt_tokens
 
@@ -46,7 +47,7 @@ class Progress:
         `enabled=False` (`--no-progress`) shows nothing but still keeps the running figures.
         """
         self.total = total
-        self.console = console if console is not None else Console()
+        self.console = console if console is not None else LogConsole()
         self.quiet = (not self.console.is_terminal) if quiet is None else quiet
         self.enabled = enabled
         self.description = description

@@ -6,7 +6,6 @@ from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from rich.console import Console
 from rich.progress import (
     BarColumn,
     MofNCompleteColumn,
@@ -16,6 +15,7 @@ from rich.progress import (
     TimeRemainingColumn,
 )
 
+from llmdp.console import LogConsole
 from llmdp.envs.tw_cooking.settings import CookingSettings, settings_name
 
 
@@ -24,7 +24,7 @@ def generation_progress(settings: CookingSettings, folder: Path, total: int, wor
                         show: bool = True) -> Iterator[Callable[[int, float], None]]:
     """Yield ``report(seed, seconds)``, called once per finished game (on stderr: stdout stays
     the command's own)."""
-    console = Console(stderr=True, highlight=False)
+    console = LogConsole(stderr=True, highlight=False)
     name = settings_name(settings)
     if not show:
         yield lambda seed, seconds: None
