@@ -148,3 +148,11 @@ def test_the_language_is_the_llm_when_an_endpoint_is_configured(env, args, langu
     c = config(*args)
     assert c.language == language
     assert c.out == f"runs/valid_unseen-{language}-prior-expected-n3-s1"
+
+
+def test_the_default_folder_names_the_selection() -> None:
+    # `--limit 12` after a full run must not resume (and so rewrite) the full run's folder.
+    assert config("--limit", "12").out == "runs/valid_unseen-offline-prior-expected-n3-limit12-s1"
+    assert config("--first", "5").out == "runs/valid_unseen-offline-prior-expected-n3-first5-s1"
+    assert config("--env", "tw-cooking", "--limit", "2").out == (
+        "runs/tw-cooking-test-offline-prior-expected-n3-limit2-s1")

@@ -36,8 +36,9 @@ class RunConfig:
     """Everything that decides what an evaluation computes (secrets are never part of it)."""
 
     out: str = option("", "run folder (default: runs/<split>-<language>-<sampler>-<selector>-"
-                      "n<N>-s<seed>, with -every before -s for --resample-every-replan; ReAct: "
-                      "runs/<split>-react-<model>-s<seed>)")
+                      "n<N>-s<seed>; ReAct: runs/<split>-react-<model>-s<seed>; before -s: "
+                      "-every for --resample-every-replan, -limit<K> or -first<K> for a "
+                      "selection; tw-cooking and other environments: runs/<env>-<split>-...)")
     env: str = option("alfworld", "environment", choices="ENVIRONMENTS")
     split: str = option("", "split to evaluate on (default: the environment's test split: "
                         "valid_unseen for ALFWorld, test for tw-cooking)")
@@ -264,6 +265,12 @@ def check_combinations(config: RunConfig) -> None:
                           "endpoint (OPENAI_BASE_URL / OPENAI_API_KEY, --base-url)")
 
 
+def selection_suffix(limit: int | None, first: int | None) -> str:
+    """The default run folder's mark of a selection ("-limit12", "-first5"; "" for every
+    game): a smaller eval never resumes, and so rewrites, the full run's folder."""
+    return f"-limit{limit}" if limit else f"-first{first}" if first else ""
+
+
 def resolved_fields(config: RunConfig) -> dict[str, Any]:
     """What an unset field means: the environment's split and step limit, the LLM language
     when an endpoint is configured (else offline), and a run folder named after the rest."""
@@ -276,6 +283,7 @@ def resolved_fields(config: RunConfig) -> dict[str, Any]:
             else f"{language}-{config.sampler}-{config.selector}-n{config.n}")
     if config.resample_every_replan:
         name += "-every"
+    name += selection_suffix(config.limit, config.first)
     prefix = "" if config.env == "alfworld" else f"{config.env}-"
     return {
         "split": split,

@@ -61,7 +61,7 @@ def test_eval_seeds_plays_one_folder_per_seed_then_reports_them(no_endpoint_env,
     played.clear()
     monkeypatch.chdir(tmp_path)
     assert llmdp(["eval", "--seeds", "4,5", "--first", "2"]) == 0  # no --out: the default names
-    assert [c.out for c in played] == [f"runs/valid_unseen-offline-prior-expected-n3-s{s}"
+    assert [c.out for c in played] == [f"runs/valid_unseen-offline-prior-expected-n3-first2-s{s}"
                                        for s in (4, 5)]
 
 

@@ -75,6 +75,20 @@ def test_other_configuration_is_refused(first_run: Path, capsys) -> None:
     assert "another configuration" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize("selection", [["--limit", "1"], ["--first", "2"]])
+def test_a_smaller_selection_never_rewrites_the_folder(first_run: Path, selection: list[str],
+                                                       capsys) -> None:
+    kept = {name: (first_run / name).read_bytes()
+            for name in ("config.json", "summary.json", "results.jsonl")}
+    code = llmdp(["eval", *SPLIT, *selection, "--out", str(first_run), "--workers", "1",
+                  "--no-progress"])
+    assert code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "choose another --out" in err[0] and str(first_run) in err[0]
+    assert "holds results of 2 games" in err[0]
+    assert {name: (first_run / name).read_bytes() for name in kept} == kept
+
+
 def test_a_broken_game_is_recorded_and_the_run_goes_on(tmp_path: Path) -> None:
     games = list_games("valid_train")[:2]
     data = data_with_broken_games(tmp_path, 1)

@@ -22,13 +22,14 @@ from pathlib import Path
 from rich.console import Console
 
 from llmdp.config import RunConfig, check_resume
+from llmdp.console import LogConsole
 from llmdp.envs.contract import Game
 from llmdp.errors import WriteError
 from llmdp.eval.failures import RepeatedFailures
 from llmdp.eval.figures import Run
 from llmdp.eval.records import EpisodeResult
 from llmdp.eval.run_folder import RunFolder
-from llmdp.eval.selection import select_games
+from llmdp.eval.selection import check_selection_holds, select_games
 from llmdp.eval.summary import run_context, run_summary
 from llmdp.llm.factory import check_cache
 from llmdp.planners.pool import memory_from_env
@@ -75,7 +76,7 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     from llmdp.eval.provenance import now
 
     started_at, clock = now(), time.monotonic()
-    console = console or Console(stderr=False)
+    console = console or LogConsole()
     executor_class = EXECUTORS.get(config.executor)
     executor_class.check(config)
     environment = ENVIRONMENTS.get(config.env)
@@ -88,10 +89,12 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     check_resume(config, folder.path)
     check_cache(config)
     memory_from_env()  # a bad $LLMDP_PLANNER_MEMORY_MB would kill every worker as it starts
-    check_endpoint_first(config, pending_games(games, _readable_results(folder)), console)
+    check_endpoint_first(config, pending_games(games, _recorded(config, folder, games)),
+                         console)
     folder.prepare()
     with folder.lock():
         check_resume(config, folder.path)  # again: another eval may have written meanwhile
+        _recorded(config, folder, games)
         folder.write_config(config.to_json())
         done, todo = _resume(config, folder, games, console)
         ending = play(config, folder, todo, done, len(games), console)
@@ -107,9 +110,13 @@ def run(config: RunConfig, console: Console | None = None) -> int:
         return close(config, folder, done, ending, console, len(split))
 
 
-def _readable_results(folder: RunFolder) -> list[EpisodeResult]:
-    """The results already there, to know whether any game is left (none for a new folder)."""
-    return folder.load() if folder.results.is_file() else []
+def _recorded(config: RunConfig, folder: RunFolder, games: list[Game]) -> list[EpisodeResult]:
+    """The results already there (none for a new folder), once they fit the selection: the
+    folder's record must never be rewritten to describe fewer games than it holds."""
+    recorded = folder.load() if folder.results.is_file() else []
+    check_selection_holds((r.game for r in recorded), games, folder.path, config.limit,
+                          config.first)
+    return recorded
 
 
 def _resume(config: RunConfig, folder: RunFolder, games: list[Game],

@@ -11,9 +11,11 @@ what lets a resumed run grow its limit. `--first K` keeps the old choice: the fi
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
+from pathlib import Path
 
 from llmdp.envs.contract import Game
+from llmdp.errors import ConfigError
 
 
 def _shuffle_key(game: Game) -> str:
@@ -41,3 +43,18 @@ def select_games(games: Sequence[Game], task_types: Sequence[str], limit: int | 
     chosen = set(spread(games, task_types)[:limit])
     return [g for g in games if g in chosen]  # played in name order, as a full run is
 
+
+
+def check_selection_holds(recorded: Iterable[str], games: Sequence[Game], out: Path,
+                          limit: int | None, first: int | None) -> None:
+    """Refuse a selection that leaves out games the run folder already recorded: its
+    config.json and summary.json would then describe another selection than results.jsonl
+    holds. A selection that keeps every recorded game (a raised --limit) resumes the run."""
+    done = set(recorded)
+    outside = done - {g.name for g in games}
+    if outside:
+        chosen = f"--limit {limit}" if limit else f"--first {first}" if first else "the split"
+        raise ConfigError(
+            f"{out} holds results of {len(done)} games, {len(outside)} of them not among the "
+            f"{len(games)} that {chosen} selects: choose another --out for this selection, or "
+            "repeat the options that made the folder to resume it")
