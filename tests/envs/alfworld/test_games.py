@@ -38,6 +38,32 @@ def test_missing_data_folder_names_the_fixes(monkeypatch, tmp_path: Path) -> Non
     assert "ALFWORLD_DATA" in message and "--data" in message and "alfworld-download" in message
 
 
+def test_the_json_folder_itself_is_refused_with_its_parent(data_dir: Path, monkeypatch) -> None:
+    with pytest.raises(DataError) as info:
+        resolve_data_dir(data_dir / "json_2.1.1")
+    assert f"(--data {data_dir})" in str(info.value)
+    monkeypatch.setenv("ALFWORLD_DATA", str(data_dir / "json_2.1.1"))
+    with pytest.raises(DataError, match=f"ALFWORLD_DATA={data_dir}"):
+        resolve_data_dir()
+
+
+def test_a_missing_data_folder_names_the_games_beside_the_checkout(
+        data_dir: Path, tmp_path: Path, monkeypatch) -> None:
+    # `make` sets ALFWORLD_DATA to ../shared/alfworld; a command typed outside make must say so.
+    checkout = tmp_path / "repo"
+    checkout.mkdir()
+    (tmp_path / "shared").mkdir()
+    (tmp_path / "shared" / "alfworld").symlink_to(data_dir)
+    monkeypatch.chdir(checkout)
+    monkeypatch.setenv("ALFWORLD_DATA", str(tmp_path / "empty-cache"))
+    (tmp_path / "empty-cache").mkdir()
+    with pytest.raises(DataError) as info:
+        resolve_data_dir()
+    message = str(info.value)
+    assert "--data ../shared/alfworld" in message
+    assert f"export ALFWORLD_DATA={data_dir.resolve()}" in message
+
+
 def test_empty_data_folder(tmp_path: Path) -> None:
     with pytest.raises(DataError, match="no json_2.1.1"):
         list_games("valid_unseen", tmp_path)

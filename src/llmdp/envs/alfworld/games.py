@@ -43,12 +43,29 @@ def resolve_data_dir(data: str | os.PathLike | None = None) -> Path:
         source, folder = "ALFWorld's default", _alfworld_default()
     folder = folder.expanduser()
     if not folder.is_dir():
-        raise DataError(f"ALFWorld data folder {folder} (from {source}) does not exist: {FIX_DATA}")
+        raise DataError(f"ALFWorld data folder {folder} (from {source}) does not exist: "
+                        f"{_fix(source)}")
+    if folder.name == JSON_DIR and not (folder / JSON_DIR).is_dir():
+        parent = folder.resolve().parent
+        given = f"--data {parent}" if source == "--data" else f"ALFWORLD_DATA={parent}"
+        raise DataError(f"ALFWorld data folder {folder} (from {source}) is the {JSON_DIR}/ "
+                        f"folder itself: name the folder that holds it ({given})")
     if not (folder / JSON_DIR).is_dir():
         raise DataError(
-            f"ALFWorld data folder {folder} (from {source}) has no {JSON_DIR}/ inside: {FIX_DATA}"
+            f"ALFWorld data folder {folder} (from {source}) has no {JSON_DIR}/ inside: "
+            f"{_fix(source)}"
         )
     return folder.resolve()
+
+
+def _fix(source: str) -> str:
+    """FIX_DATA, naming the games beside the repo (`make` sets ALFWORLD_DATA to them) when the
+    command runs from a checkout that has them."""
+    beside = Path("..") / "shared" / "alfworld"
+    if source != "--data" and (beside / JSON_DIR).is_dir():
+        return (f"{FIX_DATA}; the games beside this checkout: --data {beside}, or "
+                f"`export ALFWORLD_DATA={beside.resolve()}` (as `make` does)")
+    return FIX_DATA
 
 
 def _alfworld_default() -> Path:
