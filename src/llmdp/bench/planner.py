@@ -111,18 +111,58 @@ def _best_of(planner, problem: Problem, repeats: int) -> tuple[PlanResult, float
     return results[0], statistics.median(r.wall_s for r in results)
 
 
+class _Steps:
+    """One line per tenth of a phase on stderr ("bench planner: cold CLI 12/59 (0:14)"), so a
+    benchmark of minutes shows it is alive; stdout keeps the table and the summary line."""
+
+    def __init__(self, phase: str, total: int, log) -> None:
+        self.phase, self.total, self.log = phase, total, log
+        self.started, self.shown = time.monotonic(), 0
+        print(f"bench planner: {phase}: {total} ...", file=log, flush=True)
+
+    def step(self, done: int) -> None:
+        if done == self.total or 10 * done // self.total > 10 * self.shown // self.total:
+            self.shown = done
+            seconds = int(time.monotonic() - self.started)
+            print(f"bench planner: {self.phase} {done}/{self.total} "
+                  f"({seconds // 60}:{seconds % 60:02d})", file=self.log, flush=True)
+
+
 def run(problems_dir: Path = DEFAULT_PROBLEMS, *, repeats: int = 5, workers: int = 2,
         pddl: bool = True, cli: bool = True, cli_limit: int | None = None,
-        out=None) -> BenchReport:
-    """Measure every path on the problems in ``problems_dir``; print a table to ``out``."""
-    out = out or sys.stdout
+        out=None, log=None) -> BenchReport:
+    """Measure every path on the problems in ``problems_dir``; print a table to ``out`` and
+    the progress to ``log`` (default: stderr)."""
+    out, log = out or sys.stdout, log or sys.stderr
     problems = load_problems(problems_dir)
     paths = {name: PathTimes(name) for name in ("bfsf", "pool", "bfsf-pddl", "cli")}
     invalid: list[str] = []
     statuses: dict[str, int] = {}
+    _time_in_process(problems, repeats, pddl, paths, statuses, invalid, log)
+    _time_pool(problems, repeats, workers, paths["pool"], log)
+    if cli:
+        step = 1 if not cli_limit else max(1, len(problems) // cli_limit)
+        chosen = problems[::step][: cli_limit or len(problems)]
+        steps = _Steps("cold CLI processes", len(chosen), log)
+        with tempfile.TemporaryDirectory(prefix="llmdp-bench-cli-") as tmp:
+            for done, (_, problem) in enumerate(chosen, 1):
+                seconds = time_cli(problem, Path(tmp))
+                if not math.isnan(seconds):
+                    paths["cli"].times.append(seconds)
+                steps.step(done)
+    report = BenchReport(paths, len(problems), statuses, [s for s, _ in problems], invalid)
+    _print_table(report, workers, out)
+    return report
+
+
+def _time_in_process(problems: list[tuple[str, Problem]], repeats: int, pddl: bool,
+                     paths: dict[str, PathTimes], statuses: dict[str, int], invalid: list[str],
+                     log) -> None:
+    """bfsf (and bfsf-pddl) on every problem: times, statuses, and what disagreed."""
     direct = get_planner("bfsf", DOMAIN)
     reference = get_planner("bfsf-pddl", DOMAIN) if pddl else None
-    for stem, problem in problems:
+    steps = _Steps("bfsf" + (" and bfsf-pddl" if pddl else "") + " problems", len(problems), log)
+    for done, (stem, problem) in enumerate(problems, 1):
         result, wall = _best_of(direct, problem, repeats)
         paths["bfsf"].times.append(wall)
         statuses[result.status.value] = statuses.get(result.status.value, 0) + 1
@@ -136,25 +176,22 @@ def run(problems_dir: Path = DEFAULT_PROBLEMS, *, repeats: int = 5, workers: int
                                f"{ref.status.value}")
             if ref.solved and not validate_plan(problem, ref.plan, DOMAIN):
                 invalid.append(f"{stem}: the bfsf-pddl plan does not validate")
+        steps.step(done)
+
+
+def _time_pool(problems: list[tuple[str, Problem]], repeats: int, workers: int,
+               times: PathTimes, log) -> None:
+    """Every problem as one batch through a `PlannerPool`, ``repeats`` times: wall / n."""
+    steps = _Steps(f"PlannerPool({workers}) batches", repeats, log)
     with PlannerPool(workers, domain=DOMAIN.name) as pool:
         batch = [p for _, p in problems]
         pool.solve_all(batch[:workers])  # warm every worker once
-        for _ in range(repeats):
+        for done in range(1, repeats + 1):
             start = time.perf_counter()
             pool.solve_all(batch, 60.0)
             per_problem = (time.perf_counter() - start) / len(batch)
-            paths["pool"].times.extend([per_problem] * len(batch))
-    if cli:
-        step = 1 if not cli_limit else max(1, len(problems) // cli_limit)
-        chosen = problems[::step][: cli_limit or len(problems)]
-        with tempfile.TemporaryDirectory(prefix="llmdp-bench-cli-") as tmp:
-            for _, problem in chosen:
-                seconds = time_cli(problem, Path(tmp))
-                if not math.isnan(seconds):
-                    paths["cli"].times.append(seconds)
-    report = BenchReport(paths, len(problems), statuses, [s for s, _ in problems], invalid)
-    _print_table(report, workers, out)
-    return report
+            times.times.extend([per_problem] * len(batch))
+            steps.step(done)
 
 
 def _print_table(report: BenchReport, workers: int, out) -> None:
