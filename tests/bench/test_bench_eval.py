@@ -11,7 +11,7 @@ from pathlib import Path
 def test_bench_eval_prints_its_table_and_the_summary_line(tmp_path: Path) -> None:
     out = subprocess.run(
         [sys.executable, "-m", "llmdp.cli", "bench", "eval", "--limit", "2", "--workers", "2"],
-        check=True, capture_output=True, text=True, cwd=tmp_path,
+        check=True, capture_output=True, text=True, cwd=tmp_path, timeout=600,
     ).stdout
     for row in ("replay (TextWorld as shipped)", "replay (memoised engine)", "eval, 1 worker",
                 "eval, 2 workers", "a repeat run", "translations read from disk"):

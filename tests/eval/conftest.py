@@ -140,7 +140,7 @@ class Chromium:
             self.proc.wait(timeout=10)
         except subprocess.TimeoutExpired:
             self.proc.kill()
-            self.proc.wait()
+            self.proc.wait(timeout=10)
         for fd in (self._to_chrome, self._from_chrome):
             try:
                 os.close(fd)

@@ -10,6 +10,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from tests.support.held_goals import WAIT_S, HeldGoals
+from tests.support.openai_server import ScriptedOpenAIServer
 from tests.support.processes import kill_all, new_tag, survivors, tagged_env, wait_until
 
 GAMES = 8
@@ -91,15 +93,35 @@ def test_truncated_last_line_is_repaired_on_resume(tmp_path: Path) -> None:
 
 
 def test_ctrl_c_stops_with_the_partial_table(tmp_path: Path) -> None:
+    # The third goal request waits: until it is answered that episode cannot end, so the
+    # run is provably mid-episode (with one game recorded) when the Ctrl-C lands.
     out = tmp_path / "run"
-    proc = subprocess.Popen(_cmd(out), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                            text=True, start_new_session=True)
-    wait_until(lambda: _games(out) or proc.poll() is not None, 120)
-    os.killpg(proc.pid, signal.SIGINT)  # the terminal sends SIGINT to the whole group
-    stdout, _ = proc.communicate(timeout=60)
-    assert proc.returncode == 130
+    held = HeldGoals(held=1, skip=2)
+    env = tagged_env(new_tag(), NO_PROXY="127.0.0.1,localhost", no_proxy="127.0.0.1,localhost")
+    for name in ("OPENAI_API_KEY", "OPENAI_BASE_URL"):
+        env.pop(name, None)
+    with ScriptedOpenAIServer(handler=held, lifetime_s=WAIT_S) as server:
+        proc = subprocess.Popen(
+            [*_cmd(out), "--language", "llm", "--base-url", server.url, "--model", "scripted",
+             "--no-cache"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+            env=env, start_new_session=True)
+        try:
+            mid_run = wait_until(lambda: (held.all_held.is_set() and _games(out))
+                                 or proc.poll() is not None, WAIT_S)
+            assert mid_run and proc.poll() is None, (
+                f"the run ended (exit code {proc.poll()}) before it was mid-episode: "
+                f"{proc.communicate(timeout=60)[1][-2000:]}")
+            os.killpg(proc.pid, signal.SIGINT)  # the terminal sends SIGINT to the whole group
+            held.released.set()
+            stdout, stderr = proc.communicate(timeout=WAIT_S)
+        finally:
+            held.released.set()
+            if proc.poll() is None:
+                proc.kill()
+                proc.communicate(timeout=60)
+    assert proc.returncode == 130, stderr[-2000:]
     assert "Average accuracy" in stdout and "re-run the same command to resume" in stdout
-    assert 1 <= len(_games(out)) <= GAMES
+    assert 1 <= len(_games(out)) < GAMES
     summary = json.loads((out / "summary.json").read_text())  # written on Ctrl-C too
     assert summary["status"] == "interrupted"
     assert summary["games"]["finished"] == len(_games(out))

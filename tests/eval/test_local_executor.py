@@ -25,9 +25,11 @@ import pytest
 from llmdp.config import RunConfig
 from llmdp.envs.alfworld.games import list_games
 from llmdp.eval.executors.local import run_parallel
+from tests.support.held_goals import WAIT_S, HeldGoals
 from tests.support.openai_server import ScriptedOpenAIServer
 from tests.support.processes import (
     TAG,
+    deadline,
     kill_all,
     new_tag,
     own_resource_tracker,
@@ -36,32 +38,6 @@ from tests.support.processes import (
     tagged,
     tagged_env,
 )
-from tests.support.scripted_model import KnowingModel
-
-WAIT_S = 180  # a deadline for what must happen, so that a broken run fails instead of hanging
-
-
-class HeldGoals:
-    """The knowing model, but the first ``held`` goal requests wait until `release`: while
-    they wait, the workers that sent them are provably inside an episode."""
-
-    def __init__(self, held: int) -> None:
-        self.model = KnowingModel(seed=1)
-        self.held = held
-        self.asked = 0
-        self.all_held = threading.Event()
-        self.released = threading.Event()
-        self._lock = threading.Lock()
-
-    def __call__(self, messages):
-        with self._lock:
-            self.asked += 1
-            hold = self.asked <= self.held
-            if self.asked == self.held:
-                self.all_held.set()
-        if hold:
-            self.released.wait(WAIT_S)
-        return self.model(messages)
 
 
 @pytest.fixture
@@ -99,10 +75,12 @@ def test_a_worker_killed_mid_episode_is_recorded_and_replaced(tag, tmp_path: Pat
         killer = threading.Thread(target=kill_one_playing_worker)
         killer.start()
         try:
-            run_parallel(games, config, 2, lambda result, trace: results.append((result, trace)))
+            with deadline(WAIT_S, "the run with a killed worker never ended"):
+                run_parallel(games, config, 2,
+                             lambda result, trace: results.append((result, trace)))
         finally:
             held.released.set()
-            killer.join()
+            killer.join(timeout=WAIT_S)
     assert killed, "the two workers never were inside an episode at once"
     assert sorted(r.game for r, _ in results) == sorted(g.name for g in games)  # each once
     failed = [(r, t) for r, t in results if r.error]
@@ -137,9 +115,9 @@ def test_workers_that_die_while_starting_stop_the_run_and_leave_nothing(tmp_path
     proc = subprocess.Popen(_eval(out, 12), env=tagged_env(tag), stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, start_new_session=True)
     killed: set[int] = set()
-    deadline = time.monotonic() + WAIT_S
+    ends = time.monotonic() + WAIT_S
     try:
-        while proc.poll() is None and time.monotonic() < deadline:
+        while proc.poll() is None and time.monotonic() < ends:
             for pid in _starting_workers(tag) - killed:  # as the OOM killer would, at start
                 os.kill(pid, signal.SIGKILL)
                 killed.add(pid)
@@ -154,7 +132,7 @@ def test_workers_that_die_while_starting_stop_the_run_and_leave_nothing(tmp_path
     finally:
         if proc.poll() is None:
             proc.kill()
-            proc.communicate()
+            proc.communicate(timeout=60)
         kill_all(tag)
 
 

@@ -55,7 +55,7 @@ def test_a_worker_killed_mid_solve_is_replaced_and_reported(pool, saved_problems
     killer = threading.Timer(0.3, lambda: [os.kill(p, signal.SIGKILL) for p in pids])
     killer.start()
     results = pool.solve_all([endless(saved_problems)] * 2, timeout=30.0)
-    killer.join()
+    killer.join(timeout=30)
     assert [r.status for r in results] == [PlanStatus.ERROR] * 2
     assert "died" in results[0].message
     assert not set(pool.worker_pids()) & set(pids)

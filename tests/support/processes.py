@@ -3,15 +3,18 @@
 Every process inherits its parent's environment, and a process in a session of its own (the
 planner zygote) too; so a tag set in the environment of the run a test starts marks all of it,
 whoever reparented what. `tagged_env` gives such an environment, `tagged` the live processes
-that carry the tag, `wait_until` polls a condition with a deadline (no fixed sleeps).
+that carry the tag, `wait_until` polls a condition with a deadline (no fixed sleeps), and
+`deadline` bounds a blocking call in the main thread.
 """
 
 from __future__ import annotations
 
 import os
+import signal
 import time
 import uuid
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 TAG = "LLMDP_TEST_PROCESS_TAG"
@@ -68,6 +71,28 @@ def wait_until(condition: Callable[[], object], timeout_s: float, poll_s: float 
         if value or time.monotonic() >= deadline:
             return value
         time.sleep(poll_s)
+
+
+class DeadlinePassed(Exception):
+    """A blocking call did not return in time (raised in the main thread by `deadline`)."""
+
+
+@contextmanager
+def deadline(seconds: float, what: str) -> Iterator[None]:
+    """Raise DeadlinePassed into the main thread if the block runs past ``seconds``: a call
+    that would wait forever (for a lost worker, a game never handed back) fails instead of
+    hanging the suite. The block's own cleanup (``finally``) still runs."""
+
+    def expire(signum, frame) -> None:
+        raise DeadlinePassed(f"{what}: still waiting after {seconds:g} s")
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 def survivors(tag: str, timeout_s: float = 30.0,

@@ -37,7 +37,8 @@ def run(eval_args: list[str], lifetime_s: float = 3600.0, seed: int = 0,
     with ScriptedOpenAIServer(handler=model, lifetime_s=lifetime_s) as server:
         command = [sys.executable, "-m", "llmdp.cli", "eval", *eval_args,
                    "--base-url", server.url, "--model", "scripted"]
-        code = subprocess.run(command, env=env, cwd=Path.cwd()).returncode
+        # the server dies at lifetime_s: a run still going then fails (TimeoutExpired), not hangs
+        code = subprocess.run(command, env=env, cwd=Path.cwd(), timeout=lifetime_s).returncode
         stopped_early = server.stopped
         return {
             "exit_code": code,

@@ -13,7 +13,7 @@ def _trace(data_dir: Path, *extra: str, translations: Path | None = None) -> lis
     cmd = [sys.executable, "-m", "tests.support.engine_trace", "--split", "valid_unseen",
            "--data", str(data_dir), "--per-type", "1", *extra]
     env = {**os.environ, **({"LLMDP_TRANSLATIONS": str(translations)} if translations else {})}
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=env,
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=env, timeout=600,
                          cwd=Path(__file__).resolve().parents[3]).stdout
     return [json.loads(line) for line in out.splitlines()]
 
