@@ -71,3 +71,35 @@ def test_labels_in_the_compact_layout_are_never_markup(run_copy) -> None:
     (run / "config.json").write_text(json.dumps(config))
     assert "#1 [bold red]x[/] [link=http://evil]y[/link] · seed 1" in printed(
         summarize([run]), 80, False)
+
+
+def _cooking_run(run_copy):
+    """A CookingWorld run beside the ALFWorld fixtures: four more task columns."""
+    import json
+
+    run = run_copy(LLMDP_RUNS[0], "cooking")
+    config = json.loads((run / "config.json").read_text())
+    (run / "config.json").write_text(json.dumps({**config, "env": "tw-cooking", "split": "test"}))
+    types = ("kitchen", "1 room", "2 rooms", "3 rooms")
+    lines = [json.loads(line) for line in (run / "results.jsonl").read_text().splitlines()]
+    (run / "results.jsonl").write_text("".join(
+        json.dumps({**line, "game": f"test/game-{i}", "task_type": types[i % 4],
+                    "llm_tokens": 22_222 * (i + 1)}) + "\n"
+        for i, line in enumerate(lines)))
+    (run / "summary.json").write_text(json.dumps({"games": {"split": 100}}))
+    return run
+
+
+@pytest.mark.parametrize("terminal", [True, False])
+def test_a_report_mixing_environments_fits_80_columns_whole_and_numbered(run_copy,
+                                                                         terminal: bool) -> None:
+    summary = summarize([*LLMDP_RUNS, _cooking_run(run_copy)])
+    assert len(summary.task_types) == 10
+    text = printed(summary, 80, terminal)
+    tables = [line for line in text.splitlines() if "─" in line or line.lstrip()[:1].isdigit()]
+    assert max(len(line) for line in tables) <= 80
+    assert "…" not in text  # no cell cut ("22.…", "± 0…")
+    headers = [line.split() for line in text.splitlines() if line.lstrip().startswith("# ")]
+    assert headers and all(h[0] == "#" for h in headers)  # every part keeps the row numbers
+    assert "Average accuracy (1/2)" in text and "Average accuracy (2/2)" in text
+    assert "kitc. = kitchen" in text and "± 0.29" in text

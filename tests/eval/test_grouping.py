@@ -74,3 +74,20 @@ def test_the_html_report_carries_the_warning_and_the_coverage(run_copy) -> None:
     six = keep_lines(run_copy(LLMDP_RUNS[0], "six"), 6)
     html = build_html(summarize([twelve, six]))
     assert "warning: LLM-DP" in html and "6/200 games" in html
+
+
+def test_labels_name_the_games_once_and_never_null(run_copy) -> None:
+    # Two ALFWorld rows of one configuration over other games, and a CookingWorld row of the
+    # same configuration: the labels tell all three apart without "games=null", and the
+    # markdown name says the game count once.
+    twelve = run_copy(LLMDP_RUNS[0], "twelve")
+    six = keep_lines(run_copy(LLMDP_RUNS[0], "six"), 6)
+    cooking = run_copy(LLMDP_RUNS[0], "cooking")
+    config = json.loads((cooking / "config.json").read_text())
+    (cooking / "config.json").write_text(json.dumps({**config, "env": "tw-cooking"}))
+    summary = summarize([twelve, six, cooking])
+    labels = [row.label for row in summary.rows]
+    assert len(set(labels)) == 3 and not any("null" in label for label in labels)
+    names = [line.split(" | ")[0] for line in render(summary, "markdown").splitlines()
+             if line.startswith(f"| {LLMDP}")]
+    assert names and all(name.count("games") == 1 for name in names), names

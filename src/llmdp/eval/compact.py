@@ -55,7 +55,7 @@ def compact_table(title: str, caption: str, headers: Sequence[str],
     """Numbered rows of cells (value, sd or None), no name column, no vertical rules."""
     table = Table(title=title, caption=caption, title_style="bold", caption_justify="left",
                   box=box.SIMPLE_HEAD, pad_edge=False, padding=(0, 1), collapse_padding=True)
-    table.add_column("#", justify="right", style="bold")
+    table.add_column("#", justify="right", style="bold", no_wrap=True)
     for header in headers:
         table.add_column(short(header), justify="right", no_wrap=True)
     for index, cells in enumerate(rows, start=1):
@@ -65,18 +65,46 @@ def compact_table(title: str, caption: str, headers: Sequence[str],
     return table
 
 
+def _spec_table(spec, columns: Sequence[int], title: str, caption: str | None) -> Table:
+    return compact_table(title, caption or "", [spec.header[1 + i] for i in columns],
+                         [[cells[i] for i in columns] for cells in spec.cells])
+
+
+def fitting_parts(spec, columns: Sequence[int], console: Console | None) -> list[list[int]]:
+    """The ``columns`` in consecutive parts that each fit the console as one table (all in
+    one part without a console): a report mixing environments has more task columns than
+    80 columns hold, and a squeezed table cut its cells ("22.…") and dropped its `#` column."""
+    parts: list[list[int]] = [[]]
+    for column in columns:
+        wider = [*parts[-1], column]
+        if console is not None and parts[-1] and not fits(
+                [_spec_table(spec, wider, spec.title, None)], console):
+            parts.append([column])
+        else:
+            parts[-1] = wider
+    return parts
+
+
 def compact_renderables(specs: Sequence, kept: Sequence[Sequence[int]],
-                        extra_legend: Sequence[str] = ()) -> list[RenderableType]:
+                        extra_legend: Sequence[str] = (),
+                        console: Console | None = None) -> list[RenderableType]:
     """The row legend, then each table spec (`tables.TableSpec`) with only the ``kept``
-    figure columns, then the header legend."""
+    figure columns (in as many tables as fit ``console``, each with the `#` column), then
+    the header legend."""
     first = specs[0]
     out: list[RenderableType] = list(row_legend(first.labels, first.notes))
     headers: list[str] = []
     for spec, columns in zip(specs, kept, strict=True):
-        names = [spec.header[1 + i] for i in columns]
-        headers += names
-        out.append(compact_table(spec.title, spec.caption, names,
-                                 [[cells[i] for i in columns] for cells in spec.cells]))
+        headers += [spec.header[1 + i] for i in columns]
+        parts = fitting_parts(spec, columns, console)
+        if len(parts) == 1:
+            out.append(_spec_table(spec, parts[0], spec.title, spec.caption))
+            continue
+        for number, part in enumerate(parts, start=1):  # the caption once, below the last
+            table = _spec_table(spec, part, f"{spec.title} ({number}/{len(parts)})", None)
+            table.min_width = len(table.title) + 2
+            out.append(table)
+        out.append(Text(spec.caption, style="dim"))
     legend = column_legend(headers, extra_legend)
     if legend is not None:
         out.append(legend)

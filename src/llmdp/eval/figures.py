@@ -177,14 +177,16 @@ class Row:
     tokens_per_episode: Stat = Stat(None, None)
     errors: Stat = Stat(None, None)
     episodes: Stat = Stat(None, None)
+    games_in_label: bool = False  # "[games=12/134]" tells it from a row of the same config
 
     @classmethod
     def of(cls, label: str, config: dict, runs: Sequence[RunFigures],
-           columns: Sequence[str]) -> Row:
+           columns: Sequence[str], games_in_label: bool = False) -> Row:
         return cls(
             label=label,
             config=config,
             runs=tuple(runs),
+            games_in_label=games_in_label,
             success={c: Stat.of(f.success[c] for f in runs) for c in columns},
             steps={c: Stat.of(f.steps[c] for f in runs) for c in columns},
             tokens=Stat.of(f.tokens for f in runs),
@@ -212,7 +214,7 @@ class Row:
         "seed 1", "seeds 1, 2, 3 · 12/134 games"."""
         seeds = [str(s) if s is not None else "?" for s in self.seeds]
         note = f"seed {seeds[0]}" if len(seeds) == 1 else f"seeds {', '.join(seeds)}"
-        return f"{note} · {self.coverage}" if self.coverage else note
+        return f"{note} · {self.coverage}" if self.coverage and not self.games_in_label else note
 
 
 @dataclass(frozen=True)
@@ -342,10 +344,10 @@ def summarize_runs(runs: Sequence[Run]) -> Summary:
          for c, g, k in zip(configs, members, keys, strict=True)],
         [group[0].name for group in members])
     rows = []
-    for label, config, group in zip(labels, configs, members, strict=True):
+    for label, config, group, key in zip(labels, configs, members, keys, strict=True):
         ordered = sorted(group, key=lambda r: (r.seed is None, r.seed if r.seed is not None else 0))
         rows.append(Row.of(label, config, [RunFigures.of(run, task_types) for run in ordered],
-                           columns))
+                           columns, games_in_label=key in split))
     warnings = tuple(_games_warning([g for g, k in zip(members, keys, strict=True) if k == key])
                      for key in split)
     return Summary(tuple(rows), task_types, warnings)

@@ -44,7 +44,8 @@ def unique_labels(configs: Sequence[dict], fallbacks: Sequence[str]) -> list[str
         keys = sorted({k for i in same for k in configs[i]})
         differing = [k for k in keys if len({_text(configs[i].get(k)) for i in same}) > 1]
         for i in same:
-            extra = "; ".join(f"{k}={_text(configs[i].get(k))}" for k in differing)
+            extra = "; ".join(f"{k}={_text(configs[i][k])}" for k in differing
+                              if configs[i].get(k) is not None)  # no "games=null"
             result[i] = f"{label} [{extra}]" if extra else f"{label} [{fallbacks[i]}]"
     return result
 

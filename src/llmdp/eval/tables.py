@@ -194,7 +194,8 @@ def compact_layout(summary: Summary, console: Console) -> list:
     every = compact_renderables([accuracy, length], [list(range(n + 4)), list(range(n))])
     if fits([r for r in every if isinstance(r, RichTable)], console):
         return every
-    return compact_renderables([accuracy, length], [[*range(n), n, n + 3], list(range(n))])
+    return compact_renderables([accuracy, length], [[*range(n), n, n + 3], list(range(n))],
+                               console=console)
 
 
 def print_table(
