@@ -55,6 +55,9 @@ def test_eval_seeds_plays_one_folder_per_seed_then_reports_them(no_endpoint_env,
         (seed, str(out / f"s{seed}"), 1) for seed in (1, 2, 3)]
     printed = capsys.readouterr().out
     assert "report over 3 runs" in printed
+    lines = printed.splitlines()
+    for seed in (1, 2, 3):  # each run's whole folder on its line, never cut to fit a rule
+        assert f"── run {seed}/3: {out / f's{seed}'}" in lines
     assert "#1 LLM-DP (offline, random, n=3) · seeds 1, 2, 3" in printed
     assert "[seeds 1, 2, 3 · 1/200 games]" in (out / "report.md").read_text()
     assert "| 6.00 ± 1.00 |" in (out / "report.md").read_text()  # steps 5, 6, 7 over seeds

@@ -103,3 +103,12 @@ def test_a_report_mixing_environments_fits_80_columns_whole_and_numbered(run_cop
     assert headers and all(h[0] == "#" for h in headers)  # every part keeps the row numbers
     assert "Average accuracy (1/2)" in text and "Average accuracy (2/2)" in text
     assert "kitc. = kitchen" in text and "± 0.29" in text
+
+
+def test_the_caption_describes_only_the_columns_shown(summary) -> None:
+    # The narrow layout (an `eval --seeds` report in a log) drops tokens/episode and episodes.
+    narrow = " ".join(printed(summary, 80, False).split())
+    assert "tok ↓" in narrow and "tok/ep" not in narrow and "eps" not in narrow.split()
+    assert "per episode" not in narrow and "episodes per run" not in narrow
+    wide = " ".join(printed(summary, 160, True).split())
+    assert "per run and per episode, and episodes per run" in wide

@@ -39,7 +39,8 @@ def run_all(configs: Sequence[RunConfig], console: Console) -> int:
     """Play each run in turn; the worst exit code (Ctrl-C stops the sweep at once)."""
     worst = 0
     for index, config in enumerate(configs, start=1):
-        console.rule(Text(f"run {index}/{len(configs)}: {config.out}"), style="dim")  # a path
+        # a line, not a rule: a rule cuts a long run folder's path short ("runs/val…")
+        console.print(Text(f"── run {index}/{len(configs)}: {config.out}", style="dim"))
         code = run(config, console)
         if code == 130:
             return code

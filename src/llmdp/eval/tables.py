@@ -8,7 +8,7 @@ from __future__ import annotations
 import csv
 import io
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 from rich.console import Console
@@ -194,8 +194,14 @@ def compact_layout(summary: Summary, console: Console) -> list:
     every = compact_renderables([accuracy, length], [list(range(n + 4)), list(range(n))])
     if fits([r for r in every if isinstance(r, RichTable)], console):
         return every
-    return compact_renderables([accuracy, length], [[*range(n), n, n + 3], list(range(n))],
+    narrow = replace(accuracy, caption=NARROW_CAPTION)  # no tokens/episode, no episodes
+    return compact_renderables([narrow, length], [[*range(n), n, n + 3], list(range(n))],
                                console=console)
+
+
+NARROW_CAPTION = ("Success rate per task type and overall, and LLM tokens (prompt + completion) "
+                  "per run: mean ± sd over seeds. Errors: episodes that ended in an error, "
+                  "summed over seeds.")
 
 
 def print_table(
