@@ -90,3 +90,35 @@ def test_nothing_close_gets_no_guess(capsys) -> None:
         llmdp(["report", "--zzzzzz", "runs/x"])
     err = capsys.readouterr().err
     assert err.startswith("usage: llmdp report") and "did you mean" not in err
+
+
+def test_help_at_80_columns_breaks_lines_between_words_only(monkeypatch) -> None:
+    # argparse broke "tw-⏎cooking" and game paths at their hyphens; a path longer than a line
+    # stands alone on its line rather than in pieces.
+    monkeypatch.setenv("COLUMNS", "80")
+    for name, parser in [*all_parsers(build_parser()), *bench_parsers().items()]:
+        for line in parser.format_help().splitlines():
+            assert not line.rstrip().endswith("-") or line.rstrip().endswith(" -"), (name, line)
+            assert len(line) <= 80 or len(line.split()) == 1, (name, line)
+
+
+def test_the_top_level_help_names_every_environment() -> None:
+    from llmdp.registry import ENVIRONMENTS
+
+    description = build_parser().description
+    assert all(name in description for name in ENVIRONMENTS.names()), description
+
+
+def test_eval_help_states_the_default_out_of_other_environments(capsys,
+                                                                 monkeypatch) -> None:
+    from llmdp.config import RunConfig
+
+    for name in ("OPENAI_API_KEY", "OPENAI_BASE_URL"):
+        monkeypatch.delenv(name, raising=False)
+    with pytest.raises(SystemExit):
+        llmdp(["eval", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "tw-cooking and other environments: runs/<env>-<split>-...)" in text
+    assert "-limit<K> or -first<K> for a selection" in text
+    assert RunConfig(env="tw-cooking", limit=5).out == (
+        "runs/tw-cooking-test-offline-prior-expected-n3-limit5-s1")

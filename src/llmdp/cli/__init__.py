@@ -11,7 +11,7 @@ import importlib
 import sys
 
 from llmdp.errors import LLMDPError
-from llmdp.registry import COMMANDS
+from llmdp.registry import COMMANDS, ENVIRONMENTS
 
 HELP = {
     "eval": "run the agent on a split and print the paper's table",
@@ -39,7 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = Parser(
         prog="llmdp", description="LLM Dynamic Planner: an LLM and a classical planner playing "
-        "text games (ALFWorld).")
+        "text games (environments: " + ", ".join(ENVIRONMENTS.names()) + ").")
     from llmdp import __version__
 
     parser.add_argument("--version", action="version", version=f"llmdp {__version__}")

@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import difflib
 import re
+import textwrap
 from collections.abc import Iterable
 from typing import NoReturn
 
@@ -21,7 +22,17 @@ _UNRECOGNIZED = "unrecognized arguments: "
 
 class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
     """Every option's help ends with its true default: the value, "off" for a flag, or the
-    help's own words where it already says what the default is."""
+    help's own words where it already says what the default is. Lines break between words
+    only: argparse broke "tw-⏎cooking" and game paths at their hyphens."""
+
+    def _split_lines(self, text: str, width: int) -> list[str]:
+        return textwrap.wrap(" ".join(text.split()), width, break_on_hyphens=False,
+                             break_long_words=False)
+
+    def _fill_text(self, text: str, width: int, indent: str) -> str:
+        return textwrap.fill(" ".join(text.split()), width, initial_indent=indent,
+                             subsequent_indent=indent, break_on_hyphens=False,
+                             break_long_words=False)
 
     def _get_help_string(self, action: argparse.Action) -> str | None:
         text = action.help or ""

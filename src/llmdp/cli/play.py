@@ -51,10 +51,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "game",
         help="a game folder (or its game file), or a game as results.jsonl names it: for "
-        "ALFWorld relative to the data folder's json_2.1.1, e.g. valid_unseen/pick_heat_then_"
-        "place_in_recep-Egg-None-GarbageCan-10/trial_T20190908_113432_673307; for tw-cooking "
-        "<preset or settings>/seed-<N>, e.g. hard/seed-7 (generated if missing)",
+        "ALFWorld <split>/<task folder>/<trial folder> under the data folder's json_2.1.1 "
+        "(example below); for tw-cooking <preset or settings>/seed-<N>, e.g. hard/seed-7 "
+        "(generated if missing)",
     )
+    parser.epilog = ("example: llmdp play valid_unseen/pick_and_place_simple-Mug-None-Desk-308/"
+                     "trial_T20190908_125200_737896")
     add_run_options(parser, ["env", "data", "step_limit"])
 
 
