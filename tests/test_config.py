@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from llmdp.cli import build_parser
@@ -156,3 +158,15 @@ def test_the_default_folder_names_the_selection() -> None:
     assert config("--first", "5").out == "runs/valid_unseen-offline-prior-expected-n3-first5-s1"
     assert config("--env", "tw-cooking", "--limit", "2").out == (
         "runs/tw-cooking-test-offline-prior-expected-n3-limit2-s1")
+
+
+@pytest.mark.parametrize(("values", "message"), [
+    ({"n": 0}, "--n must be at least 1 (got 0)"),
+    ({"workers": 0}, "--workers must be at least 1"),
+    ({"planner_timeout": float("inf")}, "--planner-timeout must be a finite number"),
+    ({"n": "3"}, "--n must be a number"),
+])
+def test_a_config_made_in_python_is_checked_as_the_command_line_is(values, message) -> None:
+    # RunConfig(n=0) was accepted and failed later with an unrelated planner-pool message.
+    with pytest.raises(ConfigError, match=re.escape(message)):
+        RunConfig(**values)

@@ -117,7 +117,11 @@ class RunConfig:
                                "expected, n=3)')", metavar="NAME")
 
     def __post_init__(self) -> None:
-        """Fill what depends on the environment and the endpoint (`resolved_fields`)."""
+        """Check every value's range (from Python as from the command line: `RunConfig(n=0)`
+        must not fail later in the planner pool), then fill what depends on the environment
+        and the endpoint (`resolved_fields`)."""
+        for f in fields(self):
+            _check_range(f, getattr(self, f.name))
         for name, value in resolved_fields(self).items():
             object.__setattr__(self, name, value)
 
@@ -176,6 +180,9 @@ def _check_range(f: Any, value: Any) -> None:
     flag = meta.get("flag", _flag(f.name))
     if value is None or isinstance(value, bool):
         return
+    bounded = "minimum" in meta or "maximum" in meta or meta.get("positive")
+    if bounded and not isinstance(value, int | float):
+        raise ConfigError(f"{flag} must be a number (got {value!r})")
     if isinstance(value, float) and not math.isfinite(value):
         raise ConfigError(f"{flag} must be a finite number (got {value})")
     if "minimum" in meta and value < meta["minimum"]:
