@@ -43,6 +43,11 @@ def environment(name: str = "alfworld") -> Environment:
     return ENVIRONMENTS.get(name)
 
 
+def __dir__() -> list[str]:
+    """The public names (the lazy ones too), not this module's imports."""
+    return sorted(__all__)
+
+
 def __getattr__(name: str) -> Any:
     if name in _LAZY:
         import importlib
