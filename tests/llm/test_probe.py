@@ -121,3 +121,19 @@ def test_the_models_request_drops_user_info_and_keeps_query_fields() -> None:
     url = models_url("http://me:pw@127.0.0.1:8000/v1/?api_key=K&x=1")
     assert url == "http://127.0.0.1:8000/v1/models?api_key=K&x=1"
     assert models_url("https://api.example.com/v1") == "https://api.example.com/v1/models"
+
+
+def test_no_server_with_a_key_set_names_the_offline_way(monkeypatch, tmp_path: Path,
+                                                        capsys) -> None:
+    # A key in the environment makes the language llm by default: with no network, the
+    # message must say how to play without one.
+    monkeypatch.setenv("OPENAI_API_KEY", "sk-test")
+    monkeypatch.setenv("OPENAI_BASE_URL", f"http://127.0.0.1:{free_port()}/v1")
+    monkeypatch.setenv("NO_PROXY", "127.0.0.1,localhost")
+    args = ["eval", "--split", "valid_train", "--limit", "1", "--workers", "1", "--no-progress"]
+    assert llmdp([*args, "--out", str(tmp_path / "a")]) == 2
+    err = capsys.readouterr().err
+    assert "no server answers" in err and err.rstrip().endswith(
+        "or play without an LLM: --language offline")
+    assert llmdp([*args, "--sampler", "llm", "--out", str(tmp_path / "b")]) == 2
+    assert "--language offline --sampler prior" in capsys.readouterr().err

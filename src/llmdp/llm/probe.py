@@ -42,7 +42,10 @@ def check_endpoint(config: RunConfig, timeout_s: float = PROBE_TIMEOUT_S) -> str
                       retry=RetryPolicy(max_retries=0))
     if client is None:
         raise ConfigError(NO_ENDPOINT)
-    served, status = list_models(client, timeout)
+    try:
+        served, status = list_models(client, timeout)
+    except LLMError as exc:
+        raise LLMError(f"{exc}{offline_hint(config)}") from None
     if served is not None and client.model in served:
         return f"endpoint {client.endpoint} serves {client.model}"
     if status is not None and (status >= 500 or status == 429):  # up, but failing for now
@@ -54,6 +57,15 @@ def check_endpoint(config: RunConfig, timeout_s: float = PROBE_TIMEOUT_S) -> str
         listing = f" (it lists: {', '.join(served[:8])})" if served else ""
         raise LLMError(f"{exc}{listing}; {SKIP}") from None
     return f"endpoint {client.endpoint} answered a 1-token chat with {client.model}"
+
+
+def offline_hint(config: RunConfig) -> str:
+    """How to play without an LLM when none answers (a key set, no network: the language
+    defaults to llm); nothing for the ReAct agent, which is an LLM."""
+    if config.agent != "llmdp":
+        return ""
+    flags = "--language offline" + (" --sampler prior" if config.sampler == "llm" else "")
+    return f"; or play without an LLM: {flags}"
 
 
 def list_models(client: ChatClient, timeout: float) -> tuple[list[str] | None, int | None]:
