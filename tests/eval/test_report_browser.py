@@ -220,3 +220,21 @@ def _crop(page, box) -> bytes:
     image = Image.open(io.BytesIO(page.screenshot())).convert("RGB")
     x, y, w, h = (int(round(v)) for v in box)
     return image.crop((x, y, x + w, y + h)).tobytes()
+
+
+def test_a_link_without_a_game_opens_the_runs_first_game(report_file: Path,
+                                                          tmp_path: Path) -> None:
+    """`#run=1&step=3` (no game=): run 1's first game at step 3, not the page's default."""
+    binary = chromium_or_skip()
+    data = json.loads(re.search(r'<script type="application/json" id="llmdp-data">(.*?)</script>',
+                                report_file.read_text(), re.S).group(1))
+    first = data["runs"][1]["episodes"][0]["game"]
+    assert data["runs"][1]["seed"] != data["runs"][0]["seed"]  # the seed shows which run
+    result = subprocess.run(
+        [binary, *CHROMIUM_FLAGS, f"--user-data-dir={tmp_path / 'profile'}", "--dump-dom",
+         url(report_file, run=1, step=3)],
+        capture_output=True, text=True, timeout=60, stdin=subprocess.DEVNULL,
+    )
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert re.search(r'<div id="step-view" data-step="3">', result.stdout)
+    assert f"seed {data['runs'][1]['seed']} · <code>{first}</code>" in result.stdout

@@ -201,22 +201,28 @@
     return el("div", null, ...parts);
   }
 
+  function openEpisode(r, index, stepNumber) {
+    if (failedOnly.checked && data.runs[r].episodes[index].success) {
+      failedOnly.checked = false;
+      fillSelect();
+    }
+    showEpisode(r, index, stepNumber);
+    return true;
+  }
+
   function fromHash() {
     const params = new URLSearchParams(location.hash.slice(1));
-    if (!params.has("game")) return false;
     const run = Number(params.get("run") || 0);
     const runs = data.runs;
+    const stepNumber = Number(params.get("step") || 0);
+    if (!params.has("game")) {  // "#run=1&step=3": that run's first game
+      return params.has("run") && runs[run] && runs[run].episodes.length > 0
+        ? openEpisode(run, 0, stepNumber) : false;
+    }
     const candidates = runs[run] ? [run] : runs.map((_, i) => i);
     for (const r of candidates) {
       const index = runs[r].episodes.findIndex((ep) => ep.game === params.get("game"));
-      if (index >= 0) {
-        if (failedOnly.checked && runs[r].episodes[index].success) {
-          failedOnly.checked = false;
-          fillSelect();
-        }
-        showEpisode(r, index, Number(params.get("step") || 0));
-        return true;
-      }
+      if (index >= 0) return openEpisode(r, index, stepNumber);
     }
     return false;
   }
@@ -244,8 +250,8 @@
   });
   window.addEventListener("hashchange", () => {
     const params = new URLSearchParams(location.hash.slice(1));
-    const same = current && params.get("game") === current.episode.game &&
-      Number(params.get("run") || 0) === current.run;
+    const same = current && (params.get("game") ?? data.runs[current.run].episodes[0].game) ===
+      current.episode.game && Number(params.get("run") || 0) === current.run;
     if (same) {
       if (Number(params.get("step") || 0) !== step) showStep(Number(params.get("step") || 0));
     } else fromHash();
