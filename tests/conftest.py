@@ -19,6 +19,7 @@ from pathlib import Path
 import pytest
 
 from tests.support.openai_server import ScriptedOpenAIServer
+from tests.support.processes import deadline
 
 # The real ALFWorld games: $ALFWORLD_DATA, else ../shared/alfworld beside the repo (as in CI).
 _SHARED_DATA = Path(__file__).resolve().parents[2] / "shared" / "alfworld"
@@ -29,6 +30,17 @@ if "LLMDP_TRANSLATIONS" not in os.environ:
     _translations = tempfile.mkdtemp(prefix="llmdp-tests-translations-")
     os.environ["LLMDP_TRANSLATIONS"] = _translations
     atexit.register(shutil.rmtree, _translations, ignore_errors=True)
+
+
+# No test may hang the suite: past this, a test fails with the wait it was stuck in (a
+# backstop; tests that wait on a process or thread also have their own, shorter deadlines).
+TEST_DEADLINE_S = 900
+
+
+@pytest.fixture(autouse=True)
+def _deadline(request: pytest.FixtureRequest) -> Iterator[None]:
+    with deadline(TEST_DEADLINE_S, f"{request.node.nodeid} did not end"):
+        yield
 
 
 @pytest.fixture
