@@ -96,6 +96,11 @@ def test_paper_plans_the_papers_three_rows_over_seeds(no_endpoint_env, monkeypat
     assert react.agent == "react"
     assert [c.out for c in by_label["ReAct (m)"]] == [str(tmp_path / "react" / f"s{s}")
                                                       for s in (1, 2)]
+    # Without --out the folder names the selection: a quick paper never resumes the full one.
+    quick = build_parser().parse_args(["paper", "--model", "m", "--limit", "12"])
+    assert paper.configs(quick)[0] == Path("runs/paper-valid_unseen-limit12")
+    full = build_parser().parse_args(["paper", "--model", "m"])
+    assert paper.configs(full)[0] == Path("runs/paper-valid_unseen")
 
 
 def test_paper_needs_an_endpoint(no_endpoint_env, tmp_path: Path, capsys) -> None:

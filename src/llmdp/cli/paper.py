@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from llmdp.config import DEFAULTS, RunConfig, add_run_options
+from llmdp.config import DEFAULTS, RunConfig, add_run_options, selection_suffix
 from llmdp.errors import ConfigError
 
 #: The paper's rows: name -> (label, the options that make it).
@@ -38,7 +38,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--rows", default=",".join(ROWS), metavar="LIST",
                         help=f"which of the paper's rows to run ({', '.join(ROWS)})")
     parser.add_argument("--out", default=None, metavar="DIR",
-                        help="folder of the runs and table1.md (default: runs/paper-<split>)")
+                        help="folder of the runs and table1.md (default: runs/paper-<split>, with "
+                        "-limit<K> or -first<K> for a selection)")
     parser.add_argument("--html", type=Path, default=None, metavar="FILE",
                         help="also write the HTML report there (default: none)")
 
@@ -57,7 +58,7 @@ def configs(args: argparse.Namespace) -> tuple[Path, list[RunConfig]]:
     from llmdp.eval.sweep import parse_seeds
 
     split = args.split or DEFAULTS.split
-    out = Path(args.out or f"runs/paper-{split}")
+    out = Path(args.out or f"runs/paper-{split}{selection_suffix(args.limit, args.first)}")
     model = args.model or "gpt-4o-mini"
     planned = []
     for name in rows(args.rows):
