@@ -59,8 +59,11 @@ def test_the_closing_table_fits_80_columns_and_says_it_covers_part_of_the_split(
                   "--workers", "1", "--no-progress"]) == 0  # resumed: nothing left to play
     out = capsys.readouterr().out
     assert "#1 LLM-DP (offline, prior, expected, n=3) · seed 1 · 2/200 games" in out
-    assert max(len(line) for line in out.splitlines()) <= 80 and "…" not in out
-    assert "(summary: summary.json)" in " ".join(out.split())
+    lines = out.splitlines()
+    tables = [line for line in lines if line.startswith(" ") or "─" in line]  # rich's cells
+    assert tables and max(len(line) for line in tables) <= 80 and "…" not in out
+    # Log lines are never wrapped (they may pass 80 columns): each greps whole.
+    assert f"results: {limited_run / 'results.jsonl'} (summary: summary.json)" in lines
 
 
 def test_report_format_json_gives_rows_and_each_runs_summary(limited_run: Path, tmp_path: Path,
