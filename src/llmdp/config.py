@@ -36,8 +36,9 @@ class RunConfig:
     """Everything that decides what an evaluation computes (secrets are never part of it)."""
 
     out: str = option("", "run folder (default: runs/<split>-<language>-<sampler>-<selector>-"
-                      "n<N>-s<seed>, with -every before -s for --resample-every-replan; ReAct: "
-                      "runs/<split>-react-<model>-s<seed>)")
+                      "n<N>-s<seed>; ReAct: runs/<split>-react-<model>-s<seed>; before -s: "
+                      "-every for --resample-every-replan, -limit<K> or -first<K> for a "
+                      "selection; tw-cooking and other environments: runs/<env>-<split>-...)")
     env: str = option("alfworld", "environment", choices="ENVIRONMENTS")
     split: str = option("", "split to evaluate on (default: the environment's test split: "
                         "valid_unseen for ALFWorld, test for tw-cooking)")
@@ -140,7 +141,11 @@ class RunConfig:
                                "expected, n=3)')", metavar="NAME")
 
     def __post_init__(self) -> None:
-        """Fill what depends on the environment and the endpoint (`resolved_fields`)."""
+        """Check every value's range (from Python as from the command line: `RunConfig(n=0)`
+        must not fail later in the planner pool), then fill what depends on the environment
+        and the endpoint (`resolved_fields`)."""
+        for f in fields(self):
+            _check_range(f, getattr(self, f.name))
         for name, value in resolved_fields(self).items():
             object.__setattr__(self, name, value)
 
@@ -201,6 +206,9 @@ def _check_range(f: Any, value: Any) -> None:
     flag = meta.get("flag", _flag(f.name))
     if value is None or isinstance(value, bool):
         return
+    bounded = "minimum" in meta or "maximum" in meta or meta.get("positive")
+    if bounded and not isinstance(value, int | float):
+        raise ConfigError(f"{flag} must be a number (got {value!r})")
     if isinstance(value, float) and not math.isfinite(value):
         raise ConfigError(f"{flag} must be a finite number (got {value})")
     if "minimum" in meta and value < meta["minimum"]:
@@ -292,6 +300,12 @@ def check_combinations(config: RunConfig) -> None:
                           "endpoint (OPENAI_BASE_URL / OPENAI_API_KEY, --base-url)")
 
 
+def selection_suffix(limit: int | None, first: int | None) -> str:
+    """The default run folder's mark of a selection ("-limit12", "-first5"; "" for every
+    game): a smaller eval never resumes, and so rewrites, the full run's folder."""
+    return f"-limit{limit}" if limit else f"-first{first}" if first else ""
+
+
 def resolved_fields(config: RunConfig) -> dict[str, Any]:
     """What an unset field means: the environment's split and step limit, the LLM language
     when an endpoint is configured (else offline), and a run folder named after the rest."""
@@ -304,6 +318,7 @@ def resolved_fields(config: RunConfig) -> dict[str, Any]:
             else f"{language}-{config.sampler}-{config.selector}-n{config.n}")
     if config.resample_every_replan:
         name += "-every"
+    name += selection_suffix(config.limit, config.first)
     prefix = "" if config.env == "alfworld" else f"{config.env}-"
     return {
         "split": split,

@@ -55,13 +55,16 @@ def test_eval_seeds_plays_one_folder_per_seed_then_reports_them(no_endpoint_env,
         (seed, str(out / f"s{seed}"), 1) for seed in (1, 2, 3)]
     printed = capsys.readouterr().out
     assert "report over 3 runs" in printed
+    lines = printed.splitlines()
+    for seed in (1, 2, 3):  # each run's whole folder on its line, never cut to fit a rule
+        assert f"── run {seed}/3: {out / f's{seed}'}" in lines
     assert "#1 LLM-DP (offline, random, n=3) · seeds 1, 2, 3" in printed
     assert "[seeds 1, 2, 3 · 1/200 games]" in (out / "report.md").read_text()
     assert "| 6.00 ± 1.00 |" in (out / "report.md").read_text()  # steps 5, 6, 7 over seeds
     played.clear()
     monkeypatch.chdir(tmp_path)
     assert llmdp(["eval", "--seeds", "4,5", "--first", "2"]) == 0  # no --out: the default names
-    assert [c.out for c in played] == [f"runs/valid_unseen-offline-prior-expected-n3-s{s}"
+    assert [c.out for c in played] == [f"runs/valid_unseen-offline-prior-expected-n3-first2-s{s}"
                                        for s in (4, 5)]
 
 
@@ -93,6 +96,11 @@ def test_paper_plans_the_papers_three_rows_over_seeds(no_endpoint_env, monkeypat
     assert react.agent == "react"
     assert [c.out for c in by_label["ReAct (m)"]] == [str(tmp_path / "react" / f"s{s}")
                                                       for s in (1, 2)]
+    # Without --out the folder names the selection: a quick paper never resumes the full one.
+    quick = build_parser().parse_args(["paper", "--model", "m", "--limit", "12"])
+    assert paper.configs(quick)[0] == Path("runs/paper-valid_unseen-limit12")
+    full = build_parser().parse_args(["paper", "--model", "m"])
+    assert paper.configs(full)[0] == Path("runs/paper-valid_unseen")
 
 
 def test_paper_needs_an_endpoint(no_endpoint_env, tmp_path: Path, capsys) -> None:

@@ -54,7 +54,8 @@ def unique_labels(configs: Sequence[dict], fallbacks: Sequence[str]) -> list[str
         keys = sorted({k for i in same for k in configs[i]})
         differing = [k for k in keys if len({_text(configs[i].get(k)) for i in same}) > 1]
         for i in same:
-            extra = "; ".join(f"{k}={_text(configs[i].get(k))}" for k in differing)
+            extra = "; ".join(f"{k}={_text(configs[i][k])}" for k in differing
+                              if configs[i].get(k) is not None)  # no "games=null"
             extra = extra or fallbacks[i]
             result[i] = f"{label} [{printable(extra, lines=False)}]"
     return result

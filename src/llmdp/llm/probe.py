@@ -67,7 +67,10 @@ def learn_endpoint(config: RunConfig,
                       retry=RetryPolicy(max_retries=0), **overrides(config))
     if client is None:
         raise ConfigError(NO_ENDPOINT)
-    served, status = list_models(client, timeout)
+    try:
+        served, status = list_models(client, timeout)
+    except LLMError as exc:
+        raise LLMError(f"{exc}{offline_hint(config)}") from None
     listed = served is not None and client.model in served
     if not listed and status is not None and (status >= 500 or status == 429):
         return (f"endpoint {client.endpoint} answered HTTP {status} to GET /models: the run "
@@ -151,6 +154,15 @@ def _obeys(text: str) -> bool:
         return json.loads(text) == {"answer": "yes"}
     except ValueError:
         return False
+
+
+def offline_hint(config: RunConfig) -> str:
+    """How to play without an LLM when none answers (a key set, no network: the language
+    defaults to llm); nothing for the ReAct agent, which is an LLM."""
+    if config.agent != "llmdp":
+        return ""
+    flags = "--language offline" + (" --sampler prior" if config.sampler == "llm" else "")
+    return f"; or play without an LLM: {flags}"
 
 
 def list_models(client: ChatClient, timeout: float) -> tuple[list[str] | None, int | None]:
