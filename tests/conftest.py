@@ -23,12 +23,13 @@ from tests.support.openai_server import ScriptedOpenAIServer
 # The real ALFWorld games: $ALFWORLD_DATA, else ../shared/alfworld beside the repo (as in CI).
 _SHARED_DATA = Path(__file__).resolve().parents[2] / "shared" / "alfworld"
 os.environ.setdefault("ALFWORLD_DATA", str(_SHARED_DATA))
-# Translated games persist for the session only (tests write nothing under ~/.cache); the
-# subprocesses the tests start inherit it.
-if "LLMDP_TRANSLATIONS" not in os.environ:
-    _translations = tempfile.mkdtemp(prefix="llmdp-tests-translations-")
-    os.environ["LLMDP_TRANSLATIONS"] = _translations
-    atexit.register(shutil.rmtree, _translations, ignore_errors=True)
+# Translated games and parsed text grammars persist for the session only (tests write nothing
+# under ~/.cache); the subprocesses the tests start inherit them.
+for _variable, _prefix in (("LLMDP_TRANSLATIONS", "translations"), ("LLMDP_GRAMMARS", "grammars")):
+    if _variable not in os.environ:
+        _folder = tempfile.mkdtemp(prefix=f"llmdp-tests-{_prefix}-")
+        os.environ[_variable] = _folder
+        atexit.register(shutil.rmtree, _folder, ignore_errors=True)
 
 
 @pytest.fixture

@@ -15,23 +15,19 @@ games skips translation altogether (a reset took 0.47 s, then 0.18 s here). The 
 problem and the versions of Python and Fast Downward's translator; an unreadable entry is
 recomputed and rewritten. ``LLMDP_TRANSLATIONS=off`` keeps the memo in memory only.
 
-Unpickling runs code, so a planted file must never be unpickled: each entry is signed with an
-HMAC-SHA256 under a per-user key (``.key`` in the folder: 32 random bytes, created 0600, used
-only if it is a plain file owned by this user that nobody else can read), over the entry's
-name and bytes, and the signature is checked before anything is decompressed or unpickled.
-An unsigned, foreign or tampered entry is recomputed and overwritten; without a usable key the
-memo stays in memory.
+Unpickling runs code, so a planted file must never be unpickled: each entry is signed with
+this user's key (`llmdp.signed_pickle`), and the signature is checked before anything is
+decompressed or unpickled. An unsigned, foreign or tampered entry is recomputed and
+overwritten; without a usable key the memo stays in memory.
 """
 
 from __future__ import annotations
 
 import functools
 import hashlib
-import hmac
 import logging
 import os
 import pickle
-import stat
 import sys
 import zlib
 from collections import OrderedDict
@@ -39,13 +35,13 @@ from importlib import metadata
 from pathlib import Path
 
 from llmdp.cache_dirs import cache_root, make_private_dirs
+from llmdp.signed_pickle import KEY_FILE, read_blob, seal, signing_key, unseal
 
 _CACHE_SIZE = 4  # a few games' worth: load + reset of the current game always hit
 ENV_VAR = "LLMDP_TRANSLATIONS"
-KEY_FILE = ".key"
 MAGIC = b"llmdp-signed-translation-1\n"
-_MAC_BYTES = 32
-_keys: dict[Path, bytes | None] = {}
+_MAX_ENTRY_BYTES = 64 << 20  # ~60 KB a game: anything far larger is not ours
+__all__ = ["KEY_FILE", "MAGIC", "disk_folder", "install", "stats"]
 _installed = False
 _cache: OrderedDict[tuple[str, str], tuple[object, str]] = OrderedDict()
 stats = {"hits": 0, "misses": 0, "disk_hits": 0, "disk_writes": 0}
@@ -80,55 +76,15 @@ def _disk_path(folder: Path, domain: str, problem: str) -> Path:
 
 def _signing_key(folder: Path) -> bytes | None:
     """This user's key for ``folder`` (created on first use), or None if it is not safe."""
-    if folder not in _keys:
-        _keys[folder] = _load_or_create_key(folder)
-    return _keys[folder]
-
-
-def _load_or_create_key(folder: Path) -> bytes | None:
-    path = folder / KEY_FILE
-    try:
-        make_private_dirs(folder)
-        if not path.exists() and not path.is_symlink():
-            tmp = folder / f".key.{os.getpid()}.tmp"
-            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
-            with os.fdopen(fd, "wb") as handle:
-                handle.write(os.urandom(_MAC_BYTES))
-            try:
-                os.link(tmp, path)  # atomic: a parallel worker's key wins, whole
-            except FileExistsError:
-                pass
-            finally:
-                tmp.unlink(missing_ok=True)
-        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW)
-        with os.fdopen(fd, "rb") as handle:
-            info = os.fstat(handle.fileno())
-            key = handle.read(_MAC_BYTES + 1)
-    except OSError as exc:
-        log.warning("translation cache key %s is unusable (%s): translations stay in memory",
-                    path, exc)
-        return None
-    if (not stat.S_ISREG(info.st_mode) or info.st_uid != os.getuid()
-            or info.st_mode & 0o077 or len(key) != _MAC_BYTES):
-        log.warning("translation cache key %s is not a private %d-byte file of this user: "
-                    "translations stay in memory (delete it to make a new one)", path, _MAC_BYTES)
-        return None
-    return key
-
-
-def _mac(key: bytes, path: Path, payload: bytes) -> bytes:
-    return hmac.new(key, path.name.encode() + b"\0" + payload, hashlib.sha256).digest()
+    return signing_key(folder, "translations stay in memory")
 
 
 def _read(path: Path) -> tuple[object, str] | None:
-    try:
-        blob = path.read_bytes()
-    except OSError:
+    blob = read_blob(path, _MAX_ENTRY_BYTES)
+    if blob is None:
         return None
-    key = _signing_key(path.parent.parent)
-    head, mac = blob[: len(MAGIC)], blob[len(MAGIC) : len(MAGIC) + _MAC_BYTES]
-    payload = blob[len(MAGIC) + _MAC_BYTES :]
-    if key is None or head != MAGIC or not hmac.compare_digest(mac, _mac(key, path, payload)):
+    payload = unseal(_signing_key(path.parent.parent), MAGIC, path.name, blob)
+    if payload is None:
         log.warning("ignoring unreadable translation cache entry %s (unsigned or not ours): "
                     "translating again", path)
         return None
@@ -149,7 +105,7 @@ def _write(path: Path, result: tuple[object, str]) -> None:
         payload = zlib.compress(pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL), 1)
         tmp = path.with_suffix(f".{os.getpid()}.tmp")
         try:
-            tmp.write_bytes(MAGIC + _mac(key, path, payload) + payload)
+            tmp.write_bytes(seal(key, MAGIC, path.name, payload))
             os.replace(tmp, path)  # atomic: parallel workers never see half a file
         finally:
             tmp.unlink(missing_ok=True)

@@ -10,7 +10,8 @@ Workers are `spawn`ed with ``PYTHONHASHSEED=0``: the generator iterates a set of
 writes the fail conditions, so only a fixed hash seed makes the same seed give byte-identical
 ``.ni`` files (the walkthrough and texts depend on the seed alone). Each worker memoises
 TextWorld's knowledge base, which it would otherwise re-parse for every game, and starts with
-the text grammars parsed by earlier workers (`grammar_cache`); the Inform 7 compiler (~2 s a
+the text grammars parsed by earlier workers (`grammar_cache`, signed, in llmdp's own cache:
+nothing in a data folder is ever unpickled); the Inform 7 compiler (~2 s a
 game on an idle core, twice without ``--drop``) is the rest of the cost.
 """
 
@@ -118,7 +119,7 @@ def _first_line(exc: BaseException) -> str:
 
 # ----- worker processes -----
 
-def _init_worker(cache_folder: Path) -> None:
+def _init_worker() -> None:
     """Refuse to run with hash randomisation; preload the parsed text grammars; memoise the
     knowledge base."""
     if sys.flags.hash_randomization:
@@ -127,7 +128,7 @@ def _init_worker(cache_folder: Path) -> None:
 
     from llmdp.envs.tw_cooking import grammar_cache
 
-    grammar_cache.preload(cache_folder)
+    grammar_cache.preload(grammar_cache.cache_folder())
 
     original = KnowledgeBase.load.__func__
     cache: dict = {}
@@ -147,7 +148,7 @@ def _work(settings: CookingSettings, seed: int, game_folder: Path) -> tuple[int,
 
     start = time.perf_counter()
     generate_game(settings, seed, game_folder)
-    grammar_cache.save(game_folder.parent.parent)
+    grammar_cache.save(grammar_cache.cache_folder())
     return seed, time.perf_counter() - start
 
 
@@ -194,8 +195,7 @@ def _run_pool(settings: CookingSettings, seeds: list[int], folder: Path, workers
     stay: each is whole)."""
     context = multiprocessing.get_context("spawn")
     with _fixed_hash_seed(), ProcessPoolExecutor(workers, mp_context=context,
-                                                 initializer=_init_worker,
-                                                 initargs=(folder.parent,)) as pool:
+                                                 initializer=_init_worker) as pool:
         futures = [pool.submit(_work, settings, seed, seed_folder(folder, seed))
                    for seed in seeds]
         try:
