@@ -37,8 +37,8 @@ def test_narrow_or_piped_tables_fit_and_keep_every_figure_whole(summary, width: 
     lines = text.splitlines()
     assert max(len(line) for line in lines) <= width
     assert "…" not in text  # nothing cut: "1.…", "ov…", "tok…" were the old 80-column table
-    assert f"#1 {LLMDP} · seeds 1, 2, 3 · 12/200 games" in lines  # the name on its own line
-    assert f"#2 {REACT} · seed 1 · 12/200 games" in lines
+    assert f"#1 {LLMDP} · seeds 1, 2, 3 · 12 games" in lines  # the name on its own line
+    assert f"#2 {REACT} · seed 1 · 12 games" in lines
     for figure in FIGURES:
         assert figure in text
     assert "exam. = examine" in text and "all ↑" in text

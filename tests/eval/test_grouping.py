@@ -25,12 +25,12 @@ def test_runs_over_different_games_are_separate_rows_with_a_warning(run_copy) ->
     twelve = run_copy(LLMDP_RUNS[0], "twelve")
     six = keep_lines(run_copy(LLMDP_RUNS[0], "six"), 6)  # the same configuration and seed
     summary = summarize([twelve, six])
-    assert [row.label for row in summary.rows] == [f"{LLMDP} [games=12/200]",
-                                                   f"{LLMDP} [games=6/200]"]
+    assert [row.label for row in summary.rows] == [f"{LLMDP} [games=12]",
+                                                   f"{LLMDP} [games=6]"]
     assert [row.seeds for row in summary.rows] == [(1,), (1,)]  # not "seeds 1, 1"
     (warning,) = summary.warnings
     assert warning.startswith(f"{LLMDP}: runs of one configuration played different games")
-    assert "twelve (12/200 games)" in warning and "six (6/200 games)" in warning
+    assert "twelve (12 games)" in warning and "six (6 games)" in warning
     assert "**Warning:**" in render(summary, "markdown") and "warning: " in render(summary)
 
 
@@ -51,10 +51,10 @@ def test_seeds_over_the_same_games_still_share_a_row() -> None:
 
 def test_part_of_a_split_is_said_in_every_table_format() -> None:
     summary = summarize(LLMDP_RUNS)
-    assert summary.rows[0].coverage == "12/200 games"
+    assert summary.rows[0].coverage == "12 games"
     for fmt in ("rich", "markdown", "latex"):
-        assert "12/200 games" in render(summary, fmt), fmt
-    assert render(summary, "csv").splitlines()[1].endswith(",12/200 games")
+        assert "12 games" in render(summary, fmt), fmt
+    assert render(summary, "csv").splitlines()[1].endswith(",12 games")
 
 
 def test_a_whole_split_says_nothing_and_summary_json_gives_the_split_size(run_copy) -> None:
@@ -64,7 +64,7 @@ def test_a_whole_split_says_nothing_and_summary_json_gives_the_split_size(run_co
     (run / "summary.json").write_text(json.dumps({"games": {"split": 134}}))
     assert summarize([run]).rows[0].coverage == "12/134 games"
     (run / "summary.json").write_text("{not json")  # derived data: ignored when unreadable
-    assert summarize([run]).rows[0].coverage == "12/200 games"
+    assert summarize([run]).rows[0].coverage == "12 games"
 
 
 def test_the_html_report_carries_the_warning_and_the_coverage(run_copy) -> None:
@@ -73,4 +73,4 @@ def test_the_html_report_carries_the_warning_and_the_coverage(run_copy) -> None:
     twelve = run_copy(LLMDP_RUNS[0], "twelve")
     six = keep_lines(run_copy(LLMDP_RUNS[0], "six"), 6)
     html = build_html(summarize([twelve, six]))
-    assert "warning: LLM-DP" in html and "6/200 games" in html
+    assert "warning: LLM-DP" in html and "6 games" in html

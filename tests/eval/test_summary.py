@@ -70,7 +70,7 @@ def test_report_format_json_gives_rows_and_each_runs_summary(limited_run: Path, 
     report = json.loads(capsys.readouterr().out)
     assert report["format"] == "llmdp-report/1" and report["task_types"] == list(TASK_TYPES)
     llmdp_row, react_row, two = report["rows"]
-    assert llmdp_row["seeds"] == [1, 2, 3] and llmdp_row["coverage"] == "12/200 games"
+    assert llmdp_row["seeds"] == [1, 2, 3] and llmdp_row["coverage"] == "12 games"
     assert llmdp_row["success"]["overall"]["values"] == [11 / 12, 11 / 12, 1.0]
     assert [run["seed"] for run in llmdp_row["runs"]] == [1, 2, 3]
     assert llmdp_row["runs"][1]["errors"]["by_kind"] == {"no plan": 1}

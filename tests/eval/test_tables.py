@@ -53,8 +53,8 @@ def summary():
 def test_runs_that_differ_only_by_seed_share_a_row(summary) -> None:
     assert [row.label for row in summary.rows] == [LLMDP, REACT]
     llmdp, react = summary.rows
-    assert llmdp.seeds == (1, 2, 3) and llmdp.seed_note == "seeds 1, 2, 3 · 12/200 games"
-    assert react.seeds == (1,) and react.seed_note == "seed 1 · 12/200 games"
+    assert llmdp.seeds == (1, 2, 3) and llmdp.seed_note == "seeds 1, 2, 3 · 12 games"
+    assert react.seeds == (1,) and react.seed_note == "seed 1 · 12 games"
     assert summary.splits == ("valid_train",)
 
 
@@ -173,14 +173,14 @@ def test_markdown(summary) -> None:
     assert lines[0].split(" | ")[1:8] == ["clean", "cool", "examine", "heat", "put", "puttwo",
                                           "overall ↑"]
     first = [cell.strip() for cell in lines[2].strip("|").split("|")]
-    assert first[0] == f"{LLMDP} [seeds 1, 2, 3 · 12/200 games]"
+    assert first[0] == f"{LLMDP} [seeds 1, 2, 3 · 12 games]"
     assert first[1:8] == ["0.83 ± 0.29", "1.00 ± 0.00", "1.00 ± 0.00", "0.83 ± 0.29",
                           "1.00 ± 0.00", "1.00 ± 0.00", "0.94 ± 0.05"]
     assert first[8:] == ["5.5k ± 120", "460 ± 10", "12 ± 0", "1"]
     react = [cell.strip() for cell in lines[3].strip("|").split("|")]
     assert react[1:8] == ["0.50", "1.00", "0.50", "0.50", "1.00", "0.50", "0.67"]
     length = [cell.strip() for cell in lines[6].strip("|").split("|")]
-    assert length == [f"{LLMDP} [seeds 1, 2, 3 · 12/200 games]", "11.67 ± 2.08", "12.00 ± 1.00",
+    assert length == [f"{LLMDP} [seeds 1, 2, 3 · 12 games]", "11.67 ± 2.08", "12.00 ± 1.00",
                       "8.17 ± 1.04", "12.33 ± 0.58", "8.67 ± 0.58", "17.67 ± 1.53", "11.68 ± 0.50"]
     assert "### Average accuracy" in text and "### Average episode length" in text
 

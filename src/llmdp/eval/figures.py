@@ -9,7 +9,6 @@ a 25-game run) are separate rows with a warning, and a run over part of its spli
 
 from __future__ import annotations
 
-import functools
 import json
 import statistics
 from collections.abc import Iterable, Sequence
@@ -94,16 +93,13 @@ class Run:
 
     @property
     def split_games(self) -> int | None:
-        """How many games its split has: from summary.json, else from the data if present."""
+        """How many games its split has, as its summary.json says; None without one (a report
+        reads the run folder only: it never lists, let alone makes, the split's games)."""
         games = self.summary.get("games")
         total = games.get("split") if isinstance(games, dict) else None
         if isinstance(total, int) and not isinstance(total, bool) and total > 0:
             return total
-        if not self.config.get("split"):
-            return None
-        return _split_size(str(self.config.get("env") or "alfworld"), str(self.config["split"]),
-                           self.config.get("data") if isinstance(self.config.get("data"), str)
-                           else None)
+        return None
 
     @property
     def coverage(self) -> str | None:
@@ -113,17 +109,6 @@ class Run:
             limited = self.config.get("limit") or self.config.get("first")
             return f"{played} games" if limited else None
         return f"{played}/{total} games" if played < total else None
-
-
-@functools.lru_cache(maxsize=64)
-def _split_size(env: str, split: str, data: str | None) -> int | None:
-    """The games in a split, for runs older than summary.json (None without the data)."""
-    from llmdp.registry import ENVIRONMENTS
-
-    try:
-        return len(ENVIRONMENTS.get(env).list_games(split, data))
-    except (LLMDPError, OSError):
-        return None
 
 
 @dataclass(frozen=True)
