@@ -12,8 +12,8 @@ from pathlib import Path
 import pytest
 
 from llmdp.cli import main as llmdp
-from llmdp.errors import WriteError
-from llmdp.files import write_text_atomically
+from llmdp.errors import UnsafeFileError, WriteError
+from llmdp.files import read_plain_file, write_text_atomically
 
 RUN = str(Path(__file__).parent / "eval" / "fixtures" / "llmdp-s1")
 
@@ -78,3 +78,17 @@ def test_a_folder_is_refused_in_one_line(tmp_path: Path, capsys) -> None:
     assert llmdp(["report", RUN, "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "is a folder" in err
+
+
+def test_read_plain_file_bounds_and_refuses(tmp_path: Path) -> None:
+    plain = tmp_path / "plain"
+    plain.write_bytes(b"12345")
+    assert read_plain_file(plain, 5) == b"12345"
+    assert read_plain_file(tmp_path / "absent", 5) is None
+    with pytest.raises(UnsafeFileError, match="larger than 4 bytes"):
+        read_plain_file(plain, 4)
+    (tmp_path / "link").symlink_to(plain)
+    with pytest.raises(UnsafeFileError, match="symbolic link"):
+        read_plain_file(tmp_path / "link", 5)
+    with pytest.raises(UnsafeFileError, match="a folder"):
+        read_plain_file(tmp_path, 5)

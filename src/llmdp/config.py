@@ -19,7 +19,8 @@ from dataclasses import MISSING, asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
-from llmdp.errors import ConfigError, LLMDPError
+from llmdp.errors import ConfigError, LLMDPError, UnsafeFileError
+from llmdp.files import read_plain_file
 from llmdp.llm.client import DEFAULT_TIMEOUT_S as LLM_TIMEOUT_S
 from llmdp.llm.client import MAX_TIMEOUT_S as LLM_MAX_TIMEOUT_S
 from llmdp.planners.base import DEFAULT_TIMEOUT_S
@@ -286,6 +287,7 @@ def resolved_fields(config: RunConfig) -> dict[str, Any]:
     }
 
 
+MAX_CONFIG_BYTES = 1 << 20  # a run's config.json is under 1 KB
 _JSON_TYPES: dict[str, tuple[type, ...]] = {"str": (str,), "int": (int,),
                                             "float": (int, float), "bool": (bool,)}
 
@@ -308,10 +310,13 @@ def read_config(path: Path) -> dict:
     fix = "restore it, delete it, or choose another --out"
     if path.is_dir():
         raise ConfigError(f"{path} is a folder, not a run's config file: {fix}")
-    try:
-        data = json.loads(path.read_bytes().decode("utf-8"))
-    except OSError as exc:
-        raise ConfigError(f"cannot read {path} ({exc.strerror}): {fix}") from None
+    try:  # never through a link, only a regular file, of a bounded size
+        raw = read_plain_file(path, MAX_CONFIG_BYTES, fix=fix)
+        if raw is None:
+            raise ConfigError(f"{path} does not exist: {fix}")
+        data = json.loads(raw.decode("utf-8"))
+    except UnsafeFileError as exc:
+        raise ConfigError(str(exc)) from None
     except UnicodeDecodeError:
         raise ConfigError(f"{path} is not UTF-8 text: {fix}") from None
     except (ValueError, RecursionError) as exc:

@@ -16,6 +16,8 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any, ClassVar
 
+from llmdp.errors import LLMDPError
+from llmdp.files import read_plain_file
 from llmdp.redact import scrub
 
 TRACE_VERSION = 2
@@ -226,6 +228,7 @@ def trace_lines(trace: list[Record] | list[dict]) -> list[str]:
             for r in trace]
 
 
+MAX_TRACE_BYTES = 64 << 20  # a long episode's trace is a few hundred KB
 MAX_NAME_BYTES = 255  # what ext4, XFS, APFS and NTFS allow for one file name
 
 
@@ -249,10 +252,13 @@ def read_trace(path: Path) -> dict | None:
     """A trace file as {"episode": {...}, "steps": [...], "end": {...}} of plain dicts, for the
     report; lines cut short or of unknown kinds are skipped. Unversioned (v1) traces have the
     same fields, so they read the same way."""
-    try:
-        raw = path.read_text(encoding="utf-8", errors="replace")
-    except OSError:
+    try:  # never through a link, only a regular file, of a bounded size
+        data = read_plain_file(path, MAX_TRACE_BYTES)
+    except LLMDPError:
         return None
+    if data is None:
+        return None
+    raw = data.decode("utf-8", errors="replace")
     trace: dict = {"episode": None, "steps": [], "end": None}
     for line in raw.splitlines():
         try:

@@ -42,3 +42,8 @@ class ConfigError(LLMDPError):
 
 class WriteError(LLMDPError):
     """A file could not be written: a full disk, a read-only file system, a folder in the way."""
+
+
+class UnsafeFileError(LLMDPError):
+    """A run folder's file is a symbolic link, a device, a pipe or far too large: llmdp
+    neither reads nor writes it."""

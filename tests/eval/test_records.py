@@ -145,14 +145,16 @@ def test_a_results_path_that_is_no_file_is_one_clear_error(tmp_path: Path) -> No
     folder.mkdir()
     with pytest.raises(LLMDPError) as caught:
         scan(folder)
-    assert str(caught.value) == (f"{folder} is not a regular file: move it away (the run "
-                                 "folder's results must be a plain file) or choose another --out")
+    assert str(caught.value) == (f"{folder} is a folder, not a regular file: llmdp uses a run "
+                                 "folder's files only as they are, never through a link; delete "
+                                 "or move it (llmdp writes its own), or choose another --out")
     blocked = tmp_path / "a-file"
     blocked.write_text("")
     with pytest.raises(LLMDPError) as caught:
         scan(blocked / "results.jsonl")  # its folder is a file
     assert str(caught.value) == (f"cannot read {blocked / 'results.jsonl'} (Not a directory): "
-                                 "check the run folder")
+                                 "delete or move it (llmdp writes its own), or choose another "
+                                 "--out")
 
 
 def test_a_results_file_that_cannot_be_read_is_one_clear_error(tmp_path: Path,
@@ -164,10 +166,11 @@ def test_a_results_file_that_cannot_be_read_is_one_clear_error(tmp_path: Path,
     path = tmp_path / "results.jsonl"
     path.write_text('{"game": "g"}\n')
 
-    def refuse(self):
-        raise PermissionError(errno.EACCES, "Permission denied", str(self))
+    def refuse(name, *args, **kwargs):
+        raise PermissionError(errno.EACCES, "Permission denied", str(name))
 
-    monkeypatch.setattr(Path, "read_bytes", refuse)
+    monkeypatch.setattr("llmdp.files.os.open", refuse)
     with pytest.raises(LLMDPError) as caught:
         scan(path)
-    assert str(caught.value) == f"cannot read {path} (Permission denied): check the run folder"
+    assert str(caught.value) == (f"cannot read {path} (Permission denied): delete or move it "
+                                 "(llmdp writes its own), or choose another --out")

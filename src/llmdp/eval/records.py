@@ -4,21 +4,20 @@ The file is the run's source of truth: resuming skips games already recorded. Th
 its one reader, and it trusts nothing: a line cut short by a crash, a line that is not JSON,
 not an object, or has a field of the wrong type, and a second line for a game already recorded
 (two runs on one folder before the lock) are all skipped on read (`scan` counts them) and
-dropped by `repair`. A results path that is a folder or a device is one clear error.
+dropped by `repair`. A results path that is a link, a folder or a device is one clear error,
+and the file is never read or written through a link.
 """
 
 from __future__ import annotations
 
 import json
 import math
-import stat
 from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
-from llmdp.errors import LLMDPError
-from llmdp.files import append_line, write_text_atomically
+from llmdp.files import append_line, read_plain_file, write_text_atomically
 from llmdp.redact import scrub
 
 
@@ -50,6 +49,7 @@ class EpisodeResult:
         return cls(**{k: v for k, v in data.items() if k in known})
 
 
+MAX_RESULTS_BYTES = 256 << 20  # ~1 KB a game: far more than any split's results
 _REQUIRED = ("game", "task_type", "success", "steps")
 _COUNTS = ("steps", "llm_tokens", "prompt_tokens", "completion_tokens", "planner_calls")
 _SECONDS = ("planner_s", "wall_s")
@@ -94,19 +94,9 @@ class Scan:
 
 
 def _raw(path: Path) -> bytes:
-    try:
-        mode = path.stat().st_mode
-    except FileNotFoundError:
-        return b""
-    except OSError as exc:
-        raise LLMDPError(f"cannot read {path} ({exc.strerror}): check the run folder") from None
-    if not stat.S_ISREG(mode):
-        raise LLMDPError(f"{path} is not a regular file: move it away (the run folder's "
-                         "results must be a plain file) or choose another --out")
-    try:
-        return path.read_bytes()
-    except OSError as exc:
-        raise LLMDPError(f"cannot read {path} ({exc.strerror}): check the run folder") from None
+    """The file's bytes (b"" when absent); never through a link, only a regular file of at most
+    MAX_RESULTS_BYTES (UnsafeFileError)."""
+    return read_plain_file(path, MAX_RESULTS_BYTES) or b""
 
 
 def scan(path: Path) -> Scan:
@@ -145,15 +135,16 @@ def repair(path: Path) -> int:
     found = scan(path)
     if found.dropped:
         write_text_atomically(path, "".join(line.decode("utf-8") + "\n"
-                                            for line in found.good_lines))
+                                            for line in found.good_lines), links=False)
     return found.dropped
 
 
 def append_result(path: Path, result: EpisodeResult) -> None:
     """Append one record with a single write and fsync, so a crash leaves at most one bad line."""
-    append_line(path, result.to_json())
+    append_line(path, result.to_json(), links=False)
 
 
 def write_results(path: Path, results: Iterable[EpisodeResult]) -> None:
     """Rewrite a results file atomically (used by --retry-errors)."""
-    write_text_atomically(path, "".join(result.to_json() + "\n" for result in results))
+    write_text_atomically(path, "".join(result.to_json() + "\n" for result in results),
+                          links=False)
