@@ -60,8 +60,9 @@ def main(args: argparse.Namespace) -> int:
     environment = ENVIRONMENTS.get(args.env or DEFAULTS.env)
     split = args.split or environment.default_split
     check_selection(args.limit, args.first)
-    split_games = environment.list_games(split, args.data, args.settings or "")
-    games = select_games(split_games, environment.task_types, args.limit, args.first)
+    split_games = environment.list_split(split, args.data, args.settings or "")
+    games = environment.make_games(select_games(split_games, environment.task_types, args.limit,
+                                                args.first), args.data, args.settings or "")
     start = time.perf_counter()
     results = [
         replay_game(environment, game, args.fast_engine)

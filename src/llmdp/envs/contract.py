@@ -171,6 +171,18 @@ class Environment(ABC):
         """Every game of a split (for the environment's ``settings``, e.g. tw-cooking's preset),
         sorted by name; `DataError` naming the fix if unavailable."""
 
+    def list_split(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
+        """Every game of a split by name, making none: an environment that generates its games
+        lists the missing ones with ``task_type`` "" until `make_games` (default: `list_games`).
+        """
+        return self.list_games(split, data, settings)
+
+    def make_games(self, games: Sequence[Game], data: str | None = None, settings: str = "",
+                   workers: int | None = None) -> list[Game]:
+        """Games of `list_split`, made where missing (with ``workers`` processes), with their
+        task types; the default has nothing to make."""
+        return list(games)
+
     @abstractmethod
     def data_folder(self, data: str | None = None) -> Path:
         """The resolved data folder (`--data`, else the environment's own default)."""

@@ -81,8 +81,10 @@ def run(config: RunConfig, console: Console | None = None) -> int:
     environment = ENVIRONMENTS.get(config.env)
     # config.json says which data folder was used ("data" is no part of a run's identity).
     config = replace(config, data=str(environment.data_folder(config.data)))
-    split = environment.list_games(config.split, config.data, config.settings)
-    games = select_games(split, environment.task_types, config.limit, config.first)
+    split = environment.list_split(config.split, config.data, config.settings)  # makes none
+    games = environment.make_games(select_games(split, environment.task_types, config.limit,
+                                                config.first),
+                                   config.data, config.settings, config.workers)
     folder = RunFolder(Path(config.out))
     # Nothing is written before the configuration fits the folder and the endpoint answered.
     check_resume(config, folder.path)

@@ -53,6 +53,19 @@ class TwCooking(Environment):
 
         return list_games(split, data, settings or DEFAULT_PRESET)
 
+    def list_split(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
+        from llmdp.envs.tw_cooking.games import list_split
+        from llmdp.envs.tw_cooking.settings import DEFAULT_PRESET
+
+        return list_split(split, data, settings or DEFAULT_PRESET)
+
+    def make_games(self, games: Sequence[Game], data: str | None = None, settings: str = "",
+                   workers: int | None = None) -> list[Game]:
+        from llmdp.envs.tw_cooking.games import make_games
+        from llmdp.envs.tw_cooking.settings import DEFAULT_PRESET
+
+        return make_games(games, data, settings or DEFAULT_PRESET, workers=workers)
+
     def data_folder(self, data: str | None = None) -> Path:
         from llmdp.envs.tw_cooking.games import data_folder
 

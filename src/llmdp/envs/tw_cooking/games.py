@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import os
 import re
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -71,16 +72,41 @@ def list_games(split: str = DEFAULT_SPLIT, data: str | os.PathLike | None = None
                progress: bool = True) -> list[Game]:
     """Every game of a split (a seed range) for a preset or settings, sorted by seed; the
     missing ones are generated first."""
+    return make_games(list_split(split, data, preset), data, preset, workers, progress)
+
+
+def list_split(split: str = DEFAULT_SPLIT, data: str | os.PathLike | None = None,
+               preset: str | CookingSettings = DEFAULT_PRESET) -> list[Game]:
+    """Every game of a split by name and place, sorted by seed, making none (task_type "": it
+    is known once the game is made, `make_games`)."""
     settings = parse_settings(preset)
-    seeds = split_seeds(split)
+    folder = settings_folder(settings, data)
+    return [Game(f"{settings_name(settings)}/seed-{seed}", seed_folder(folder, seed) / GAME_FILE,
+                 "") for seed in split_seeds(split)]
+
+
+def make_games(games: Sequence[Game], data: str | os.PathLike | None = None,
+               preset: str | CookingSettings = DEFAULT_PRESET, workers: int | None = None,
+               progress: bool = True) -> list[Game]:
+    """Games of `list_split` (these settings), the missing ones generated first (only those:
+    a run of 5 games of a 100-game split makes 5), with their task types."""
+    settings = parse_settings(preset)
     folder = settings_folder(settings, data)
     try:
         make_private_dirs(folder)
     except OSError as exc:
         raise DataError(f"cannot create the tw-cooking data folder {folder} ({exc.strerror}): "
                         f"pass --data DIR or set {DATA_ENV} to a writable folder") from None
+    seeds = [_seed_of(game) for game in games]
     ensure_games(settings, seeds, folder, workers=workers, progress=progress)
     return [game_at(seed_folder(folder, seed), settings, seed) for seed in seeds]
+
+
+def _seed_of(game: Game) -> int:
+    match = _SEED_FOLDER.fullmatch(game.path.parent.name)
+    if match is None:
+        raise DataError(f"tw-cooking game {game.name!r} is not one of a split's seeds")
+    return int(match[1])
 
 
 def game_at(folder: Path, settings: CookingSettings | None, seed: int | None) -> Game:
