@@ -18,14 +18,17 @@ game on an idle core, twice without ``--drop``) is the rest of the cost.
 from __future__ import annotations
 
 import io
+import itertools
 import multiprocessing
 import os
 import shutil
+import signal
 import sys
 import tempfile
+import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from contextlib import contextmanager, redirect_stdout
 from pathlib import Path
@@ -38,6 +41,7 @@ JSON_FILE = "game.json"
 SOURCE_FILE = "game.ni"
 GAME_FILES = (GAME_FILE, JSON_FILE, SOURCE_FILE)
 HASH_SEED = "0"
+_STOP_WAIT_S = 10.0  # a stopped worker cleans up and exits well within this
 FIX_COMPILER = ("reinstall TextWorld (pip install --force-reinstall textworld), whose wheel "
                 "ships Inform 7, or point INFORM_HOME at a working inform7-6M62 folder")
 
@@ -80,6 +84,9 @@ def generate_game(settings: CookingSettings, seed: int, game_folder: Path) -> Pa
 
     game_folder.parent.mkdir(parents=True, exist_ok=True)
     temp = Path(tempfile.mkdtemp(prefix=f".{game_folder.name}-", dir=game_folder.parent))
+    scratch = temp / "tmp"  # TextWorld's Inform project folders, gone with ``temp``
+    scratch.mkdir()
+    previous_tempdir, tempfile.tempdir = tempfile.tempdir, str(scratch)
     try:
         options = textworld.GameOptions()
         options.seeds = seed
@@ -90,11 +97,13 @@ def generate_game(settings: CookingSettings, seed: int, game_folder: Path) -> Pa
         with redirect_stdout(io.StringIO()):  # TextWorld prints while it works
             game = make(settings=settings.for_textworld(), options=options)
             textworld.generator.compile_game(game, options)
+        shutil.rmtree(scratch)
         _move_into_place(temp, game_folder)
     except Exception as exc:
         raise DataError(f"generating tw-cooking game seed {seed} ({settings.slug}) failed "
                         f"({_first_line(exc)}): {FIX_COMPILER}, or report the seed") from None
-    finally:
+    finally:  # also on SystemExit, which a stopped worker raises (`_init_worker`)
+        tempfile.tempdir = previous_tempdir
         shutil.rmtree(temp, ignore_errors=True)
     return game_folder / GAME_FILE
 
@@ -119,11 +128,17 @@ def _first_line(exc: BaseException) -> str:
 
 # ----- worker processes -----
 
+def _stop_worker(signum: int, frame: object) -> None:
+    raise SystemExit(128 + signum)  # unwinds the game being made: its temporary folders go
+
+
 def _init_worker() -> None:
-    """Refuse to run with hash randomisation; preload the parsed text grammars; memoise the
-    knowledge base."""
+    """Refuse to run with hash randomisation; leave Ctrl-C to the parent, which stops the
+    workers with SIGTERM (cleaning up as they exit); preload the parsed text grammars;
+    memoise the knowledge base."""
     if sys.flags.hash_randomization:
         raise RuntimeError("tw-cooking workers need PYTHONHASHSEED=0")
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     from textworld.generator.data import KnowledgeBase
 
     from llmdp.envs.tw_cooking import grammar_cache
@@ -147,8 +162,14 @@ def _work(settings: CookingSettings, seed: int, game_folder: Path) -> tuple[int,
     from llmdp.envs.tw_cooking import grammar_cache
 
     start = time.perf_counter()
-    generate_game(settings, seed, game_folder)
-    grammar_cache.save(grammar_cache.cache_folder())
+    signal.signal(signal.SIGTERM, _stop_worker)  # between games, SIGTERM ends us at once
+    try:
+        generate_game(settings, seed, game_folder)
+        grammar_cache.save(grammar_cache.cache_folder())
+    except SystemExit as stop:  # stopped: the game's temporary folders are gone; so are we
+        os._exit(stop.code if isinstance(stop.code, int) else 1)
+    finally:
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
     return seed, time.perf_counter() - start
 
 
@@ -191,19 +212,64 @@ def ensure_games(settings: CookingSettings, seeds: Iterable[int], folder: Path,
 
 def _run_pool(settings: CookingSettings, seeds: list[int], folder: Path, workers: int,
               report: Report) -> None:
-    """Run the seeds on ``workers`` processes; stop at the first failure (games already made
-    stay: each is whole)."""
+    """Run the seeds on ``workers`` processes, a few jobs ahead of them (so a stop is at once,
+    whatever the number of seeds); stop at the first failure, Ctrl-C or SIGTERM, with every
+    worker (games already made stay: each is whole)."""
     context = multiprocessing.get_context("spawn")
-    with _fixed_hash_seed(), ProcessPoolExecutor(workers, mp_context=context,
-                                                 initializer=_init_worker) as pool:
-        futures = [pool.submit(_work, settings, seed, seed_folder(folder, seed))
-                   for seed in seeds]
+    with _fixed_hash_seed(), _sigterm_raises():  # workers start as jobs are submitted
+        pool = ProcessPoolExecutor(workers, mp_context=context, initializer=_init_worker)
         try:
-            for future in as_completed(futures):
-                report(*future.result())
+            _feed(pool, settings, iter(seeds), folder, 2 * workers, report)
         except BrokenProcessPool as exc:
+            _stop(pool)
             raise DataError(f"a tw-cooking generation worker died ({exc}): run again (games "
                             "made so far are kept), with --workers 1 if memory is short") from None
         except BaseException:
-            pool.shutdown(wait=True, cancel_futures=True)
+            _stop(pool)
             raise
+        pool.shutdown(wait=True)
+
+
+def _feed(pool: ProcessPoolExecutor, settings: CookingSettings, seeds: Iterator[int],
+          folder: Path, ahead: int, report: Report) -> None:
+    running: set[Future] = set()
+    while True:
+        for seed in itertools.islice(seeds, max(0, ahead - len(running))):
+            running.add(pool.submit(_work, settings, seed, seed_folder(folder, seed)))
+        if not running:
+            return
+        done, running = wait(running, return_when=FIRST_COMPLETED)
+        for future in done:
+            report(*future.result())
+
+
+def _stop(pool: ProcessPoolExecutor) -> None:
+    """Cancel what is queued and end every worker (SIGTERM: each removes its temporary
+    folders; SIGKILL for one that does not exit in time)."""
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        if process.is_alive():
+            process.terminate()
+    for process in processes:
+        process.join(_STOP_WAIT_S)
+        if process.is_alive():
+            process.kill()
+            process.join()
+
+
+@contextmanager
+def _sigterm_raises() -> Iterator[None]:
+    """SIGTERM unwinds like Ctrl-C (so the workers are stopped, not orphaned); exit 143."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def terminated(signum: int, frame: object) -> None:
+        raise SystemExit(128 + signum)
+
+    previous = signal.signal(signal.SIGTERM, terminated)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
