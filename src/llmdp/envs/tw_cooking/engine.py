@@ -65,6 +65,9 @@ class CookingEnv(EngineBase):
     def _start(self):
         import textworld
 
+        from llmdp.envs.tw_cooking.story import check_story
+
+        check_story(self.game.path)  # a file the interpreter cannot run would end the process
         infos = textworld.EnvInfos(admissible_commands=True, won=True, lost=True, score=True,
                                    max_score=True)
         try:
