@@ -56,15 +56,19 @@ def _kind(mode: int) -> str:
     return "a socket" if stat.S_ISSOCK(mode) else "a special file"
 
 
-def refuse_unsafe(path: Path, *, folder: bool = False, fix: str = RUN_FOLDER_FIX) -> None:
+def refuse_unsafe(path: Path, *, folder: bool = False, let_folder: bool = False,
+                  fix: str = RUN_FOLDER_FIX) -> None:
     """Nothing, when ``path`` is absent or a regular file (a real folder with ``folder``, not a
-    link to one); an UnsafeFileError naming what it is and ``fix`` otherwise."""
+    link to one; a folder passes too with ``let_folder``: its writer says it is in the way);
+    an UnsafeFileError naming what it is and ``fix`` otherwise."""
     try:
         mode = os.lstat(path).st_mode
     except FileNotFoundError:
         return
     except OSError as exc:
         raise UnsafeFileError(f"cannot read {path} ({exc.strerror}): {fix}") from None
+    if let_folder and stat.S_ISDIR(mode):
+        return
     if not (stat.S_ISDIR if folder else stat.S_ISREG)(mode):
         raise unsafe_file_error(path, mode, fix, "a folder" if folder else "a regular file")
 
@@ -109,7 +113,7 @@ def write_text_atomically(path: Path, text: str, *, links: bool = True) -> None:
     path = Path(path)
     data = clean_text(text).encode("utf-8")
     if not links:
-        refuse_unsafe(path)
+        refuse_unsafe(path, let_folder=True)
     target = _target(path) if links else path
     try:
         mode = target.stat().st_mode
@@ -166,7 +170,7 @@ def append_line(path: Path, line: str, *, links: bool = True) -> None:
     data = (clean_text(line).rstrip("\n") + "\n").encode("utf-8")
     flags = os.O_WRONLY | os.O_APPEND | os.O_CREAT
     if not links:
-        refuse_unsafe(path)
+        refuse_unsafe(path, let_folder=True)
         flags |= os.O_NOFOLLOW | os.O_NONBLOCK
     try:
         Path(path).parent.mkdir(parents=True, exist_ok=True)

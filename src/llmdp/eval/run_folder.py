@@ -109,10 +109,10 @@ class RunFolder:
                               "choose another --out") from None
 
     def check(self) -> None:
-        """Every file an eval reads or writes here is absent or a regular file, and traces/
-        is absent or a real folder of regular files; an UnsafeFileError otherwise."""
+        """No file an eval reads or writes here is a link, a pipe or a device, and traces/ is
+        absent or a real folder of regular files; an UnsafeFileError otherwise."""
         for path in (self.path / LOCK, self.config, self.results, self.summary):
-            refuse_unsafe(path)
+            refuse_unsafe(path, let_folder=True)  # a folder in the way: its reader or writer says
         traces = self.path / TRACES
         refuse_unsafe(traces, folder=True)
         if traces.is_dir():
