@@ -56,7 +56,7 @@ def test_eval_seeds_plays_one_folder_per_seed_then_reports_them(no_endpoint_env,
     printed = capsys.readouterr().out
     assert "report over 3 runs" in printed
     assert "#1 LLM-DP (offline, random, n=3) · seeds 1, 2, 3" in printed
-    assert "[seeds 1, 2, 3 · 1/200 games]" in (out / "report.md").read_text()
+    assert "[seeds 1, 2, 3 · 1 game]" in (out / "report.md").read_text()  # no summary.json
     assert "| 6.00 ± 1.00 |" in (out / "report.md").read_text()  # steps 5, 6, 7 over seeds
     played.clear()
     monkeypatch.chdir(tmp_path)

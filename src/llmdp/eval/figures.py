@@ -107,7 +107,7 @@ class Run:
         played, total = len(self.games), self.split_games
         if total is None:
             limited = self.config.get("limit") or self.config.get("first")
-            return f"{played} games" if limited else None
+            return f"{played} game{'s' * (played != 1)}" if limited else None
         return f"{played}/{total} games" if played < total else None
 
 

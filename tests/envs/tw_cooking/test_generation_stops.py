@@ -24,11 +24,11 @@ def test_a_signal_stops_a_large_generation_with_its_children(tmp_path: Path, sig
     scratch.mkdir()
     tag = new_tag()
     command = [sys.executable, "-m", "llmdp.cli", "data", "--env", "tw-cooking", "--settings",
-               "small", "--split", "seeds:1-100000", "--workers", "2", "--data", str(data)]
+               "small", "--split", "seeds:1-100000", "--workers", "1", "--data", str(data)]
     process = subprocess.Popen(command, env=tagged_env(tag, TMPDIR=str(scratch)),
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        # Under way: both workers started and a game being made.
+        # Under way: the worker and the resource tracker started, and a game being made.
         started = wait_until(lambda: len(tagged(tag)) >= 3 and
                              any((data / SLUG).glob(".seed-*")), DEADLINE_S)
         assert started, "generation did not start"

@@ -22,7 +22,7 @@ DEADLINE_S = 300
 
 def test_with_one_worker_a_random_bytes_game_is_an_episode_failure(tmp_path: Path) -> None:
     data = copy_data(tmp_path / "data")
-    bad = data / SLUG / "seed-2" / "game.z8"
+    bad = data / SLUG / "seed-1" / "game.z8"  # played first: the run must go on to seed-2
     bad.write_bytes(random.Random(0).randbytes(bad.stat().st_size))
     out = tmp_path / "run"
     done = subprocess.run(
@@ -32,8 +32,8 @@ def test_with_one_worker_a_random_bytes_game_is_an_episode_failure(tmp_path: Pat
     assert done.returncode == 1, done.stderr  # an episode failed; the run went on
     assert "Fatal error" not in done.stdout + done.stderr
     results = {r["game"]: r for r in map(json.loads, (out / "results.jsonl").open())}
-    assert results["small/seed-1"]["success"] is True
-    assert "not a whole Z-machine version 8 story" in results["small/seed-2"]["error"]
+    assert results["small/seed-2"]["success"] is True
+    assert "not a whole Z-machine version 8 story" in results["small/seed-1"]["error"]
     assert json.loads((out / "summary.json").read_text())["episodes"]["overall"] == 2
 
 
