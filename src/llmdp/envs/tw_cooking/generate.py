@@ -85,9 +85,10 @@ def generate_game(settings: CookingSettings, seed: int, game_folder: Path) -> Pa
     game_folder.parent.mkdir(parents=True, exist_ok=True)
     temp = Path(tempfile.mkdtemp(prefix=f".{game_folder.name}-", dir=game_folder.parent))
     scratch = temp / "tmp"  # TextWorld's Inform project folders, gone with ``temp``
-    scratch.mkdir()
-    previous_tempdir, tempfile.tempdir = tempfile.tempdir, str(scratch)
+    previous_tempdir = tempfile.tempdir
     try:
+        scratch.mkdir()
+        tempfile.tempdir = str(scratch)
         options = textworld.GameOptions()
         options.seeds = seed
         options.path = str(temp / GAME_FILE)
