@@ -68,3 +68,8 @@ class RepeatedFailures(LLMDPError):
 
 class ReportError(LLMDPError):
     """A run folder to report on is missing, empty or unreadable."""
+
+
+class UnsafeFileError(LLMDPError):
+    """A run folder's file is a symbolic link, a device, a pipe or far too large: llmdp
+    neither reads nor writes it."""

@@ -6,21 +6,20 @@ not an object, or has a field of the wrong type or a number out of range, and a 
 for a game already recorded (two runs on one folder before the lock) are all skipped on read
 (`scan` counts them) and dropped by `repair`. The texts a report shows (game, task type,
 agent, error) are read without control characters (`printable`). A results path that is a
-folder or a device is one clear error.
+link, a folder or a device is one clear error, and the file is never read or written through
+a link.
 """
 
 from __future__ import annotations
 
 import json
 import math
-import stat
 from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
-from llmdp.errors import LLMDPError
-from llmdp.files import append_line, write_text_atomically
+from llmdp.files import append_line, read_plain_file, write_text_atomically
 from llmdp.printable import printable
 from llmdp.redact import scrub
 
@@ -62,6 +61,7 @@ class EpisodeResult:
         return cls(**{k: v for k, v in data.items() if k in known})
 
 
+MAX_RESULTS_BYTES = 256 << 20  # ~1 KB a game: far more than any split's results
 _REQUIRED = ("game", "task_type", "success", "steps")
 _COUNTS = ("steps", "llm_tokens", "prompt_tokens", "completion_tokens", "reasoning_tokens",
            "goal_repairs", "planner_calls")
@@ -116,19 +116,9 @@ class Scan:
 
 
 def _raw(path: Path) -> bytes:
-    try:
-        mode = path.stat().st_mode
-    except FileNotFoundError:
-        return b""
-    except OSError as exc:
-        raise LLMDPError(f"cannot read {path} ({exc.strerror}): check the run folder") from None
-    if not stat.S_ISREG(mode):
-        raise LLMDPError(f"{path} is not a regular file: move it away (the run folder's "
-                         "results must be a plain file) or choose another --out")
-    try:
-        return path.read_bytes()
-    except OSError as exc:
-        raise LLMDPError(f"cannot read {path} ({exc.strerror}): check the run folder") from None
+    """The file's bytes (b"" when absent); never through a link, only a regular file of at most
+    MAX_RESULTS_BYTES (UnsafeFileError)."""
+    return read_plain_file(path, MAX_RESULTS_BYTES) or b""
 
 
 def scan(path: Path) -> Scan:
@@ -167,15 +157,16 @@ def repair(path: Path) -> int:
     found = scan(path)
     if found.dropped:
         write_text_atomically(path, "".join(line.decode("utf-8") + "\n"
-                                            for line in found.good_lines))
+                                            for line in found.good_lines), links=False)
     return found.dropped
 
 
 def append_result(path: Path, result: EpisodeResult) -> None:
     """Append one record with a single write and fsync, so a crash leaves at most one bad line."""
-    append_line(path, result.to_json())
+    append_line(path, result.to_json(), links=False)
 
 
 def write_results(path: Path, results: Iterable[EpisodeResult]) -> None:
     """Rewrite a results file atomically (used by --retry-errors)."""
-    write_text_atomically(path, "".join(result.to_json() + "\n" for result in results))
+    write_text_atomically(path, "".join(result.to_json() + "\n" for result in results),
+                          links=False)
