@@ -47,3 +47,14 @@ def test_check_story(tmp_path: Path) -> None:
             check_story(path)
     with pytest.raises(DataError, match="not a Z-machine story file"):
         check_story(tmp_path)
+
+
+def test_a_story_damaged_past_its_header_is_refused(tmp_path: Path) -> None:
+    """A whole, well-headed story with one byte of its body changed: the header's checksum
+    tells it before the interpreter runs into the damage mid-game."""
+    story = bytearray(small_games()[0].path.read_bytes())
+    story[len(story) // 2] ^= 0xFF
+    path = tmp_path / "game.z8"
+    path.write_bytes(bytes(story))
+    with pytest.raises(DataError, match="damaged: its bytes do not add up to the checksum"):
+        check_story(path)
