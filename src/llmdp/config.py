@@ -100,14 +100,12 @@ class RunConfig:
                                 "and reading included, before it is retried", positive=True,
                                 maximum=LLM_MAX_TIMEOUT_S, metavar="S")
     max_tokens: int | None = option(None, "the token limit of every LLM answer (default: each "
-                                    "call's own, e.g. 200 for a goal, raised to 4096 for a model "
-                                    "that reasons first)", minimum=1, maximum=1_000_000,
-                                    type=int, metavar="N")
+                                    "call's own, e.g. 200 for a goal, 4096 for a model that "
+                                    "reasons first)", minimum=1, maximum=1_000_000, type=int)
     temperature: float | None = option(None, "sampling temperature of LLM calls (default 0; "
                                        "not sent to a model that refuses it)", minimum=0,
                                        maximum=2, type=float, metavar="T")
-    reasoning_effort: str | None = option(None, "reasoning models: the effort sent as "
-                                          "reasoning_effort (default: none sent)",
+    reasoning_effort: str | None = option(None, "reasoning models' effort (default: none sent)",
                                           choices=("none", "minimal", "low", "medium", "high"))
     constrain: str = option("off", "decode goals and LLM belief answers under a grammar from "
                             "the domain (grammar: GBNF for llama.cpp, vLLM), a JSON schema "
@@ -115,11 +113,9 @@ class RunConfig:
                             "probed once), or not (off)",
                             choices=("auto", "grammar", "json", "off"))
     price_in: float | None = option(None, "price per million prompt tokens, for the cost line "
-                                    "(no built-in prices)", minimum=0, type=float,
-                                    metavar="P")
-    price_out: float | None = option(None, "price per million completion tokens (reasoning "
-                                     "included), for the cost line", minimum=0, type=float,
-                                     metavar="P")
+                                    "(default: none, no built-in prices)", minimum=0, type=float)
+    price_out: float | None = option(None, "price per million completion tokens, reasoning "
+                                     "included (default: none)", minimum=0, type=float)
     endpoint_shape: str | None = option(None, "what the endpoint check learned of the model "
                                         "(set by the run, not on the command line)",
                                         hidden=True)
