@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from llmdp.cli import main
-from llmdp.cli.data import describe_seeds
+from llmdp.envs.tw_cooking.data_tools import describe_seeds
 from tests.envs.tw_cooking.small_games import SPLIT, data_root
 
 
@@ -34,7 +34,17 @@ def test_custom_settings_reach_the_same_folder(capsys) -> None:
     (("--env", "tw-cooking", "--split", "valid_unseen"), "unknown tw-cooking split"),
     (("--env", "tw-cooking", "--settings", "go=7"), "choose one of 1, 6, 9, 12"),
     (("--env", "tw-cooking", "--split", "seeds:1", "--workers", "0"), "--workers must be"),
-    (("--env", "alfworld", "--preset", "hard"), "are tw-cooking options"),
+    (("--env", "alfworld", "--preset", "hard"), "ALFWorld's games are downloaded"),
+    (("--env", "alfworld", "--workers", "2"), "drop --preset, --settings and --workers"),
+    (("--env", "alfworld", "--seed", "3"), "--seed is an option of --rebuild"),
+    (("--env", "alfworld", "--rebuild", "vocabulary", "--split", "train"), "drop --split"),
+    (("--env", "alfworld", "--rebuild", "priors"), "rebuilds no 'priors': choose one of "
+                                                   "react-examples, vocabulary"),
+    (("--env", "alfworld", "--rebuild", "vocabulary", "--seed", "1"), "--seed means nothing"),
+    (("--env", "tw-cooking", "--rebuild", "react-examples", "--seed", "5"),
+     "must come from a train seed"),
+    (("--env", "scienceworld", "--rebuild", "react-examples"),
+     "scienceworld environment has no shipped data to rebuild: alfworld, tw-cooking have one"),
     (("--env", "alfworld", "--data", "/nonexistent/alfworld"), "does not exist"),
 ])
 def test_bad_input_is_one_line(capsys, args: tuple[str, ...], message: str) -> None:
@@ -51,3 +61,8 @@ def test_alfworld_is_downloaded_not_made(capsys) -> None:
 def test_describe_seeds() -> None:
     assert describe_seeds([1, 2, 3, 7, 9, 10]) == "1-3,7,9-10"
     assert describe_seeds([5]) == "5"
+
+
+def test_scienceworld_has_nothing_to_make_and_lists_its_split(capsys) -> None:
+    code, out, _ = run(capsys, "--env", "scienceworld", "--split", "dev")
+    assert code == 0 and "nothing to make" in out and "; dev " in out and " games" in out

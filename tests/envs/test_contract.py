@@ -24,3 +24,32 @@ def test_the_score_is_a_percentage_of_the_maximum() -> None:
                                   {"score": "1", "max_score": 1}])
 def test_no_score_without_a_number_out_of_a_positive_maximum(info: dict) -> None:
     assert score_percent(info) is None
+
+
+# ----- data tools: an environment without one says so, naming those that have it -----
+
+
+def test_the_data_tools_each_environment_provides() -> None:
+    from llmdp.envs.contract import provides
+    from llmdp.registry import ENVIRONMENTS
+
+    have = {name: {tool for tool in ("describe_data", "fit_prior", "rebuild")
+                   if provides(ENVIRONMENTS.get(name), tool)} for name in ENVIRONMENTS.names()}
+    assert have["alfworld"] == have["tw-cooking"] == {"describe_data", "fit_prior", "rebuild"}
+    assert have["scienceworld"] == {"describe_data"}
+    assert ENVIRONMENTS.get("alfworld").rebuilds == ("react-examples", "vocabulary",
+                                                     "planner-problems")
+    assert ENVIRONMENTS.get("tw-cooking").rebuilds == ("react-examples",)
+
+
+def test_a_missing_data_tool_is_one_line_naming_who_has_it() -> None:
+    from llmdp.errors import ConfigError
+    from llmdp.registry import ENVIRONMENTS
+
+    science = ENVIRONMENTS.get("scienceworld")
+    with pytest.raises(ConfigError) as prior:
+        science.fit_prior("train")
+    assert str(prior.value) == ("the scienceworld environment has no location prior to fit: "
+                                "alfworld, tw-cooking have one")
+    with pytest.raises(ConfigError, match="has no shipped data to rebuild: alfworld, tw-cooking"):
+        science.rebuild("react-examples")

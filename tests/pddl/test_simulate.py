@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from llmdp.bench.scenes import full_problem, load_scene, train_games
 from llmdp.envs.alfworld.domain import type_facts
+from llmdp.envs.alfworld.scenes import full_problem, load_scene, train_games
 from llmdp.errors import PlannerError
 from llmdp.pddl.model import Action, Atom, Problem
 from tests.support.alfred import applicable, apply, parse_goal, satisfied, validate_plan

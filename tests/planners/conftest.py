@@ -14,7 +14,8 @@ from tests.support.alfred import read_problem
 @pytest.fixture(scope="session")
 def saved_problems() -> list[tuple[str, Problem]]:
     files = sorted(SAVED_DIR.glob("*.pddl"))
-    assert files, f"no saved problems in {SAVED_DIR}; run python -m llmdp.bench.scenes"
+    assert files, (f"no saved problems in {SAVED_DIR}; run llmdp data --env alfworld --rebuild "
+                   "planner-problems")
     return [(f.stem, read_problem(f)) for f in files]
 
 

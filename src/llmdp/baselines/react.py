@@ -139,7 +139,7 @@ class ReactAgent:
         except KeyError:
             raise DataError(
                 f"no ReAct examples for task type {task_type!r}: rebuild them with "
-                "`python scripts/build_react_examples.py`"
+                "`llmdp data --env ENV --rebuild react-examples`"
             ) from None
 
     def prompt(self, task_type: str, reset: Reset) -> list[dict[str, str]]:

@@ -79,7 +79,8 @@ def load_problems(folder: Path) -> list[tuple[str, Problem]]:
     files = sorted(folder.glob("*.pddl"))
     if not files:
         raise ConfigError(f"no .pddl problems in {folder}; run from the repository root or pass "
-                          f"--problems (regenerate them with python -m llmdp.bench.scenes)")
+                          "--problems (regenerate them with llmdp data --env alfworld --rebuild "
+                          "planner-problems)")
     return [(f.stem, read_problem(f, DOMAIN)) for f in files]
 
 

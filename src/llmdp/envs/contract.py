@@ -219,6 +219,69 @@ class Environment(ABC):
 
         return ConfigError(f"the {self.name} environment has no {what}: use {instead}")
 
+    # ----- data tools (`llmdp data`, `llmdp prior fit`): the defaults say there is none -----
+
+    #: Shipped data files `llmdp data --rebuild NAME` remakes, each from train games only.
+    rebuilds: tuple[str, ...] = ()
+
+    def describe_data(self, split: str | None, data: str | None = None, settings: str = "",
+                      workers: int | None = None) -> str:
+        """`llmdp data`: make what is missing of ``split`` (if the environment makes its
+        games), and one line saying what the data folder holds."""
+        raise self._no_tool("describe_data", "games to make or check")
+
+    def fit_prior(self, split: str, data: str | None = None, settings: str = "",
+                  out: Path | None = None, *, alpha: float | None = None,
+                  limit: int | None = None, force: bool = False) -> list[str]:
+        """`llmdp prior fit`: the location prior of a split's games (train only, unless
+        ``force``), written to ``out`` (default: the shipped file); the lines to print."""
+        raise self._no_tool("fit_prior", "location prior to fit")
+
+    def show_prior(self, item: str, scene: str | None = None, top: int = 10,
+                   file: str | None = None) -> Any:
+        """`llmdp prior show`: a table of where the prior (``file``, default the shipped one)
+        looks for ``item`` in ``scene`` (comma-separated places; default one of each class)."""
+        raise self._no_tool("show_prior", "location prior to show")
+
+    def rebuild(self, name: str, data: str | None = None, out: Path | None = None,
+                seed: int | None = None) -> list[str]:
+        """`llmdp data --rebuild NAME`: remake one of `rebuilds` (default: over the shipped
+        file) from train games; the lines to print."""
+        from llmdp.errors import ConfigError
+
+        if not self.rebuilds:
+            raise self._no_tool("rebuild", "shipped data to rebuild")
+        raise ConfigError(f"the {self.name} environment rebuilds no {name!r}: choose one of "
+                          f"{', '.join(self.rebuilds)}")
+
+    def _no_tool(self, method: str, what: str) -> Exception:
+        from llmdp.errors import ConfigError
+
+        have = [e.name for e in _environments() if provides(e, method)]
+        which = f"{', '.join(have)} {'has' if len(have) == 1 else 'have'} one" if have else \
+            "no environment has one"
+        return ConfigError(f"the {self.name} environment has no {what}: {which}")
+
+
+def _environments() -> list[Environment]:
+    """Every registered environment that loads (a broken plugin is left out here)."""
+    from llmdp.errors import ConfigError
+    from llmdp.registry import ENVIRONMENTS
+
+    out = []
+    for name in ENVIRONMENTS.names():
+        try:
+            out.append(ENVIRONMENTS.get(name))
+        except ConfigError:
+            continue
+    return out
+
+
+def provides(environment: Environment, method: str) -> bool:
+    """Whether ``environment`` has its own ``method`` (a data tool), not the contract's
+    default that says it has none."""
+    return getattr(type(environment), method, None) is not getattr(Environment, method)
+
 
 def check_env(env: GameEnv, probe_command: str = "look") -> None:
     """Raise AssertionError where `env` breaks the contract the agents rely on."""

@@ -32,7 +32,7 @@ from collections import Counter, defaultdict
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
-from llmdp.errors import DataError
+from llmdp.errors import ConfigError, DataError
 from llmdp.versioned_json import read_versioned_json
 
 FORMAT = "llmdp-location-priors"
@@ -40,6 +40,17 @@ VERSION = 1
 ALPHAS = (0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0)  # smoothing strengths tried at fit time
 FOLDS = 5
 FIX = "rebuild it with `llmdp prior fit --split train`"
+
+
+def check_fit_split(split: str, force: bool, *, is_train: bool) -> None:
+    """Refuse to learn from evaluation games unless told to: a prior fitted on them leaks
+    them into the agent (``force`` is for experiments, never a shipped file)."""
+    if not is_train and not force:
+        raise ConfigError(
+            f"refusing to fit the prior on split {split!r}: its games are for evaluation, and "
+            "a prior fitted on them leaks them into the agent; use --split train, or add "
+            "--force for an experiment (never ship that file)"
+        )
 
 
 @dataclass(frozen=True)

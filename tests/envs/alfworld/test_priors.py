@@ -172,7 +172,8 @@ def test_fit_refuses_evaluation_splits_unless_forced(split: str, tmp_path: Path)
     with pytest.raises(ConfigError, match="--force"):
         run_prior("fit", "--split", split, "--out", str(out))
     assert not out.exists()
-    prior_cli.check_split(split, force=True)  # forcing passes the guard (no games read here)
+    # forcing passes the guard (no games read here)
+    location_prior.check_fit_split(split, force=True, is_train=False)
 
 
 def test_fit_command_writes_a_loadable_file(tmp_path: Path) -> None:

@@ -59,12 +59,12 @@ def test_a_test_split_example_is_refused(tmp_path):
         parse_examples(data)
     path = tmp_path / "examples.json"
     path.write_text(json.dumps(data))
-    with pytest.raises(DataError, match="build_react_examples"):
+    with pytest.raises(DataError, match="--rebuild react-examples"):
         load_examples(path)
 
 
 def test_missing_examples_name_the_rebuild(tmp_path):
-    with pytest.raises(DataError, match="build_react_examples"):
+    with pytest.raises(DataError, match="--rebuild react-examples"):
         load_examples(tmp_path / "nothing.json")
     data = json.loads(examples_path().read_text())
     data["examples"]["heat"] = data["examples"]["heat"][:1]

@@ -4,7 +4,8 @@ The package holds everything that knows ALFWorld's text: the game files and spli
 the TextWorld engine (`engine`, with its memoised internals), the PDDL domain (`domain`,
 `planning`, `simulate`, `grounding`), the observation parser (`observe`), W and B (`world`,
 `world_updates`, `looking`), action <-> command (`commands`, `names`), the offline goals and the
-LLM's prompt (`goals`), the location prior (`priors`) and ReAct's examples (`react_examples`).
+LLM's prompt (`goals`), the location prior (`priors`) and ReAct's examples (`react_examples`);
+`data_tools` fits the prior and rebuilds the shipped files from train games.
 Modules are imported when first needed, so naming the environment costs nothing.
 """
 
@@ -140,6 +141,35 @@ class Alfworld(Environment):
         from llmdp.envs.alfworld.commands import MOVE_TEMPLATE, read_command
 
         return read_command(text, reset.info.get("put_template") or MOVE_TEMPLATE)
+
+    # ----- data tools (`data_tools`) -----
+
+    rebuilds = ("react-examples", "vocabulary", "planner-problems")
+
+    def describe_data(self, split: str | None, data: str | None = None, settings: str = "",
+                      workers: int | None = None) -> str:
+        from llmdp.envs.alfworld.data_tools import describe
+
+        return describe(split, data, settings, workers)
+
+    def fit_prior(self, split: str, data: str | None = None, settings: str = "",
+                  out: Path | None = None, *, alpha: float | None = None,
+                  limit: int | None = None, force: bool = False) -> list[str]:
+        from llmdp.envs.alfworld.data_tools import fit_prior
+
+        return fit_prior(split, data, out, alpha=alpha, limit=limit, force=force)
+
+    def show_prior(self, item: str, scene: str | None = None, top: int = 10,
+                   file: str | None = None) -> Any:
+        from llmdp.envs.alfworld.data_tools import show_prior
+
+        return show_prior(item, scene, top, file)
+
+    def rebuild(self, name: str, data: str | None = None, out: Path | None = None,
+                seed: int | None = None) -> list[str]:
+        from llmdp.envs.alfworld.data_tools import rebuild
+
+        return rebuild(name, data, out, seed)
 
 
 #: The one instance the registry hands out.

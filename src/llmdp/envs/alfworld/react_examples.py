@@ -1,9 +1,9 @@
 """ALFWorld's ReAct examples: two solved training episodes per task type, shipped as package data.
 
-The file (src/llmdp/envs/alfworld/data/react_examples.json) is rebuilt by
-scripts/build_react_examples.py from TRAIN games only, by replaying their expert walkthroughs
-through the real environment; every observation in it is the game's own text. Here it is read,
-checked and turned into chat turns.
+The file (src/llmdp/envs/alfworld/data/react_examples.json) is rebuilt by `llmdp data --env
+alfworld --rebuild react-examples` (`react_build`) from TRAIN games only, by replaying their
+expert walkthroughs through the real environment; every observation in it is the game's own
+text. Here it is read, checked and turned into chat turns.
 """
 
 from __future__ import annotations
@@ -22,7 +22,8 @@ from llmdp.errors import DataError
 TASK_TYPES = ("put", "examine", "clean", "heat", "cool", "puttwo")
 EXAMPLES_PER_TYPE = 2
 EXAMPLES_FILE = "react_examples.json"
-REBUILD = "rebuild it with `python scripts/build_react_examples.py` (train games only)"
+REBUILD = ("rebuild it with `llmdp data --env alfworld --rebuild react-examples` (train games "
+           "only)")
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,4 @@
-"""ALFWorld's receptacle and item classes (from train games, by scripts/build_vocabulary.py)."""
+"""ALFWorld's receptacle and item classes (from train games, `vocabulary_build`)."""
 
 from __future__ import annotations
 

@@ -96,6 +96,21 @@ class ScienceWorld(Environment):
     def offline_goal(self, task: str) -> str:
         raise self._not_yet()
 
+    def describe_data(self, split: str | None, data: str | None = None, settings: str = "",
+                      workers: int | None = None) -> str:
+        """Nothing to make or download: the simulator makes each game; count the splits'."""
+        from llmdp.errors import ConfigError
+
+        if workers is not None:
+            raise ConfigError("ScienceWorld's games are made by its simulator when played, not "
+                              "ahead of time: drop --workers")
+        folder = self.data_folder(data)
+        counts = {name: len(self.list_games(name, data, settings))
+                  for name in ([split] if split else self.splits)}
+        listed = ", ".join(f"{name} {n} games" for name, n in counts.items())
+        return (f"scienceworld: games are made by the simulator ({folder}) when played, "
+                f"nothing to make; {listed}")
+
     def _not_yet(self) -> Exception:
         from llmdp.errors import ConfigError
 

@@ -6,7 +6,8 @@ engine plays the .z8 (`engine`); the package also holds the PDDL domain (`domain
 observation parser (`observe`), W and B for a house not known at the start (`world`,
 `house_map`, `world_updates`, `world_looks`, `problem`, `recipe_goal`), action <-> command
 (`commands`), the offline recipe reader and the LLM's prompt (`goals`), the location prior
-(`priors`) and ReAct's example (`react_examples`). The agent acts only on what the game says.
+(`priors`) and ReAct's example (`react_examples`); `data_tools` makes splits ahead of time, fits
+the prior and rebuilds the example from train seeds. The agent acts only on what the game says.
 """
 
 from __future__ import annotations
@@ -149,6 +150,29 @@ class TwCooking(Environment):
         from llmdp.envs.tw_cooking.react_examples import read_command
 
         return read_command(text)
+
+    # ----- data tools (`data_tools`) -----
+
+    rebuilds = ("react-examples",)
+
+    def describe_data(self, split: str | None, data: str | None = None, settings: str = "",
+                      workers: int | None = None) -> str:
+        from llmdp.envs.tw_cooking.data_tools import describe
+
+        return describe(split, data, settings, workers)
+
+    def fit_prior(self, split: str, data: str | None = None, settings: str = "",
+                  out: Path | None = None, *, alpha: float | None = None,
+                  limit: int | None = None, force: bool = False) -> list[str]:
+        from llmdp.envs.tw_cooking.data_tools import fit_prior
+
+        return fit_prior(split, data, settings, out, limit=limit, force=force)
+
+    def rebuild(self, name: str, data: str | None = None, out: Path | None = None,
+                seed: int | None = None) -> list[str]:
+        from llmdp.envs.tw_cooking.data_tools import rebuild
+
+        return rebuild(name, data, out, seed)
 
 
 #: The one instance the registry hands out.

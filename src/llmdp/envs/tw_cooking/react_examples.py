@@ -1,9 +1,9 @@
 """ReAct on CookingWorld: one worked example (a train game's walkthrough), and command reading.
 
-The example file (``envs/tw_cooking/data/react_examples.json``) is rebuilt by
-``scripts/build_cooking_react_examples.py`` from a TRAIN seed, by replaying the generator's own
-walkthrough through the real game with a few thoughts added; every observation in it is the
-game's text. As in the anchor's setup, the same single example serves every task type.
+The example file (``envs/tw_cooking/data/react_examples.json``) is rebuilt by ``llmdp data
+--env tw-cooking --rebuild react-examples`` (`react_build`) from a TRAIN seed, by replaying the
+generator's own walkthrough through the real game with a few thoughts added; every observation
+in it is the game's text. As in the anchor's setup, the same single example serves every task type.
 """
 
 from __future__ import annotations
@@ -19,7 +19,8 @@ from llmdp.baselines.react_format import THINK_PREFIX, THINK_REPLY
 from llmdp.errors import DataError
 
 FILE_NAME = "react_examples.json"
-REBUILD = "rebuild it with `python scripts/build_cooking_react_examples.py` (train seeds only)"
+REBUILD = ("rebuild it with `llmdp data --env tw-cooking --rebuild react-examples` (train seeds "
+           "only)")
 VERBS = frozenset({"go", "north", "south", "east", "west", "open", "close", "take", "drop",
                    "put", "insert", "examine", "read", "slice", "dice", "chop", "cook",
                    "prepare", "eat", "inventory", "look"})

@@ -1,4 +1,4 @@
-"""Rebuild envs/alfworld/data/react_examples.json: ReAct's two worked examples per task type.
+"""Build envs/alfworld/data/react_examples.json: ReAct's two worked examples per task type.
 
 Only TRAIN games are used (json_2.1.1/train), never an evaluation split. Each example is a
 real episode: the game's expert walkthrough replayed through the ALFWorld engine, with short
@@ -8,28 +8,26 @@ visits up to two receptacles that do not hold the object (opening them if closed
 random from the scene with a fixed seed. Every observation in the file is the engine's text,
 and every example is checked to end in a won game.
 
-    ALFWORLD_DATA=../shared/alfworld python scripts/build_react_examples.py [--seed 0]
+    llmdp data --env alfworld --rebuild react-examples [--seed 0] [--data DIR] [--out FILE]
 """
 
 from __future__ import annotations
 
-import argparse
 import json
 import random
 import re
-import sys
-from pathlib import Path
 
 from llmdp.baselines.react_format import THINK_REPLY
 from llmdp.envs.alfworld.engine import AlfworldEnv
-from llmdp.envs.alfworld.games import Game, list_games, read_game_file
+from llmdp.envs.alfworld.games import Game, list_games, read_game_file, resolve_data_dir
 from llmdp.envs.alfworld.observe import NOTHING_HAPPENS, parse_scene
 from llmdp.envs.alfworld.react_examples import EXAMPLES_PER_TYPE, TASK_TYPES
 from llmdp.envs.alfworld.vocabulary import class_of, openable_types
 from llmdp.envs.contract import Step
+from llmdp.errors import DataError
 
-OUT = (Path(__file__).resolve().parents[1] / "src" / "llmdp" / "envs" / "alfworld" / "data"
-       / "react_examples.json")
+#: The shipped file's provenance line, kept as it was built.
+BUILT_BY = "scripts/build_react_examples.py"
 MAX_RECEPTACLES = 30  # smaller scenes keep the two examples, sent with every call, short
 MAX_DECOYS = 2
 MAX_ATTEMPTS = 6  # resets per game while looking for receptacles that really lack the object
@@ -240,52 +238,58 @@ def build_one(game: Game, rng: random.Random) -> dict | None:
     return example
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--data", default=None, help="ALFWorld data folder (else ALFWORLD_DATA)")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--out", type=Path, default=OUT)
-    args = parser.parse_args()
-    games = list_games("train", args.data)
+def build(data: str | None = None, seed: int = 0) -> tuple[dict, list[str]]:
+    """The examples file's content, from the train games of ``data``, and what was chosen."""
+    games = list_games("train", data)
     examples: dict[str, list[dict]] = {}
+    log: list[str] = []
     for task_type in TASK_TYPES:
-        rng = random.Random(f"{args.seed}:{task_type}")
-        pool = [g for g in games if g.task_type == task_type]
-        rng.shuffle(pool)
-        if task_type == "examine":
-            # Prefer walkthroughs that take the object before using the lamp: the usual order.
-            pool.sort(key=lambda g: _uses_before_take(g))
-        chosen: list[dict] = []
-        for game in pool:
-            assert game.split == "train", game.name  # never an evaluation game
-            if any(scene_of_name(game.name) == scene_of_name(c["game"]) for c in chosen):
-                continue
-            if any(game.name.split("-")[1] == c["game"].split("-")[1] for c in chosen):
-                continue  # another object class
-            example = build_one(game, rng)
-            if example is None:
-                continue
-            chosen.append(example)
-            print(f"{task_type}: {game.name} ({len(example['turns'])} turns, decoys "
-                  f"{example['decoys']})", file=sys.stderr)
-            if len(chosen) == EXAMPLES_PER_TYPE:
-                break
+        chosen = choose(games, task_type, random.Random(f"{seed}:{task_type}"), log)
         if len(chosen) < EXAMPLES_PER_TYPE:
-            print(f"only {len(chosen)} examples for {task_type}", file=sys.stderr)
-            return 1
+            raise DataError(f"only {len(chosen)} examples for {task_type} in the train games "
+                            f"of {resolve_data_dir(data)}: not enough to rebuild the file")
         examples[task_type] = chosen
     payload = {
         "version": 1,
-        "built_by": "scripts/build_react_examples.py",
-        "seed": args.seed,
+        "built_by": BUILT_BY,
+        "seed": seed,
         "split": "train",
         "think_reply": THINK_REPLY,
         "examples": examples,
     }
-    args.out.write_text(json.dumps(payload, indent=1, ensure_ascii=False) + "\n",
-                        encoding="utf-8")
-    print(f"wrote {args.out}", file=sys.stderr)
-    return 0
+    return payload, log
+
+
+def choose(games: list[Game], task_type: str, rng: random.Random, log: list[str]) -> list[dict]:
+    """Up to `EXAMPLES_PER_TYPE` examples of one task type, each in another room and with
+    another object class."""
+    pool = [g for g in games if g.task_type == task_type]
+    rng.shuffle(pool)
+    if task_type == "examine":
+        # Prefer walkthroughs that take the object before using the lamp: the usual order.
+        pool.sort(key=lambda g: _uses_before_take(g))
+    chosen: list[dict] = []
+    for game in pool:
+        if game.split != "train":
+            raise DataError(f"{game.name} is no train game: examples come from train only")
+        if any(scene_of_name(game.name) == scene_of_name(c["game"]) for c in chosen):
+            continue
+        if any(game.name.split("-")[1] == c["game"].split("-")[1] for c in chosen):
+            continue  # another object class
+        example = build_one(game, rng)
+        if example is None:
+            continue
+        chosen.append(example)
+        log.append(f"{task_type}: {game.name} ({len(example['turns'])} turns, decoys "
+                   f"{example['decoys']})")
+        if len(chosen) == EXAMPLES_PER_TYPE:
+            break
+    return chosen
+
+
+def to_json(payload: dict) -> str:
+    """The file's text, as shipped."""
+    return json.dumps(payload, indent=1, ensure_ascii=False) + "\n"
 
 
 def scene_of_name(name: str) -> str:
@@ -299,6 +303,3 @@ def _uses_before_take(game: Game) -> bool:
     takes = [i for i, c in enumerate(walkthrough) if c.startswith("take ")]
     return bool(uses and takes and uses[0] < takes[0])
 
-
-if __name__ == "__main__":
-    raise SystemExit(main())

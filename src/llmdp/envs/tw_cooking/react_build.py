@@ -1,24 +1,24 @@
-"""Rebuild envs/tw_cooking/data/react_examples.json: ReAct's worked example for CookingWorld.
+"""Build envs/tw_cooking/data/react_examples.json: ReAct's worked example for CookingWorld.
 
 The example is a TRAIN seed of the hardest setting (10001 by default) played by its own
 walkthrough through the real game, every observation the game's text, with a few thoughts
 where a player would think (after the intro, after reading the recipe, before preparing the
 meal). One example, as in the anchor's setup.
 
-    python scripts/build_cooking_react_examples.py [--seed 10001] [--data DIR]
+    llmdp data --env tw-cooking --rebuild react-examples [--seed 10001] [--data DIR] [--out FILE]
 """
 
 from __future__ import annotations
 
-import argparse
 import json
-from pathlib import Path
 
 from llmdp.envs.tw_cooking import ENVIRONMENT
-from llmdp.envs.tw_cooking.react_examples import FILE_NAME
+from llmdp.envs.tw_cooking.settings import SPLITS
+from llmdp.errors import ConfigError, DataError
 
-OUT = (Path(__file__).resolve().parents[1] / "src" / "llmdp" / "envs" / "tw_cooking" / "data"
-       / FILE_NAME)
+SEED = 10001  # the first train seed
+#: The shipped file's provenance line, as it was built.
+BUILT_BY = "scripts/build_cooking_react_examples.py"
 THOUGHTS = {
     0: "I need the cookbook, in the kitchen. First I check what I carry, then I find the kitchen.",
     "examine cookbook": "The recipe says which ingredients to fetch and how to cut and cook each. "
@@ -28,6 +28,7 @@ THOUGHTS = {
 
 
 def build(seed: int, data: str | None) -> dict:
+    """One example: the seed's game played by its walkthrough, with the thoughts above."""
     (game,) = ENVIRONMENT.list_games(f"seeds:{seed}", data)
     env = ENVIRONMENT.make(game)
     try:
@@ -43,27 +44,20 @@ def build(seed: int, data: str | None) -> dict:
             if step.done:
                 break
         if not step.won:
-            raise SystemExit(f"the walkthrough of {game.name} did not win: not an example")
+            raise DataError(f"the walkthrough of {game.name} did not win: not an example")
     finally:
         env.close()
     return {"game": f"train/{game.name}", "opening": start.text.strip(), "turns": turns}
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seed", type=int, default=10001, help="a train seed (10001-10500)")
-    parser.add_argument("--data", default=None)
-    parser.add_argument("--out", type=Path, default=OUT)
-    args = parser.parse_args()
-    if not 10001 <= args.seed <= 10500:
-        parser.error("the example must come from a train seed (10001-10500)")
-    data = {"built_by": "scripts/build_cooking_react_examples.py",
-            "examples": [build(args.seed, args.data)]}
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
-    print(f"wrote {args.out}")
-    return 0
+def build_file(seed: int, data: str | None) -> dict:
+    """The examples file's content: one example, from train seed ``seed``."""
+    if seed not in SPLITS["train"]:
+        raise ConfigError(f"the example must come from a train seed ({SPLITS['train'].start}-"
+                          f"{SPLITS['train'].stop - 1}), not {seed}")
+    return {"built_by": BUILT_BY, "examples": [build(seed, data)]}
 
 
-if __name__ == "__main__":
-    raise SystemExit(main())
+def to_json(payload: dict) -> str:
+    """The file's text, as shipped."""
+    return json.dumps(payload, indent=1) + "\n"

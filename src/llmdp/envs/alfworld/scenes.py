@@ -5,14 +5,12 @@ way the text engine names things (``cabinet 3`` -> ``cabinet_3``, alfworld's Dem
 Problems are what the agent would plan on mid-episode: the receptacles, what it has seen so
 far, unseen goal objects placed at sampled receptacles, and the paper's goal for the task type.
 
-    python -m llmdp.bench.scenes [--data DIR] [--out benchmarks/planner_problems]
+    llmdp data --env alfworld --rebuild planner-problems [--data DIR] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
 import json
-import os
 import random
 import re
 from collections import Counter
@@ -250,19 +248,3 @@ def write_problems(out_dir: Path, problems: list[tuple[str, str, Problem]]) -> N
         old.unlink()
     for stem, note, problem in problems:
         (out_dir / f"{stem}.pddl").write_text(f"; {note}\n{problem_text(problem, DOMAIN)}")
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Regenerate the saved benchmark problems from the train split."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--data", default=os.environ.get("ALFWORLD_DATA", "../shared/alfworld"))
-    parser.add_argument("--out", default="benchmarks/planner_problems")
-    args = parser.parse_args(argv)
-    problems = benchmark_problems(Path(args.data))
-    write_problems(Path(args.out), problems)
-    print(f"wrote {len(problems)} problems to {args.out}")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -1,0 +1,35 @@
+"""`llmdp prior fit`: dispatched to the chosen environment; train games only unless forced."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from llmdp.cli import main
+from llmdp.envs.tw_cooking.priors import CookingPrior
+from tests.envs.tw_cooking.small_games import SPLIT, data_root
+
+
+def run(capsys, *args: str) -> tuple[int, str, str]:
+    code = main(["prior", "fit", *args])
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_an_environment_without_a_prior_says_which_have_one(capsys) -> None:
+    code, _, err = run(capsys, "--env", "scienceworld")
+    assert code == 2 and err.strip().splitlines() == [
+        "llmdp: error: the scienceworld environment has no location prior to fit: alfworld, "
+        "tw-cooking have one"], err
+
+
+def test_tw_cooking_refuses_test_seeds_unless_forced(capsys, tmp_path: Path) -> None:
+    out_file = tmp_path / "priors.json"
+    args = ("--env", "tw-cooking", "--settings", "small", "--split", SPLIT,
+            "--data", str(data_root()), "--out", str(out_file))
+    code, _, err = run(capsys, *args)
+    assert code == 2 and "refusing to fit the prior on split 'seeds:1-2'" in err
+    assert not out_file.exists()
+    code, out, _ = run(capsys, *args, "--force")
+    assert code == 0 and f"from 2 {SPLIT} games" in out.replace("\n", "")
+    prior = CookingPrior.from_json(out_file.read_text())
+    assert prior.counts
