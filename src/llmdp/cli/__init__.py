@@ -25,7 +25,7 @@ HELP = {
     "paper": "the paper's Table 1 (LLM-DP, LLM-DP-random, ReAct) over seeds on your endpoint",
     "prior": "fit the location prior on train games, or show what it believes",
     "bench": "speed benchmarks: planner paths, or env vs agent and workers",
-    "data": "make an environment's games ahead of time (tw-cooking), or check them (alfworld)",
+    "data": "make or check an environment's games, or rebuild its shipped data (--rebuild)",
     "list": "what there is: environments (splits, sizes), samplers, selectors, agents, ...",
 }
 

@@ -30,7 +30,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--preset", default=None, metavar="NAME",
                        help="the games' settings preset, for an environment that has them "
-                            "(`llmdp eval --help`, --settings)")
+                            "(as --settings; default: the environment's default preset)")
     group.add_argument("--settings", default=None, metavar="SPEC",
                        help="the games' settings: a preset name or the environment's own "
                             "options (default: its default preset)")
