@@ -26,7 +26,7 @@ from llmdp.envs.alfworld.vocabulary import class_of, openable_types
 from llmdp.envs.contract import Step
 from llmdp.errors import DataError
 
-#: The shipped file's provenance line, kept as it was built.
+#: The shipped file's "built_by" line as committed (a rebuild gives back its bytes).
 BUILT_BY = "scripts/build_react_examples.py"
 MAX_RECEPTACLES = 30  # smaller scenes keep the two examples, sent with every call, short
 MAX_DECOYS = 2

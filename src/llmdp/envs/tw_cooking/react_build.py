@@ -17,7 +17,7 @@ from llmdp.envs.tw_cooking.settings import SPLITS
 from llmdp.errors import ConfigError, DataError
 
 SEED = 10001  # the first train seed
-#: The shipped file's provenance line, as it was built.
+#: The shipped file's "built_by" line as committed (a rebuild gives back its bytes).
 BUILT_BY = "scripts/build_cooking_react_examples.py"
 THOUGHTS = {
     0: "I need the cookbook, in the kitchen. First I check what I carry, then I find the kitchen.",
