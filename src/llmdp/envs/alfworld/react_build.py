@@ -26,8 +26,8 @@ from llmdp.envs.alfworld.vocabulary import class_of, openable_types
 from llmdp.envs.contract import Step
 from llmdp.errors import DataError
 
-#: The shipped file's "built_by" line as committed (a rebuild gives back its bytes).
-BUILT_BY = "scripts/build_react_examples.py"
+#: The command that rebuilds the shipped file, as its "built_by" line says.
+BUILT_BY = "llmdp data --env alfworld --rebuild react-examples"
 MAX_RECEPTACLES = 30  # smaller scenes keep the two examples, sent with every call, short
 MAX_DECOYS = 2
 MAX_ATTEMPTS = 6  # resets per game while looking for receptacles that really lack the object

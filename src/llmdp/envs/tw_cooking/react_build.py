@@ -17,8 +17,8 @@ from llmdp.envs.tw_cooking.settings import SPLITS
 from llmdp.errors import ConfigError, DataError
 
 SEED = 10001  # the first train seed
-#: The shipped file's "built_by" line as committed (a rebuild gives back its bytes).
-BUILT_BY = "scripts/build_cooking_react_examples.py"
+#: The command that rebuilds the shipped file, as its "built_by" line says.
+BUILT_BY = "llmdp data --env tw-cooking --rebuild react-examples"
 THOUGHTS = {
     0: "I need the cookbook, in the kitchen. First I check what I carry, then I find the kitchen.",
     "examine cookbook": "The recipe says which ingredients to fetch and how to cut and cook each. "
