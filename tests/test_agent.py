@@ -29,6 +29,7 @@ from llmdp.language.base import GoalAnswer
 from llmdp.language.offline import OfflineLanguage
 from llmdp.pddl.goal import parse_goal
 from llmdp.planners.base import PlanResult, PlanStatus
+from llmdp.printable import clip
 from llmdp.sampling.prior import PriorSampler
 from llmdp.selection.expected import ExpectedStepsSelector
 from llmdp.selection.shortest import ShortestPlanSelector
@@ -601,14 +602,15 @@ def test_a_long_error_is_cut_to_one_line_of_300_characters(pool, game) -> None:
 
     class Fails(PriorSampler):
         def sample(self, beliefs, n, rng):
-            raise LLMDPError("x" * 400 + "\nsecond line")
+            raise LLMDPError("x" * 1000 + "y\nsecond line")
 
     player = LLMDPAgent(ENVIRONMENT, OfflineLanguage(ENVIRONMENT),
                         Fails(ENVIRONMENT.location_prior()), ExpectedStepsSelector(),
                         solve_all=Planner(pool), n=N)
     with ENVIRONMENT.make(game) as env:
         episode = player.run(env, random.Random(1))
-    assert episode.error == ("LLMDPError: " + "x" * 400)[:300]
+    assert episode.error == clip("LLMDPError: " + "x" * 1000 + "y")
+    assert len(episode.error) == 600 and episode.error.endswith("xy")
 
 
 def test_a_language_error_without_token_counts_costs_nothing(pool, game) -> None:

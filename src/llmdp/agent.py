@@ -21,6 +21,7 @@ from llmdp.language.base import GoalAnswer, LanguageModel
 from llmdp.pddl.goal import Goal, parse_goal
 from llmdp.pddl.model import Action, Problem
 from llmdp.planners.base import PlanResult
+from llmdp.printable import clip
 from llmdp.sampling.base import BeliefSampler
 from llmdp.sampling.uniform import RandomSampler
 from llmdp.selection.base import ActionSelector, Choice, SelectionContext
@@ -85,7 +86,7 @@ class LLMDPAgent:
             episode.count(calls)
             if calls:
                 episode.trace.append(Pending(llm_calls=calls))
-            episode.error = f"{type(exc).__name__}: {exc}".splitlines()[0][:300]
+            episode.error = clip(f"{type(exc).__name__}: {exc}".splitlines()[0])
         return episode
 
     def _loop(self, env: GameEnv, position: Position, rng: random.Random,

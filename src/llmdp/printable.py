@@ -29,3 +29,14 @@ def printable(text: str, *, lines: bool = True) -> str:
         return text
     text = _CONTROL.sub("", _SEQUENCE.sub("", text))
     return text if lines else _LINE_BREAKS.sub(" ", text)
+
+
+def clip(text: str, limit: int = 600) -> str:
+    """``text`` cut to at most ``limit`` characters by dropping its middle: a reason names a
+    path early and says what is wrong and the fix late, so a long path must not push those
+    out of an error line."""
+    if len(text) <= limit:
+        return text
+    head = limit // 4
+    tail = limit - head - 5
+    return f"{text[:head]} ... {text[-tail:]}"

@@ -84,3 +84,18 @@ def test_ctrl_c_writes_the_partial_summary_and_raises_keyboard_interrupt(
         llmdp.evaluate(**_options(out), quiet=True)
     summary = Summary.read(out)
     assert summary.status == "interrupted" and summary.games.finished == 1
+
+
+def test_scores_reasoning_repairs_and_cost_survive_the_typed_view(tmp_path: Path) -> None:
+    """What ScienceWorld's scores and a priced reasoning model add to summary.json is in the
+    typed summary too, and written back the same."""
+
+    out = tmp_path / "run"
+    data = llmdp.evaluate(split="valid_train", limit=1, out=str(out), quiet=True).to_dict()
+    data = {**data, "score": {t: (50.0 if t == "overall" else None) for t in data["episodes"]},
+            "tokens": {**data["tokens"], "reasoning": 7}, "goal_repairs": 2,
+            "cost": {"total": 0.1, "per_episode": 0.1, "price_in": 1.0, "price_out": 2.0}}
+    typed = Summary.from_dict(data)
+    assert typed.to_dict() == data
+    assert typed.overall.score == 50.0 and typed.tokens.reasoning == 7
+    assert typed.goal_repairs == 2 and typed.cost["total"] == 0.1

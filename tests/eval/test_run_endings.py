@@ -66,8 +66,10 @@ class LosesTheLast(LocalExecutor):
 
 
 def _console(colour: bool = False) -> tuple[Console, io.StringIO]:
+    """A terminal's console whose lines are never wrapped, so that no assertion depends on
+    how long the temporary folder's path is."""
     text = io.StringIO()
-    return Console(file=text, force_terminal=True, width=160,
+    return Console(file=text, force_terminal=True, width=160, soft_wrap=True,
                    color_system="standard" if colour else None), text
 
 

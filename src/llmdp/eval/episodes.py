@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 from llmdp.envs.contract import Environment, Game
 from llmdp.episode import EpisodeEnd, EpisodeStart, Record, failed_trace
 from llmdp.eval.records import EpisodeResult
+from llmdp.printable import clip
 
 if TYPE_CHECKING:
     from llmdp.build import Agent
@@ -50,7 +51,7 @@ def play_episode(agent: Agent, environment: Environment, game: Game,
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # contained to this episode, with its reason
-        reason = f"{type(exc).__name__}: {exc}".splitlines()[0][:300]
+        reason = clip(f"{type(exc).__name__}: {exc}".splitlines()[0])
         return failed_result(game, config, reason, round(time.perf_counter() - start, 3),
                              traceback.format_exc(limit=5))
     finally:

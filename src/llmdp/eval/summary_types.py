@@ -26,6 +26,7 @@ class TaskFigures:
     won: int
     success: float | None  # None without episodes
     steps: float | None  # mean actions over won episodes; None without a win
+    score: float | None = None  # the mean final game score, where the game keeps one
 
 
 @dataclass(frozen=True)
@@ -42,12 +43,13 @@ class Games:
 
 @dataclass(frozen=True)
 class Tokens:
-    """LLM tokens spent (prompt + completion)."""
+    """LLM tokens spent (prompt + completion; reasoning is part of completion)."""
 
     total: int
     prompt: int
     completion: int
     per_episode: float | None
+    reasoning: int = 0
 
 
 @dataclass(frozen=True)
@@ -84,6 +86,9 @@ class Summary:
     wall_s: WallTimes
     provenance: dict[str, Any] | None
     config: dict[str, Any]
+    scored: bool = False  # whether the games keep a score (then `TaskFigures.score`)
+    goal_repairs: int = 0  # invalid goals sent back to the LLM once
+    cost: dict[str, Any] | None = None  # at the prices given (--price-in/--price-out)
 
     @property
     def overall(self) -> TaskFigures:
@@ -112,9 +117,13 @@ class Summary:
             "won": {t: f.won for t, f in tasks},
             "success": {t: f.success for t, f in tasks},
             "steps": {t: f.steps for t, f in tasks},
+            "score": {t: f.score for t, f in tasks} if self.scored else None,
             "tokens": {"total": self.tokens.total, "prompt": self.tokens.prompt,
                        "completion": self.tokens.completion,
+                       "reasoning": self.tokens.reasoning,
                        "per_episode": self.tokens.per_episode},
+            "goal_repairs": self.goal_repairs,
+            "cost": self.cost,
             "errors": {"total": self.errors.total, "failures": self.errors.failures,
                        "by_kind": dict(self.errors.by_kind)},
             "wall_s": {"run": self.wall_s.run, "episodes": self.wall_s.episodes,
@@ -129,8 +138,10 @@ class Summary:
         try:
             games, tokens, errors, wall = (data["games"], data["tokens"], data["errors"],
                                            data["wall_s"])
+            scores = data.get("score")
             tasks = {t: TaskFigures(data["episodes"][t], data["won"][t], data["success"][t],
-                                    data["steps"][t]) for t in data["episodes"]}
+                                    data["steps"][t], scores[t] if scores else None)
+                     for t in data["episodes"]}
             return cls(
                 format=data["format"], run=data["run"], label=data["label"],
                 status=data["status"], seed=data["seed"],
@@ -138,10 +149,12 @@ class Summary:
                             **{k: games[k] for k in _GAMES_STORED if k in games}),
                 tasks=tasks,
                 tokens=Tokens(tokens["total"], tokens["prompt"], tokens["completion"],
-                              tokens["per_episode"]),
+                              tokens["per_episode"], tokens.get("reasoning", 0)),
                 errors=Errors(errors["total"], errors["failures"], dict(errors["by_kind"])),
                 wall_s=WallTimes(wall["run"], wall["episodes"], wall["planner"]),
-                provenance=data["provenance"], config=dict(data["config"]))
+                provenance=data["provenance"], config=dict(data["config"]),
+                scored=scores is not None, goal_repairs=data.get("goal_repairs", 0),
+                cost=data.get("cost"))
         except (KeyError, TypeError) as exc:
             raise DataError(f"a summary lacks {exc} or has the wrong shape: re-run `llmdp eval` "
                             "on its run folder to write it again") from None

@@ -19,6 +19,7 @@ from llmdp.envs.alfworld.observe import NOTHING_HAPPENS, split_intro
 from llmdp.envs.contract import Reset, Step
 from llmdp.envs.engine_base import EngineBase
 from llmdp.errors import DataError
+from llmdp.printable import clip
 
 DEFAULT_STEP_LIMIT = STEP_LIMIT
 
@@ -59,7 +60,7 @@ class AlfworldEnv(EngineBase):
             with redirect_stdout(io.StringIO()):
                 return load()
         except (Exception, SystemExit) as exc:
-            detail = " ".join(f"{type(exc).__name__}: {exc}".split())[:300]
+            detail = clip(" ".join(f"{type(exc).__name__}: {exc}".split()))
             raise DataError(f"game file {self.game.path} failed to load in TextWorld "
                             f"({detail}); restore it from the ALFWorld data") from None
 

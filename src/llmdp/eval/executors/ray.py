@@ -30,6 +30,7 @@ from llmdp.eval.executors.base import Executor, OnResult, plain
 from llmdp.eval.records import EpisodeResult
 from llmdp.numbers import is_whole_number
 from llmdp.planners._lapkt import silence_stdout_for_good  # loads no native code
+from llmdp.printable import clip
 from llmdp.registry import ENVIRONMENTS
 
 MAX_FAILED_STARTS = 3
@@ -256,4 +257,4 @@ def _failed(game: Game, config: RunConfig, what: str, exc: Exception):
 def _last_line(exc: Exception) -> str:
     """Ray's messages end with the cause (after a traceback); that line says the most."""
     lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
-    return lines[-1][:300] if lines else type(exc).__name__
+    return clip(lines[-1]) if lines else type(exc).__name__
