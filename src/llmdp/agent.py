@@ -81,10 +81,10 @@ class LLMDPAgent:
         try:
             self._loop(env, position, rng, episode)
         except LLMDPError as exc:  # e.g. the LLM sampler's endpoint gave up: keep what was spent
-            calls = self.sampler.drain_calls()
-            episode.count(calls)
-            if calls:
-                episode.trace.append(Pending(llm_calls=calls))
+            pending = Pending()
+            episode.add_calls(pending, self.sampler.drain_calls())
+            if pending.llm_calls:
+                episode.trace.append(pending)
             episode.error = f"{type(exc).__name__}: {exc}".splitlines()[0][:300]
         return episode
 
@@ -154,10 +154,8 @@ class LLMDPAgent:
         except LLMDPError as exc:
             episode.error = f"goal: {exc}"
             return False
-        calls = goal_calls(answer)
-        episode.count(calls)
+        episode.add_calls(record, goal_calls(answer))
         episode.goal = record.goal = answer.goal_text
-        record.add_calls(calls)
         try:
             goal = parse_goal(answer.goal_text, self.environment.domain)
         except GoalError as exc:
@@ -170,14 +168,11 @@ class LLMDPAgent:
 
     def _goal(self, task: str, episode: Episode) -> Goal:
         answer = self.language.goal(task)
-        calls = goal_calls(answer)
-        episode.count(calls)
         episode.goal = answer.goal_text
         start = episode.trace[0]
         assert isinstance(start, EpisodeStart)
+        episode.add_calls(start, goal_calls(answer))
         start.goal = answer.goal_text
-        if calls:
-            start.llm_calls = calls
         try:
             return parse_goal(answer.goal_text, self.environment.domain)
         except GoalError as exc:
@@ -189,9 +184,7 @@ class LLMDPAgent:
         record.replanned = True
         record.beliefs = {obj: len(cands) for obj, cands in beliefs.items()}
         worlds = self.sampler.sample(beliefs, self.n, rng)
-        calls = self.sampler.drain_calls()
-        episode.count(calls)
-        record.add_calls(calls)
+        episode.add_calls(record, self.sampler.drain_calls())
         choice = self._plan_worlds(world, goal, worlds, episode, record)
         if choice is None and self.fallback and beliefs:  # the paper's random fallback, once
             worlds = self._random.sample(beliefs, self.n, rng)
@@ -225,10 +218,9 @@ def _count_failed_goal(exc: LLMDPError, episode: Episode) -> None:
         return
     call = LLMCall("goal", prompt, completion,
                    reasoning_tokens=getattr(exc, "reasoning_tokens", 0))
-    episode.count([call])
     start = episode.trace[0]
     assert isinstance(start, EpisodeStart)
-    start.llm_calls = [*(start.llm_calls or []), call]
+    episode.add_calls(start, [call])
 
 
 def goal_calls(answer: GoalAnswer) -> list[LLMCall]:

@@ -135,10 +135,6 @@ class StepRecord(Record):
     pddl_action: str | None = None
     observation: str | None = None
 
-    def add_calls(self, calls: list[LLMCall]) -> None:
-        if calls:
-            self.llm_calls = [*(self.llm_calls or []), *calls]
-
     def to_dict(self) -> dict[str, Any]:
         out = super().to_dict()
         if self.plans is not None:
@@ -213,6 +209,14 @@ class Episode:
     def trace_dicts(self) -> list[dict[str, Any]]:
         """The trace as the JSON objects of its file."""
         return [r.to_dict() for r in self.trace]
+
+    def add_calls(self, record: EpisodeStart | StepRecord | Pending,
+                  calls: list[LLMCall]) -> None:
+        """Put calls on the trace record they belong to and add their tokens to the episode's:
+        the one place the planning agent's totals are counted."""
+        if calls:
+            record.llm_calls = [*(record.llm_calls or []), *calls]
+            self.count(calls)
 
     def count(self, calls: list[LLMCall]) -> None:
         """Add calls' tokens to the episode's."""
