@@ -111,3 +111,22 @@ def test_clashes_and_bad_names_are_left_out_with_one_warning_each(site, capsys) 
     table.names()
     _samplers().names()  # a worker process inherits what its parent said
     assert capsys.readouterr().err == ""  # said once
+
+
+def test_the_domains_are_the_environments_own_under_their_pddl_names() -> None:
+    stated = {}
+    for name in registry.ENVIRONMENTS.built_in:
+        stated.update(registry.ENVIRONMENTS.get(name).domains)
+    assert stated and dict(registry.DOMAINS) == stated
+    for pddl_name in stated:
+        assert registry.DOMAINS.get(pddl_name).name == pddl_name
+
+
+def test_the_default_environment_is_the_first_registered_and_its_folders_have_no_prefix() -> None:
+    from llmdp.config import RunConfig
+
+    first, other = registry.ENVIRONMENTS.built_in[:2]
+    assert registry.DEFAULT_ENVIRONMENT == first == RunConfig().env
+    name = "s-offline-prior-expected-n3-s1"
+    assert RunConfig(env=first, split="s", language="offline").out == f"runs/{name}"
+    assert RunConfig(env=other, split="s", language="offline").out == f"runs/{other}-{name}"

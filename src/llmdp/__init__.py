@@ -40,11 +40,12 @@ _LAZY = {
 __all__ = ["__version__", "environment", *_LAZY]
 
 
-def environment(name: str = "alfworld") -> Environment:
-    """The environment registered under ``name`` (`llmdp.registry.ENVIRONMENTS`)."""
-    from llmdp.registry import ENVIRONMENTS
+def environment(name: str | None = None) -> Environment:
+    """The environment registered under ``name`` (`llmdp.registry.ENVIRONMENTS`; default:
+    the default one, `llmdp.registry.DEFAULT_ENVIRONMENT`)."""
+    from llmdp.registry import DEFAULT_ENVIRONMENT, ENVIRONMENTS
 
-    return ENVIRONMENTS.get(name)
+    return ENVIRONMENTS.get(name or DEFAULT_ENVIRONMENT)
 
 
 def __dir__() -> list[str]:

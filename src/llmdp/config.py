@@ -11,18 +11,22 @@ through `read_config`, which turns any damage into one error line.
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import math
 import os
+import re
 from collections.abc import Iterable
 from dataclasses import MISSING, asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
+from llmdp import registry
 from llmdp.errors import ConfigError, LLMDPError, UnsafeFileError
 from llmdp.files import read_plain_file
 from llmdp.llm.client import DEFAULT_TIMEOUT_S as LLM_TIMEOUT_S
 from llmdp.llm.client import MAX_TIMEOUT_S as LLM_MAX_TIMEOUT_S
+from llmdp.needs import LLM, endpoint_configured, part_needs
 from llmdp.planners.base import DEFAULT_TIMEOUT_S
 from llmdp.redact import public_url, scrub
 
@@ -39,16 +43,14 @@ class RunConfig:
     out: str = option("", "run folder (default: runs/<split>-<language>-<sampler>-<selector>-"
                       "n<N>-s<seed>; ReAct: runs/<split>-react-<model>-s<seed>; before -s: "
                       "-every for --resample-every-replan, -limit<K> or -first<K> for a "
-                      "selection; tw-cooking and other environments: runs/<env>-<split>-...)")
-    env: str = option("alfworld", "environment", choices="ENVIRONMENTS")
+                      "selection; environments other than the default: "
+                      "runs/<env>-<split>-...)")
+    env: str = option(registry.DEFAULT_ENVIRONMENT, "environment", choices="ENVIRONMENTS")
     split: str = option("", "split to evaluate on (default: the environment's test split: "
-                        "valid_unseen for ALFWorld, test for tw-cooking)")
+                        "{default_split})")
     settings: str = option("", "the environment's game settings: a preset name or key=value "
-                           "list (tw-cooking: hard, the default, medium, small, or e.g. "
-                           "recipe=2,take=1,go=6,open,cook,cut,drop; ALFWorld has none)")
-    data: str | None = option(None, "data folder (default: the environment's: for ALFWorld "
-                              "$ALFWORLD_DATA, else ~/.cache/alfworld; for tw-cooking "
-                              "$LLMDP_TW_COOKING, else ~/.cache/llmdp/tw-cooking)")
+                           "list ({settings_help}; the others have none)")
+    data: str | None = option(None, "data folder (default: the environment's: {data_default})")
     agent: str = option("llmdp", "llmdp (the paper's planner agent) or react (the LLM-only "
                         "baseline)", choices="AGENTS")
     language: str = option("", "goal generation: offline rules or an LLM (default: llm when "
@@ -66,8 +68,9 @@ class RunConfig:
     seed: int = option(1, "run seed (fixes every random choice)")
     fallback: bool = option(True, "no random resampling when no sampled world gives a plan",
                             flag="--no-fallback")
-    step_limit: int | None = option(None, "actions per episode (default: the environment's, 50 "
-                                    "for ALFWorld)", minimum=1, maximum=10_000, type=int)
+    step_limit: int | None = option(None, "actions per episode (default: the environment's: "
+                                    "{default_step_limit})", minimum=1, maximum=10_000,
+                                    type=int)
     planner: str = option("bfsf", "bfsf: the domain's grounding fed to LAPKT's BFS(f) (fast); "
                           "bfsf-pddl: PDDL text through Tarski and clingo (the reference path)",
                           choices="PLANNERS")
@@ -197,7 +200,6 @@ NOT_IDENTITY = {"out", "limit", "first", "workers", "data", "retry_errors", "pro
                 "label"}  # the row name in tables and reports
 
 
-
 def _flag(name: str) -> str:
     return "--" + name.replace("_", "-")
 
@@ -232,14 +234,13 @@ def check_values(values: dict[str, Any]) -> None:
 def add_run_options(parser: argparse.ArgumentParser, names: Iterable[str] | None = None) -> None:
     """Argparse options for the `RunConfig` fields ``names`` (default: all), from their
     metadata; every default is the field's own, and `--help` shows it."""
-    from llmdp import registry
-
     wanted = set(names) if names is not None else None
     for f in fields(RunConfig):
         if (wanted is not None and f.name not in wanted) or f.metadata.get("hidden"):
             continue
         meta = dict(f.metadata)
-        kwargs: dict[str, Any] = {"dest": f.name, "help": meta["help"]}
+        kwargs: dict[str, Any] = {"dest": f.name, "help": re.sub(
+            r"\{(\w+)\}", lambda m: registry.environment_facts(m[1]), meta["help"])}
         default = f.default if f.default is not MISSING else None
         if isinstance(default, bool):
             flag = meta.get("flag", _flag(f.name))
@@ -258,22 +259,11 @@ def add_run_options(parser: argparse.ArgumentParser, names: Iterable[str] | None
         parser.add_argument(flag, **kwargs)
 
 
-def endpoint_configured(config: RunConfig) -> bool:
-    """Whether an LLM endpoint is set (--base-url, OPENAI_BASE_URL or OPENAI_API_KEY)."""
-    return bool(config.base_url or os.environ.get("OPENAI_BASE_URL")
-                or os.environ.get("OPENAI_API_KEY"))
-
-
 def check_selection(limit: int | None, first: int | None) -> None:
     """--limit and --first choose games two ways; only one may be given."""
     if limit is not None and first is not None:
         raise ConfigError("--limit K (spread over the task types) and --first K (the first by "
                           "name) choose games two ways: pass one of them")
-
-
-def uses_llm(config: RunConfig) -> bool:
-    """Whether the run asks an LLM (its goals, its sampler, or the ReAct agent)."""
-    return config.agent == "react" or "llm" in (config.language, config.sampler)
 
 
 def check_combinations(config: RunConfig) -> None:
@@ -290,15 +280,15 @@ def check_combinations(config: RunConfig) -> None:
     if config.resample_every_replan and config.sampler != "llm":
         raise ConfigError("--resample-every-replan only applies to --sampler llm "
                           f"(got --sampler {config.sampler})")
-    endpoint = endpoint_configured(config)
-    language = config.language or ("llm" if endpoint else "offline")
-    if config.agent == "llmdp" and "llm" in (language, config.sampler) and not endpoint:
+    needs = part_needs(config)
+    llm_agent = LLM in needs["agent"]  # an agent that is an LLM has no offline mode
+    if llm_agent and (config.language == "offline" or not endpoint_configured(config)):
+        raise ConfigError(f"--agent {config.agent} is LLM-only: it has no offline mode; "
+                          "configure an endpoint (OPENAI_BASE_URL / OPENAI_API_KEY, --base-url)")
+    if any(LLM in need for need in needs.values()) and not endpoint_configured(config):
         from llmdp.llm.factory import NO_ENDPOINT
 
         raise ConfigError(NO_ENDPOINT)  # here, not in worker processes that would just die
-    if config.agent == "react" and (config.language == "offline" or not endpoint):
-        raise ConfigError("--agent react is LLM-only: it has no offline mode; configure an "
-                          "endpoint (OPENAI_BASE_URL / OPENAI_API_KEY, --base-url)")
 
 
 def selection_suffix(limit: int | None, first: int | None) -> str:
@@ -310,9 +300,7 @@ def selection_suffix(limit: int | None, first: int | None) -> str:
 def resolved_fields(config: RunConfig) -> dict[str, Any]:
     """What an unset field means: the environment's split and step limit, the LLM language
     when an endpoint is configured (else offline), and a run folder named after the rest."""
-    from llmdp.registry import ENVIRONMENTS
-
-    environment = ENVIRONMENTS.get(config.env)
+    environment = registry.ENVIRONMENTS.get(config.env)
     split = config.split or environment.default_split
     language = config.language or ("llm" if endpoint_configured(config) else "offline")
     name = (f"react-{config.model or 'model'}" if config.agent == "react"
@@ -320,7 +308,8 @@ def resolved_fields(config: RunConfig) -> dict[str, Any]:
     if config.resample_every_replan:
         name += "-every"
     name += selection_suffix(config.limit, config.first)
-    prefix = "" if config.env == "alfworld" else f"{config.env}-"
+    prefix = environment.run_name_prefix
+    prefix = f"{config.env}-" if prefix is None else prefix
     return {
         "split": split,
         "language": language,
@@ -400,5 +389,10 @@ def check_resume(config: RunConfig, out: Path) -> None:
         )
 
 
-#: The defaults, resolved (for the environment's name and the like in other subcommands).
-DEFAULTS = RunConfig(out="runs/default")
+@functools.cache
+def __getattr__(name: str) -> Any:
+    """`DEFAULTS`, the defaults resolved (the default environment's split and the like), made
+    when first asked for: importing this module looks nothing up."""
+    if name == "DEFAULTS":
+        return RunConfig(out="runs/default")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -2,7 +2,7 @@
 games, and ours can be compared with theirs.
 
     import gymnasium
-    import llmdp.gym  # registers llmdp/ALFWorld-v0 and llmdp/TWCooking-v0
+    import llmdp.gym  # registers each environment's gym_id: llmdp/ALFWorld-v0, ...
 
     env = gymnasium.make("llmdp/ALFWorld-v0", split="valid_train")
     obs, info = env.reset(seed=1)           # a game of the split, chosen by the seed
@@ -31,7 +31,8 @@ except ModuleNotFoundError as exc:  # an optional part: say how to get it
                               name=exc.name) from None
 
 from llmdp.envs.contract import Environment, Game, GameEnv
-from llmdp.registry import ENVIRONMENTS
+from llmdp.errors import LLMDPError
+from llmdp.registry import DEFAULT_ENVIRONMENT, ENVIRONMENTS
 
 __all__ = ["CHARSET", "ENV_IDS", "MAX_COMMAND", "MAX_OBSERVATION", "TextGameEnv", "register"]
 
@@ -39,8 +40,24 @@ MAX_OBSERVATION = 16_384
 MAX_COMMAND = 256
 #: The characters of observations and commands: printable ASCII, tab and newline.
 CHARSET = frozenset(string.digits + string.ascii_letters + string.punctuation + " \t\n")
+
+
+def gym_ids() -> dict[str, str]:
+    """Gymnasium id -> llmdp environment name, for each environment that states a
+    `gym_id` (one that cannot be loaded is left out)."""
+    ids: dict[str, str] = {}
+    for name in ENVIRONMENTS:
+        try:
+            gym_id = ENVIRONMENTS.get(name).gym_id
+        except (LLMDPError, AttributeError):
+            continue
+        if isinstance(gym_id, str) and gym_id:
+            ids.setdefault(gym_id, name)
+    return ids
+
+
 #: Gymnasium id -> llmdp environment name.
-ENV_IDS = {"llmdp/ALFWorld-v0": "alfworld", "llmdp/TWCooking-v0": "tw-cooking"}
+ENV_IDS = gym_ids()
 
 
 def to_text(text: str, limit: int) -> str:
@@ -53,7 +70,7 @@ class TextGameEnv(gymnasium.Env[str, str]):
 
     metadata = {"render_modes": ["ansi"], "render_fps": 1}  # fps: a turn-based text game
 
-    def __init__(self, env: str = "alfworld", *, split: str | None = None,
+    def __init__(self, env: str = DEFAULT_ENVIRONMENT, *, split: str | None = None,
                  data: str | None = None, settings: str = "", step_limit: int | None = None,
                  fast_engine: bool = True, render_mode: str | None = None) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:

@@ -12,6 +12,11 @@ read once, on a registry's first use, without importing them. A plugin is import
 chosen; one that fails to import, clashes with a built-in or another plugin, or has a name that
 is no plain word is reported in one line (`Registry.problems`, printed once to stderr), and
 never breaks the built-in parts.
+
+What a part needs to run (an LLM endpoint: ``"llm"``) is a fact of its registration: a
+built-in's `Part` states it here, a plugin's object has a ``needs`` attribute; `llmdp.needs`
+reads them for a whole run. The environments state their PDDL domains (`Environment.domains`),
+from which `DOMAINS` is derived.
 """
 
 from __future__ import annotations
@@ -21,9 +26,9 @@ import functools
 import importlib
 import re
 import sys
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from importlib import metadata
-from typing import Any
+from typing import Any, NamedTuple
 
 from llmdp.errors import ConfigError
 
@@ -46,6 +51,14 @@ def _shown(text: object, limit: int = 40) -> str:
     return str(text).encode("unicode_escape").decode("ascii")[:limit]
 
 
+class Part(NamedTuple):
+    """A built-in part's place ("module:attr") and what it needs to run (`llmdp.needs`),
+    stated here so that nothing is imported to learn it."""
+
+    target: str
+    needs: Iterable[str] = ()
+
+
 def _source(entry: metadata.EntryPoint) -> str:
     dist = getattr(entry, "dist", None)
     if dist is None:
@@ -57,15 +70,30 @@ class Registry(Mapping[str, str]):
     """Names of one kind of part (samplers, planners, ...) and where each lives; with a
     ``group``, the built-ins and then the plugins of that entry-point group."""
 
-    def __init__(self, kind: str, entries: Mapping[str, str], group: str | None = None) -> None:
+    def __init__(self, kind: str,
+                 entries: Mapping[str, str | Part] | Callable[[], Mapping[str, str]],
+                 group: str | None = None) -> None:
         self.kind = kind
         self.group = group
-        self._builtin = dict(entries)
+        self._given = entries
+        self._builtin_entries: dict[str, str] | None = None
+        self._needs = {name: frozenset(entry.needs) for name, entry in
+                       (entries.items() if isinstance(entries, Mapping) else ())
+                       if isinstance(entry, Part)}
         self._all: dict[str, str] | None = None
         #: Plugin name -> the distribution that registered it ("name version").
         self.plugins: dict[str, str] = {}
         #: One line per plugin that was left out, and why.
         self.problems: list[str] = []
+
+    @property
+    def _builtin(self) -> dict[str, str]:
+        """The built-in names -> "module:attr" (a callable's, when first needed)."""
+        if self._builtin_entries is None:
+            given = self._given() if callable(self._given) else self._given
+            self._builtin_entries = {name: entry.target if isinstance(entry, Part) else entry
+                                     for name, entry in given.items()}
+        return self._builtin_entries
 
     @property
     def _entries(self) -> dict[str, str]:
@@ -104,6 +132,11 @@ class Registry(Mapping[str, str]):
             self.plugins[entry.name] = source
         return found
 
+    @property
+    def built_in(self) -> tuple[str, ...]:
+        """The built-in names in registration order (no plugin is read for them)."""
+        return tuple(self._builtin)
+
     def names(self) -> list[str]:
         """The registered names, built-ins first in registration order (the CLI's choices)."""
         return list(self._entries)
@@ -123,14 +156,32 @@ class Registry(Mapping[str, str]):
         is a ConfigError naming its distribution)."""
         target = self._entries[self.check(name)]
         if name not in self.plugins:
-            return _load(target)
+            return load(target)
         try:
-            return _load(target)
+            return load(target)
         except Exception as exc:  # noqa: BLE001 - any failure of someone else's code
             detail = _shown(" ".join(f"{type(exc).__name__}: {exc}".split()), 200)
             raise ConfigError(f"the {self.kind} plugin {name!r} from {self.plugins[name]} "
                               f"cannot be loaded ({target}: {detail}): fix or uninstall it"
                               ) from None
+
+    def needs(self, name: str) -> frozenset[str]:
+        """What the part ``name`` needs to run (``"llm"``: an LLM endpoint): a built-in's as
+        registered, a plugin's from its object's ``needs`` attribute (imported now)."""
+        if self.check(name) not in self.plugins:
+            return self._needs.get(name, frozenset())
+        declared = getattr(self.get(name), "needs", ())
+        if isinstance(declared, str):
+            declared = (declared,)
+        try:
+            words = frozenset(declared)
+        except TypeError:
+            words = frozenset({None})
+        if not all(isinstance(word, str) and PLUGIN_NAME.fullmatch(word) for word in words):
+            raise ConfigError(f"the {self.kind} plugin {name!r} from {self.plugins[name]} "
+                              f"declares needs={_shown(declared, 60)!r}, not a set of names "
+                              "such as {'llm'}: fix or uninstall it")
+        return words
 
     def __getitem__(self, name: str) -> str:
         return self._entries[self.check(name)]
@@ -161,7 +212,8 @@ def _warn_once(lines: list[str]) -> None:
         os.environ[SHOWN_ENV] = ",".join(sorted(k for k in shown if k))
 
 
-def _load(target: str) -> Any:
+def load(target: str) -> Any:
+    """The object at ``module:attr`` (the module imported now)."""
     module, _, attr = target.partition(":")
     value: Any = importlib.import_module(module)
     for part in attr.split(".") if attr else ():
@@ -175,22 +227,44 @@ ENVIRONMENTS = Registry("environment", {
     "tw-cooking": "llmdp.envs.tw_cooking:ENVIRONMENT",
     "scienceworld": "llmdp.envs.scienceworld:ENVIRONMENT",
 }, group="llmdp.environments")
-#: PDDL domains by their PDDL name (planner workers resolve a pool's domain with it).
-DOMAINS = Registry("PDDL domain", {
-    "alfred": "llmdp.envs.alfworld.planning:DOMAIN",
-    "tw-cooking": "llmdp.envs.tw_cooking.domain:DOMAIN",
-}, group="llmdp.domains")
+#: `--env`'s default: the first environment registered.
+DEFAULT_ENVIRONMENT = next(iter(ENVIRONMENTS.built_in))
+
+
+def _environment_domains() -> dict[str, str]:
+    """PDDL name -> "module:attr" of each built-in environment's domains, as the environment
+    states them (`Environment.domains`); read on first use, importing no domain."""
+    found: dict[str, str] = {}
+    for name in ENVIRONMENTS.built_in:
+        found.update(getattr(ENVIRONMENTS.get(name), "domains", {}))
+    return found
+
+
+def environment_facts(attribute: str) -> str:
+    """One fact of every built-in environment that states it, for `--help`
+    ("alfworld: valid_unseen; tw-cooking: test"), read when a parser is built."""
+    shown = []
+    for name in ENVIRONMENTS.built_in:
+        value = getattr(ENVIRONMENTS.get(name), attribute, None)
+        if value:
+            shown.append(f"{name}: {value}")
+    return "; ".join(shown) or "none"
+
+
+#: PDDL domains by their PDDL name (planner workers resolve a pool's domain with it): the
+#: environments' own, then the plugins of ``llmdp.domains``.
+DOMAINS = Registry("PDDL domain", _environment_domains, group="llmdp.domains")
 #: Goal generation (`--language`).
 LANGUAGES = Registry("language module", {
     "offline": "llmdp.language.offline:OfflineLanguage",
-    "llm": "llmdp.language.llm:LLMLanguage",
+    "llm": Part("llmdp.language.llm:LLMLanguage", needs={"llm"}),
 }, group="llmdp.languages")
 #: Belief samplers (`--sampler`).
 SAMPLERS = Registry("sampler", {
     "random": "llmdp.sampling.uniform:RandomSampler",
     "prior": "llmdp.sampling.prior:PriorSampler",
     "prior-top": "llmdp.sampling.prior:PriorTopSampler",
-    "llm": "llmdp.sampling.llm:LLMSampler",
+    "llm": Part("llmdp.sampling.llm:LLMSampler", needs={"llm"}),
 }, group="llmdp.samplers")
 #: Action selectors (`--selector`).
 SELECTORS = Registry("selector", {
@@ -205,7 +279,7 @@ PLANNERS = Registry("planner", {
 #: Agents (`--agent`): context managers that build a ready agent from a run's parts.
 AGENTS = Registry("agent", {
     "llmdp": "llmdp.build:llmdp_agent",
-    "react": "llmdp.baselines.react:react_agent",
+    "react": Part("llmdp.baselines.react:react_agent", needs={"llm"}),
 }, group="llmdp.agents")
 #: Executors (`--executor`): where the run loop's episodes are played.
 EXECUTORS = Registry("executor", {

@@ -118,7 +118,7 @@ def test_eval_help_states_the_default_out_of_other_environments(capsys,
     with pytest.raises(SystemExit):
         llmdp(["eval", "--help"])
     text = " ".join(capsys.readouterr().out.split())
-    assert "tw-cooking and other environments: runs/<env>-<split>-...)" in text
+    assert "environments other than the default: runs/<env>-<split>-...)" in text
     assert "-limit<K> or -first<K> for a selection" in text
     assert RunConfig(env="tw-cooking", limit=5).out == (
         "runs/tw-cooking-test-offline-prior-expected-n3-limit5-s1")

@@ -120,10 +120,10 @@ def test_a_served_model_whose_chat_fails_is_a_note(openai_server, no_endpoint_en
 
 def test_offline_runs_and_finished_runs_ask_nothing(no_endpoint_env, tmp_path: Path) -> None:
     from llmdp.config import RunConfig
-    from llmdp.llm.probe import needs_endpoint
+    from llmdp.needs import LLM, run_needs
 
-    assert not needs_endpoint(RunConfig(out=str(tmp_path), language="offline"))
-    assert needs_endpoint(RunConfig(out=str(tmp_path), language="offline", sampler="llm"))
+    assert LLM not in run_needs(RunConfig(out=str(tmp_path), language="offline"))
+    assert LLM in run_needs(RunConfig(out=str(tmp_path), language="offline", sampler="llm"))
 
 
 def _data() -> str:

@@ -28,7 +28,7 @@ from pathlib import Path
 from rich.table import Table
 
 from llmdp.console import LogConsole
-from llmdp.registry import ENVIRONMENTS
+from llmdp.registry import DEFAULT_ENVIRONMENT, ENVIRONMENTS
 
 
 def _run(cmd: list[str], translations: Path) -> tuple[float, float]:
@@ -77,8 +77,8 @@ def build_parser() -> argparse.ArgumentParser:
     from llmdp.cli.parser import Parser
 
     parser = Parser(prog="llmdp bench eval", description=__doc__.splitlines()[0])
-    parser.add_argument("--env", default="alfworld", choices=ENVIRONMENTS.names(),
-                        help="environment (default: alfworld)")
+    parser.add_argument("--env", default=DEFAULT_ENVIRONMENT, choices=ENVIRONMENTS.names(),
+                        help="environment (default: %(default)s)")
     parser.add_argument("--split", default=None,
                         help="split to measure on (default: the environment's test split)")
     parser.add_argument("--settings", default=None,

@@ -17,7 +17,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any, ClassVar, Protocol
 
 if TYPE_CHECKING:
     from llmdp.language.base import GoalPrompt
@@ -126,11 +126,27 @@ class Environment(ABC):
     memoised_engine: bool = False
     #: Games are generated when first used (`llmdp data` makes a split ahead of time).
     made_on_first_use: bool = False
+    #: For `--help`: where its data folder is by default, and its `--settings` (if any).
+    data_default: str = ""
+    settings_help: str = ""
+    #: How default run folder names start (None: the --env name and a dash).
+    run_name_prefix: str | None = None
+    #: Its Gymnasium id (`llmdp.gym` registers it), if it has one.
+    gym_id: str = ""
+    #: Its PDDL domains: PDDL name -> "module:attr" (planner workers find a pool's domain by
+    #: its PDDL name, `llmdp.registry.DOMAINS`).
+    domains: ClassVar[Mapping[str, str]] = {}
 
     @property
-    @abstractmethod
     def domain(self) -> PlanningDomain:
-        """The PDDL domain plans are made in."""
+        """The PDDL domain plans are made in (default: the one of `domains`)."""
+        from llmdp.errors import ConfigError
+        from llmdp.registry import load
+
+        if len(self.domains) != 1:
+            raise ConfigError(f"the {self.name} environment states {len(self.domains)} PDDL "
+                              "domains in Environment.domains: override Environment.domain")
+        return load(next(iter(self.domains.values())))
 
     @abstractmethod
     def list_games(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:

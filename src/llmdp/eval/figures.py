@@ -219,8 +219,11 @@ class Summary:
 
     @property
     def envs(self) -> tuple[str, ...]:
-        """The environments the rows' runs played (runs from before --env: alfworld)."""
-        return tuple(sorted({str(r.config.get("env") or "alfworld") for r in self.rows}))
+        """The environments the rows' runs played (runs from before --env: the default)."""
+        from llmdp.registry import DEFAULT_ENVIRONMENT
+
+        return tuple(sorted({str(r.config.get("env") or DEFAULT_ENVIRONMENT)
+                             for r in self.rows}))
 
 
 # ---------------------------------------------------------------- reading and grouping
@@ -306,11 +309,11 @@ def summarize(runs: Sequence[Path]) -> Summary:
 
 def task_types_of(runs: Sequence[Run]) -> tuple[str, ...]:
     """The task columns: each run's environment's, in its order (then any other type seen)."""
-    from llmdp.registry import ENVIRONMENTS
+    from llmdp.registry import DEFAULT_ENVIRONMENT, ENVIRONMENTS
 
     columns: dict[str, None] = {}
     for run in runs:
-        env = str(run.config.get("env") or "alfworld")
+        env = str(run.config.get("env") or DEFAULT_ENVIRONMENT)
         if env in ENVIRONMENTS:
             columns.update(dict.fromkeys(ENVIRONMENTS.get(env).task_types))
     seen = sorted({r.task_type for run in runs for r in run.results} - set(columns))

@@ -64,9 +64,10 @@ def check_endpoint_first(config: RunConfig, todo: list[Game], console: Console) 
     endpoint stops here in seconds (LLMError, exit 2) instead of failing every game slowly.
     The configuration comes back with what the check learned of the model (`endpoint_shape`),
     so that every process of the run shapes its requests so from the first."""
-    from llmdp.llm.probe import learn_endpoint, needs_endpoint
+    from llmdp.llm.probe import learn_endpoint
+    from llmdp.needs import LLM, run_needs
 
-    if todo and config.endpoint_check and needs_endpoint(config):
+    if todo and config.endpoint_check and LLM in run_needs(config):
         note, shape = learn_endpoint(config)
         for line in note.splitlines():
             say(console, f"LLM: {line}", style="dim")

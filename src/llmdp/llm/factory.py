@@ -42,9 +42,9 @@ def build_chat(config: RunConfig) -> ChatModel:
 def check_cache(config: RunConfig) -> None:
     """Read the run's response cache once, before any episode: a damaged file is one error
     line (ConfigError) instead of an error in every episode."""
-    from llmdp.config import uses_llm
+    from llmdp.needs import LLM, run_needs
 
-    if config.no_cache or not uses_llm(config):
+    if config.no_cache or LLM not in run_needs(config):
         return
     cache = ResponseCache(config.cache)
     try:

@@ -45,11 +45,6 @@ YES = Constraint('root ::= "yes"', {"type": "object", "properties": {
     "additionalProperties": False}, name="probe")
 
 
-def needs_endpoint(config: RunConfig) -> bool:
-    """Whether any part of the run talks to an LLM."""
-    return config.agent != "llmdp" or "llm" in (config.language, config.sampler)
-
-
 def check_endpoint(config: RunConfig, timeout_s: float = PROBE_TIMEOUT_S) -> str:
     """Raise LLMError unless the configured endpoint answers with the model; else a one-line
     note of what answered (for the console)."""
@@ -158,8 +153,10 @@ def _obeys(text: str) -> bool:
 
 def offline_hint(config: RunConfig) -> str:
     """How to play without an LLM when none answers (a key set, no network: the language
-    defaults to llm); nothing for the ReAct agent, which is an LLM."""
-    if config.agent != "llmdp":
+    defaults to llm); nothing for an agent that is an LLM (ReAct)."""
+    from llmdp.needs import LLM, part_needs
+
+    if LLM in part_needs(config)["agent"]:
         return ""
     flags = "--language offline" + (" --sampler prior" if config.sampler == "llm" else "")
     return f"; or play without an LLM: {flags}"

@@ -12,14 +12,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from llmdp.envs.alfworld.games import TASK_TYPES
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
 
 if TYPE_CHECKING:
     from llmdp.language.base import GoalPrompt
-    from llmdp.pddl.domain import PlanningDomain
     from llmdp.pddl.goal import Goal
     from llmdp.pddl.model import Action
     from llmdp.world.base import WorldModel
@@ -42,12 +41,10 @@ class Alfworld(Environment):
                         "use desklamp 1", "look", "inventory")
     packages = ("alfworld", "textworld", "tarski", "clingo")
     memoised_engine = True
-
-    @property
-    def domain(self) -> PlanningDomain:
-        from llmdp.envs.alfworld.planning import DOMAIN
-
-        return DOMAIN
+    data_default = "$ALFWORLD_DATA, else ~/.cache/alfworld"
+    run_name_prefix = ""  # the default environment's run folders are runs/<split>-...
+    gym_id = "llmdp/ALFWorld-v0"
+    domains: ClassVar[Mapping[str, str]] = {"alfred": "llmdp.envs.alfworld.planning:DOMAIN"}
 
     def list_games(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
         from llmdp.envs.alfworld.games import list_games

@@ -13,13 +13,12 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
 
 if TYPE_CHECKING:
     from llmdp.language.base import GoalPrompt
-    from llmdp.pddl.domain import PlanningDomain
     from llmdp.pddl.goal import Goal
     from llmdp.pddl.model import Action
     from llmdp.world.base import WorldModel
@@ -40,12 +39,11 @@ class TwCooking(Environment):
                         "take red potato from fridge", "slice red potato with knife",
                         "cook red potato with oven", "prepare meal", "eat meal", "look",
                         "inventory")
-
-    @property
-    def domain(self) -> PlanningDomain:
-        from llmdp.envs.tw_cooking.domain import DOMAIN
-
-        return DOMAIN
+    data_default = "$LLMDP_TW_COOKING, else ~/.cache/llmdp/tw-cooking"
+    settings_help = ("hard, the default, medium, small, or e.g. "
+                     "recipe=2,take=1,go=6,open,cook,cut,drop")
+    gym_id = "llmdp/TWCooking-v0"
+    domains: ClassVar[Mapping[str, str]] = {"tw-cooking": "llmdp.envs.tw_cooking.domain:DOMAIN"}
 
     def list_games(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
         from llmdp.envs.tw_cooking.games import list_games

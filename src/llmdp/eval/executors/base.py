@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING
 from llmdp.envs.contract import Game
 from llmdp.episode import Record
 from llmdp.eval.records import EpisodeResult
+from llmdp.needs import LLM, run_needs
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -53,7 +54,7 @@ class Executor:
             from llmdp.language.offline import STAND_IN_NOTE
 
             self.console.print(f"language: {STAND_IN_NOTE}", style="dim", markup=False)
-        if config.agent == "llmdp" and "llm" in (config.language, config.sampler):
+        if LLM in run_needs(config):
             from llmdp.llm.factory import build_chat, describe
 
             self.console.print(f"LLM: {describe(build_chat(config))}", style="dim",
