@@ -174,10 +174,11 @@ class Registry(Mapping[str, str]):
         if isinstance(declared, str):
             declared = (declared,)
         try:
-            words = frozenset(declared)
-        except TypeError:
-            words = frozenset({None})
-        if not all(isinstance(word, str) and PLUGIN_NAME.fullmatch(word) for word in words):
+            words: frozenset | None = frozenset(declared)
+        except TypeError:  # not iterable, or of unhashable items
+            words = None
+        if words is None or not all(isinstance(w, str) and PLUGIN_NAME.fullmatch(w)
+                                    for w in words):
             raise ConfigError(f"the {self.kind} plugin {name!r} from {self.plugins[name]} "
                               f"declares needs={_shown(declared, 60)!r}, not a set of names "
                               "such as {'llm'}: fix or uninstall it")

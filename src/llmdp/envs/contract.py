@@ -134,7 +134,8 @@ class Environment(ABC):
     #: Its Gymnasium id (`llmdp.gym` registers it), if it has one.
     gym_id: str = ""
     #: Its PDDL domains: PDDL name -> "module:attr" (planner workers find a pool's domain by
-    #: its PDDL name, `llmdp.registry.DOMAINS`).
+    #: its PDDL name in `llmdp.registry.DOMAINS`, made of the built-in environments' domains;
+    #: a plugin registers its domain with an ``llmdp.domains`` entry point).
     domains: ClassVar[Mapping[str, str]] = {}
 
     @property
