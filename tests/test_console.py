@@ -13,7 +13,7 @@ from pathlib import Path
 from rich.table import Table
 
 from llmdp.console import LogConsole
-from llmdp.eval.run import say
+from llmdp.run.run import say
 
 
 def _piped() -> tuple[LogConsole, io.StringIO]:

@@ -15,7 +15,7 @@ from llmdp.cli import main as llmdp
 from llmdp.errors import UnsafeFileError, WriteError
 from llmdp.files import read_plain_file, write_text_atomically
 
-RUN = str(Path(__file__).parent / "eval" / "fixtures" / "llmdp-s1")
+RUN = str(Path(__file__).parent / "report" / "fixtures" / "llmdp-s1")
 
 
 def _identity(path: Path | str) -> tuple[int, int, int]:

@@ -45,9 +45,9 @@ def test_the_summary_json_example_has_the_fields_a_run_writes() -> None:
 
     from llmdp.config import RunConfig
     from llmdp.envs.alfworld import ENVIRONMENT
-    from llmdp.eval.figures import Run
-    from llmdp.eval.records import EpisodeResult
-    from llmdp.eval.summary import run_context, run_summary
+    from llmdp.report.figures import Run
+    from llmdp.run.records import EpisodeResult
+    from llmdp.run.summary import run_context, run_summary
 
     (block,) = re.findall(r"```json\n(.*?)```", README.read_text(encoding="utf-8"), re.DOTALL)
     example = json.loads(block)

@@ -30,11 +30,11 @@ if TYPE_CHECKING:
 _LAZY = {
     "RunConfig": "llmdp.config",
     "build_agent": "llmdp.build",
-    "play_episode": "llmdp.eval.episodes",
+    "play_episode": "llmdp.run.play_episode",
     "Episode": "llmdp.episode",
-    "EpisodeResult": "llmdp.eval.records",
-    "evaluate": "llmdp.eval.api",
-    "Summary": "llmdp.eval.summary_types",
+    "EpisodeResult": "llmdp.run.records",
+    "evaluate": "llmdp.run.api",
+    "Summary": "llmdp.run.summary_types",
 }
 
 __all__ = ["__version__", "environment", *_LAZY]

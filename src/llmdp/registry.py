@@ -209,8 +209,8 @@ AGENTS = Registry("agent", {
 }, group="llmdp.agents")
 #: Executors (`--executor`): where the run loop's episodes are played.
 EXECUTORS = Registry("executor", {
-    "local": "llmdp.eval.executors.local:LocalExecutor",
-    "ray": "llmdp.eval.executors.ray:RayExecutor",
+    "local": "llmdp.run.executors.local:LocalExecutor",
+    "ray": "llmdp.run.executors.ray:RayExecutor",
 }, group="llmdp.executors")
 #: Subcommands of `llmdp`: modules with `add_arguments(parser)` and `main(args)`.
 COMMANDS = Registry("command", {

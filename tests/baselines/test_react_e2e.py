@@ -17,7 +17,7 @@ from tests.support.scripted_eval import run
 from tests.support.scripted_react import WalkthroughReactModel, load_intros
 
 REPO = Path(__file__).parents[2]
-LLMDP_FIXTURE = REPO / "tests" / "eval" / "fixtures" / "llmdp-s1"
+LLMDP_FIXTURE = REPO / "tests" / "report" / "fixtures" / "llmdp-s1"
 
 
 def test_react_eval_then_report_side_by_side(data_dir: Path, tmp_path: Path,

@@ -9,7 +9,7 @@ import pytest
 
 from llmdp.cli import main as llmdp
 from llmdp.errors import ConfigError
-from llmdp.eval.sweep import parse_seeds
+from llmdp.run.sweep import parse_seeds
 from tests.support.scripted_model import KnowingModel
 
 
@@ -28,8 +28,8 @@ def test_seed_lists_and_ranges() -> None:
 
 
 def fake_run(played: list):
-    """Stands in for `eval.run.run`: records the configuration, writes one won episode."""
-    from llmdp.eval.records import EpisodeResult, append_result
+    """Stands in for `run.run.run`: records the configuration, writes one won episode."""
+    from llmdp.run.records import EpisodeResult, append_result
 
     def run(config, console=None) -> int:
         played.append(config)
@@ -47,7 +47,7 @@ def fake_run(played: list):
 def test_eval_seeds_plays_one_folder_per_seed_then_reports_them(no_endpoint_env, tmp_path: Path,
                                                                 monkeypatch, capsys) -> None:
     played: list = []
-    monkeypatch.setattr("llmdp.eval.sweep.run", fake_run(played))
+    monkeypatch.setattr("llmdp.run.sweep.run", fake_run(played))
     out = tmp_path / "sweep"
     assert llmdp(["eval", "--split", "valid_train", "--limit", "1", "--sampler", "random",
                   "--selector", "shortest", "--seeds", "1-3", "--out", str(out)]) == 0

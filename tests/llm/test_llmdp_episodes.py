@@ -18,7 +18,7 @@ from llmdp.config import RunConfig
 from llmdp.envs.alfworld import ENVIRONMENT
 from llmdp.envs.alfworld.games import Game, list_games
 from llmdp.episode import trace_lines
-from llmdp.eval.episodes import play_episode
+from llmdp.run.play_episode import play_episode
 from tests.support.openai_server import is_probe
 from tests.support.scripted_model import KnowingModel
 

@@ -14,10 +14,10 @@ from llmdp.envs.alfworld.goals import translate
 from llmdp.envs.alfworld.looking import defer_opening
 from llmdp.envs.alfworld.priors import AlfworldPrior, LocationPrior
 from llmdp.envs.alfworld.world import WorldState
-from llmdp.eval.episodes import play_episode
 from llmdp.pddl.model import Action
 from llmdp.planners.base import PlanResult, PlanStatus
 from llmdp.registry import SELECTORS
+from llmdp.run.play_episode import play_episode
 from llmdp.sampling.prior import PriorSampler
 from llmdp.sampling.uniform import RandomSampler
 from llmdp.selection.base import SelectionContext

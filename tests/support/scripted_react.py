@@ -112,7 +112,7 @@ class WalkthroughReactModel:
                   **kwargs: Any) -> WalkthroughReactModel:
         """The model for the games `llmdp eval --split split --limit limit` plays."""
         from llmdp.envs.alfworld.games import TASK_TYPES
-        from llmdp.eval.selection import select_games
+        from llmdp.run.game_selection import select_games
 
         games = select_games(list_games(split), TASK_TYPES, limit)
         return cls(load_intros(games), **kwargs)

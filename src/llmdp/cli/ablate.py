@@ -23,9 +23,9 @@ from rich.table import Table
 
 from llmdp.config import DEFAULTS, RunConfig, add_run_options
 from llmdp.errors import ConfigError
-from llmdp.eval.records import EpisodeResult, read_results
 from llmdp.files import write_text_atomically
 from llmdp.registry import ENVIRONMENTS, SAMPLERS, SELECTORS, Registry
+from llmdp.run.records import EpisodeResult, read_results
 
 
 def _names(value: str, known: Registry, what: str) -> list[str]:
@@ -171,7 +171,7 @@ def markdown(rows: list[GridRow], split: str, task_types: tuple[str, ...]) -> st
 def run_grid(args: argparse.Namespace, out: Path, env: str, console: Console) -> int:
     """Each configuration of the grid as an ordinary run; the worst exit code (a run with
     failed episodes does not stop the grid, Ctrl-C does)."""
-    from llmdp.eval.run import run
+    from llmdp.run.run import run
 
     worst = 0
     for sampler, selector, n in itertools.product(_names(args.samplers, SAMPLERS, "samplers"),

@@ -18,7 +18,7 @@ class _Unset(int):
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from llmdp.eval.sweep import SEEDS_HELP
+    from llmdp.run.sweep import SEEDS_HELP
 
     add_run_options(parser)
     parser.set_defaults(seed=_Unset(DEFAULTS.seed))
@@ -29,7 +29,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from llmdp.eval.run import run
+    from llmdp.run.run import run
 
     if args.seeds is None:
         return run(RunConfig.from_args(_with(args, seed=int(args.seed))))
@@ -39,7 +39,7 @@ def main(args: argparse.Namespace) -> int:
 def sweep(args: argparse.Namespace) -> int:
     """`--seeds`: one configuration per seed, every one checked before the first runs."""
     from llmdp.console import LogConsole
-    from llmdp.eval.sweep import parse_seeds, report, run_all
+    from llmdp.run.sweep import parse_seeds, report, run_all
 
     if not isinstance(args.seed, _Unset):
         raise ConfigError("--seed and --seeds both choose seeds: pass one of them")

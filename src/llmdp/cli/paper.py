@@ -31,7 +31,7 @@ OPTIONS = ["env", "split", "data", "model", "base_url", "limit", "first", "worke
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from llmdp.eval.sweep import SEEDS_HELP
+    from llmdp.run.sweep import SEEDS_HELP
 
     add_run_options(parser, OPTIONS)
     parser.add_argument("--seeds", default="1-3", metavar="LIST", help=f"seeds ({SEEDS_HELP})")
@@ -55,7 +55,7 @@ def rows(text: str) -> list[str]:
 
 def configs(args: argparse.Namespace) -> tuple[Path, list[RunConfig]]:
     """Every run of the sweep, checked (an endpoint is needed) before the first is played."""
-    from llmdp.eval.sweep import parse_seeds
+    from llmdp.run.sweep import parse_seeds
 
     split = args.split or DEFAULTS.split
     out = Path(args.out or f"runs/paper-{split}{selection_suffix(args.limit, args.first)}")
@@ -72,7 +72,7 @@ def configs(args: argparse.Namespace) -> tuple[Path, list[RunConfig]]:
 
 def main(args: argparse.Namespace) -> int:
     from llmdp.console import LogConsole
-    from llmdp.eval.sweep import report, run_all
+    from llmdp.run.sweep import report, run_all
 
     out, planned = configs(args)
     console = LogConsole()

@@ -16,8 +16,8 @@ from rich.text import Text
 from llmdp.config import DEFAULTS, add_run_options, check_selection, check_values
 from llmdp.console import LogConsole
 from llmdp.envs.contract import Environment, Game
-from llmdp.eval.selection import select_games
 from llmdp.registry import ENVIRONMENTS
+from llmdp.run.game_selection import select_games
 
 
 @dataclass(frozen=True)

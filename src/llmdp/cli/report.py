@@ -7,8 +7,8 @@ import sys
 from pathlib import Path
 
 from llmdp.console import LogConsole
-from llmdp.eval.tables import FORMATS, print_summary, render, summarize
 from llmdp.files import write_text_atomically
+from llmdp.report.tables import FORMATS, print_summary, render, summarize
 
 SUFFIX_FORMATS = {".md": "markdown", ".markdown": "markdown", ".csv": "csv", ".tex": "latex",
                   ".txt": "rich", ".json": "json"}
@@ -48,7 +48,7 @@ def main(args: argparse.Namespace) -> int:
         for warning in summary.warnings:
             print(f"llmdp: warning: {warning}", file=sys.stderr)
     if args.html is not None:
-        from llmdp.eval.report import write_html
+        from llmdp.report.report import write_html
 
         write_html(summary, args.html)
         console.print(f"wrote {args.html}", highlight=False, markup=False)

@@ -52,8 +52,8 @@ def test_eval_with_a_limit_makes_only_the_games_it_plays(tmp_path: Path, made) -
 
 
 def test_first_makes_the_first_games_only(tmp_path: Path, made) -> None:
-    from llmdp.eval.selection import select_games
     from llmdp.registry import ENVIRONMENTS
+    from llmdp.run.game_selection import select_games
 
     environment = ENVIRONMENTS.get("tw-cooking")
     split = environment.list_split("dev", str(tmp_path), "small")

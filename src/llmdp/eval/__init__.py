@@ -1,1 +1,0 @@
-"""Running evaluations: result records, the resumable runner, tables and reports."""

@@ -1,5 +1,0 @@
-"""Where episodes are played (`llmdp.registry.EXECUTORS`): local processes, or a Ray cluster."""
-
-from llmdp.eval.executors.base import Executor, OnResult
-
-__all__ = ["Executor", "OnResult"]

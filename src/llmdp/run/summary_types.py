@@ -1,0 +1,161 @@
+"""summary.json as typed values: what `llmdp.evaluate` returns and what a notebook reads.
+
+`Summary.from_dict(data).to_dict() == data` for every summary.json `run/summary.py` writes,
+so the typed view and the file never disagree; the per-task figures (episodes, won, success,
+mean steps over won episodes) are one `TaskFigures` per task type, ``"overall"`` last.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from llmdp.errors import DataError
+
+OVERALL = "overall"
+_GAMES_STORED = ("split", "selected", "selection", "hash")
+
+
+@dataclass(frozen=True)
+class TaskFigures:
+    """One task type's figures (or the overall ones)."""
+
+    episodes: int
+    won: int
+    success: float | None  # None without episodes
+    steps: float | None  # mean actions over won episodes; None without a win
+
+
+@dataclass(frozen=True)
+class Games:
+    """Which games the run chose from its split, and which it finished."""
+
+    finished: int
+    finished_hash: str
+    split: int | None = None  # the split's size
+    selected: int | None = None
+    selection: str | None = None  # "all", "spread" (--limit) or "first" (--first)
+    hash: str | None = None  # of the selected games' names
+
+
+@dataclass(frozen=True)
+class Tokens:
+    """LLM tokens spent (prompt + completion)."""
+
+    total: int
+    prompt: int
+    completion: int
+    per_episode: float | None
+
+
+@dataclass(frozen=True)
+class Errors:
+    """Episodes that ended in an error, and which errors."""
+
+    total: int
+    failures: int
+    by_kind: dict[str, int] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class WallTimes:
+    """Seconds: the whole run (None when unknown), the episodes summed, the planner summed."""
+
+    run: float | None
+    episodes: float
+    planner: float
+
+
+@dataclass(frozen=True)
+class Summary:
+    """One run summed up: summary.json's fields, typed."""
+
+    format: str
+    run: str | None  # the run folder
+    label: str
+    status: str | None  # finished, incomplete, interrupted or stopped
+    seed: int | None
+    games: Games
+    tasks: dict[str, TaskFigures]  # task type -> figures, "overall" last
+    tokens: Tokens
+    errors: Errors
+    wall_s: WallTimes
+    provenance: dict[str, Any] | None
+    config: dict[str, Any]
+
+    @property
+    def overall(self) -> TaskFigures:
+        return self.tasks[OVERALL]
+
+    @property
+    def success(self) -> float | None:
+        """The overall success rate (the table's "all" column)."""
+        return self.overall.success
+
+    @property
+    def task_types(self) -> tuple[str, ...]:
+        return tuple(t for t in self.tasks if t != OVERALL)
+
+    def to_dict(self) -> dict[str, Any]:
+        """summary.json as `run.summary.run_summary` writes it."""
+        stored = {k: getattr(self.games, k) for k in _GAMES_STORED
+                  if getattr(self.games, k) is not None}
+        tasks = self.tasks.items()
+        return {
+            "format": self.format, "run": self.run, "label": self.label,
+            "status": self.status, "seed": self.seed,
+            "games": {**stored, "finished": self.games.finished,
+                      "finished_hash": self.games.finished_hash},
+            "episodes": {t: f.episodes for t, f in tasks},
+            "won": {t: f.won for t, f in tasks},
+            "success": {t: f.success for t, f in tasks},
+            "steps": {t: f.steps for t, f in tasks},
+            "tokens": {"total": self.tokens.total, "prompt": self.tokens.prompt,
+                       "completion": self.tokens.completion,
+                       "per_episode": self.tokens.per_episode},
+            "errors": {"total": self.errors.total, "failures": self.errors.failures,
+                       "by_kind": dict(self.errors.by_kind)},
+            "wall_s": {"run": self.wall_s.run, "episodes": self.wall_s.episodes,
+                       "planner": self.wall_s.planner},
+            "provenance": self.provenance,
+            "config": dict(self.config),
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Summary:
+        """The typed summary of a summary.json's content; DataError naming what is missing."""
+        try:
+            games, tokens, errors, wall = (data["games"], data["tokens"], data["errors"],
+                                           data["wall_s"])
+            tasks = {t: TaskFigures(data["episodes"][t], data["won"][t], data["success"][t],
+                                    data["steps"][t]) for t in data["episodes"]}
+            return cls(
+                format=data["format"], run=data["run"], label=data["label"],
+                status=data["status"], seed=data["seed"],
+                games=Games(games["finished"], games["finished_hash"],
+                            **{k: games[k] for k in _GAMES_STORED if k in games}),
+                tasks=tasks,
+                tokens=Tokens(tokens["total"], tokens["prompt"], tokens["completion"],
+                              tokens["per_episode"]),
+                errors=Errors(errors["total"], errors["failures"], dict(errors["by_kind"])),
+                wall_s=WallTimes(wall["run"], wall["episodes"], wall["planner"]),
+                provenance=data["provenance"], config=dict(data["config"]))
+        except (KeyError, TypeError) as exc:
+            raise DataError(f"a summary lacks {exc} or has the wrong shape: re-run `llmdp eval` "
+                            "on its run folder to write it again") from None
+
+    @classmethod
+    def read(cls, folder: str | Path) -> Summary:
+        """The typed summary.json of a run folder; DataError if it has none or it is damaged."""
+        path = Path(folder) / "summary.json"
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, ValueError) as exc:
+            raise DataError(f"cannot read {path} ({exc}): re-run `llmdp eval` on its run folder "
+                            "to write it") from None
+        if not isinstance(data, dict):
+            raise DataError(f"{path} holds no JSON object: re-run `llmdp eval` on its run "
+                            "folder to write it again")
+        return cls.from_dict(data)
