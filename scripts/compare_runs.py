@@ -13,6 +13,8 @@ import json
 import sys
 from pathlib import Path
 
+from llmdp.run.run_folder import RunFolder
+
 TIMING = {"wall_s", "planner_s", "ms", "trace_version"}
 
 
@@ -25,13 +27,13 @@ def strip(value):
 
 
 def results(folder: Path) -> dict[str, dict]:
-    lines = (folder / "results.jsonl").read_text().splitlines()
+    lines = RunFolder(folder).results.read_text().splitlines()
     return {record["game"]: strip(record) for record in map(json.loads, lines)}
 
 
 def traces(folder: Path) -> dict[str, list]:
     return {f.name: [strip(json.loads(line)) for line in f.read_text().splitlines()]
-            for f in sorted((folder / "traces").glob("*.jsonl"))}
+            for f in RunFolder(folder).trace_files()}
 
 
 def compare(a: Path, b: Path, subset: bool) -> tuple[list[str], list[str], dict[str, dict]]:

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from llmdp.cli import main as llmdp
-from llmdp.run.run_folder import read_summary
+from llmdp.run.run_folder import RunFolder
 from tests.report.conftest import LLMDP_RUNS
 
 
@@ -46,7 +46,7 @@ def test_one_line_out_of_range_leaves_the_others_reported(run_copy, tmp_path: Pa
 
 def test_a_summary_nested_too_deep_is_no_summary(tmp_path: Path) -> None:
     (tmp_path / "summary.json").write_text("[" * 200_000 + "]" * 200_000)
-    assert read_summary(tmp_path) == {}
+    assert RunFolder(tmp_path).read_summary() == {}
 
 
 def test_control_characters_in_a_label_never_reach_the_terminal(run_copy, tmp_path: Path,

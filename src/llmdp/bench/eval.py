@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import itertools
-import json
 import os
 import resource
 import subprocess
@@ -29,6 +28,7 @@ from rich.table import Table
 
 from llmdp.console import LogConsole
 from llmdp.registry import ENVIRONMENTS
+from llmdp.run.run_folder import RunFolder
 
 
 def _run(cmd: list[str], translations: Path) -> tuple[float, float]:
@@ -54,11 +54,10 @@ def _tries(walls: list[float]) -> str:
 
 def _planner_seconds(out: Path) -> tuple[float, int, int]:
     total, calls, won = 0.0, 0, 0
-    for line in (out / "results.jsonl").read_text().splitlines():
-        record = json.loads(line)
-        total += record.get("planner_s", 0.0)
-        calls += record.get("planner_calls", 0)
-        won += bool(record.get("success"))
+    for result in RunFolder(out).read_results():
+        total += result.planner_s
+        calls += result.planner_calls
+        won += bool(result.success)
     return total, calls, won
 
 

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import argparse
 import itertools
-import json
 import statistics
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,7 +24,8 @@ from llmdp.config import DEFAULTS, RunConfig, add_run_options
 from llmdp.errors import ConfigError
 from llmdp.files import write_text_atomically
 from llmdp.registry import ENVIRONMENTS, SAMPLERS, SELECTORS, Registry
-from llmdp.run.records import EpisodeResult, read_results
+from llmdp.run.records import EpisodeResult
+from llmdp.run.run_folder import RunFolder
 
 
 def _names(value: str, known: Registry, what: str) -> list[str]:
@@ -111,13 +111,12 @@ def run_name(sampler: str, selector: str, n: int) -> str:
 def collect(out: Path, task_types: tuple[str, ...]) -> list[GridRow]:
     """Every finished run folder under ``out``, in grid order."""
     rows = []
-    for folder in sorted(p for p in out.iterdir() if (p / "results.jsonl").exists()):
-        results = read_results(folder / "results.jsonl")
+    for path in sorted(p for p in out.iterdir() if RunFolder(p).has_results()):
+        folder = RunFolder(path)
+        results = folder.read_results()
         if not results:
             continue
-        config_file = folder / "config.json"
-        config = json.loads(config_file.read_text()) if config_file.exists() else {}
-        rows.append(GridRow.of(folder.name, config, results, task_types))
+        rows.append(GridRow.of(folder.path.name, folder.read_config(), results, task_types))
     samplers, selectors = SAMPLERS.names(), SELECTORS.names()
 
     def order(r: GridRow) -> tuple:

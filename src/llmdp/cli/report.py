@@ -9,6 +9,7 @@ from pathlib import Path
 from llmdp.console import LogConsole
 from llmdp.files import write_text_atomically
 from llmdp.report.tables import FORMATS, print_summary, render, summarize
+from llmdp.run.run_folder import RunFolder
 
 SUFFIX_FORMATS = {".md": "markdown", ".markdown": "markdown", ".csv": "csv", ".tex": "latex",
                   ".txt": "rich", ".json": "json"}
@@ -34,7 +35,7 @@ def main(args: argparse.Namespace) -> int:
         for figures in row.runs:
             if figures.run.skipped:
                 print(f"llmdp: note: left out {figures.run.skipped} damaged or duplicate line(s) "
-                      f"of {figures.run.path}/results.jsonl", file=sys.stderr)
+                      f"of {RunFolder(figures.run.path).results}", file=sys.stderr)
     console = LogConsole()
     fmt = args.format or _format_of(args.out)
     if args.out is not None:

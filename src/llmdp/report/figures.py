@@ -18,8 +18,8 @@ from pathlib import Path
 from llmdp.errors import LLMDPError, ReportError
 from llmdp.printable import printable
 from llmdp.report.labels import config_label, unique_labels
-from llmdp.run.records import EpisodeResult, scan
-from llmdp.run.run_folder import read_summary
+from llmdp.run.records import EpisodeResult
+from llmdp.run.run_folder import RunFolder
 
 __all__ = ["OVERALL", "ReportError", "Row", "Run", "RunFigures", "Stat", "Summary",
            "config_label", "group_key", "load_run", "summarize", "summarize_runs"]
@@ -42,8 +42,6 @@ def with_defaults(config: dict) -> dict:
     if merged.get("label"):  # a named run is its own row, under its name
         kept["label"] = merged["label"]
     return kept
-RESULTS_FILE = "results.jsonl"
-CONFIG_FILE = "config.json"
 
 
 @dataclass(frozen=True)
@@ -228,23 +226,21 @@ class Summary:
 
 def load_run(path: Path) -> Run:
     """Read one run folder (or its results.jsonl), with an error that names what is missing."""
-    path = Path(path)
-    if path.is_file() and path.name == RESULTS_FILE:
-        path = path.parent
+    folder = RunFolder.holding(path)
+    path, results_file = folder.path, folder.results
     if not path.exists():
         raise ReportError(
             f"run folder {path} does not exist: pass folders written by `llmdp eval --out DIR`"
         )
     if not path.is_dir():
         raise ReportError(f"{path} is not a run folder: pass one written by `llmdp eval --out`")
-    results_file = path / RESULTS_FILE
     if not results_file.exists():
         raise ReportError(
-            f"run folder {path} has no {RESULTS_FILE}: is it a run folder? "
+            f"run folder {path} has no {results_file.name}: is it a run folder? "
             f"(`llmdp eval --out {path}` writes one line there per finished episode)"
         )
     try:
-        found = scan(results_file)
+        found = folder.scan()
     except LLMDPError as exc:
         raise ReportError(str(exc)) from None
     results = found.results
@@ -260,17 +256,12 @@ def load_run(path: Path) -> Run:
             f"{results_file} holds no finished episode yet: let `llmdp eval --out {path}` "
             "finish at least one game, or leave this folder out"
         )
-    config: dict = {}
-    config_file = path / CONFIG_FILE
-    if config_file.exists() or config_file.is_symlink():
-        from llmdp.config import read_config
-
-        try:
-            config = read_config(config_file)
-        except LLMDPError as exc:
-            raise ReportError(f"{exc} (without it the run is reported under its folder "
-                              "name)") from None
-    return Run(path, config, tuple(results), read_summary(path), found.dropped)
+    try:
+        config = folder.read_config()
+    except LLMDPError as exc:
+        raise ReportError(f"{exc} (without it the run is reported under its folder "
+                          "name)") from None
+    return Run(path, config, tuple(results), folder.read_summary(), found.dropped)
 
 
 def config_key(run: Run) -> str:

@@ -21,7 +21,6 @@ from importlib import resources
 from pathlib import Path
 from urllib.parse import urlencode
 
-from llmdp.episode import read_trace
 from llmdp.files import write_text_atomically
 from llmdp.report.tables import (
     ReportError,
@@ -29,11 +28,12 @@ from llmdp.report.tables import (
     RunFigures,
     Summary,
     TableSpec,
+    fmt_clock,
     fmt_tokens,
     paper_tables,
 )
 from llmdp.run.records import EpisodeResult
-from llmdp.run.run_folder import TRACES, RunFolder
+from llmdp.run.run_folder import RunFolder
 
 # matplotlib's tab10: distinct, colour-blind friendly enough, and what people expect.
 PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
@@ -43,18 +43,14 @@ PALETTE = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e
 # ---------------------------------------------------------------- traces
 
 
-def trace_file(run_path: Path, game: str) -> Path | None:
-    """A game's trace as the runner wrote it (hashed name, or the older plain one), if any."""
-    return RunFolder(run_path).existing_trace(game)
-
-
 def _run_traces(run_path: Path | None, results: Sequence[EpisodeResult]) -> dict[str, dict]:
-    if run_path is None or not (run_path / TRACES).is_dir():
+    """Each game's trace as the runner wrote it (hashed name, or the older plain one)."""
+    folder = RunFolder(run_path) if run_path is not None else None
+    if folder is None or not folder.has_traces():
         return {}
     traces: dict[str, dict] = {}
     for result in results:
-        path = trace_file(run_path, result.game)
-        trace = read_trace(path) if path is not None else None
+        trace = folder.read_trace(result.game)
         if trace is not None:
             traces[result.game] = trace
     return traces
@@ -201,12 +197,6 @@ def _viewer_link(run_index: int, game: str, text: str) -> str:
     return f'<a href="#{_e(query)}">{_e(text)}</a>'
 
 
-def _clock(seconds: float) -> str:
-    seconds = int(round(seconds))
-    hours, rest = divmod(seconds, 3600)
-    return f"{hours}:{rest // 60:02d}:{rest % 60:02d}"
-
-
 def _runs_html(runs: Sequence[tuple[int, RunFigures]]) -> str:
     head = ("<tr><th>row</th><th>folder</th><th>seed</th><th>episodes</th><th>won</th>"
             "<th>success</th><th>steps (won)</th><th>LLM tokens</th><th>errors</th>"
@@ -224,7 +214,7 @@ def _runs_html(runs: Sequence[tuple[int, RunFigures]]) -> str:
             f"<td>{figures.won['overall']}</td><td>{figures.success['overall']:.3f}</td>"
             f"<td>{'—' if steps is None else f'{steps:.2f}'}</td>"
             f"<td>{_e(fmt_tokens(figures.tokens))}</td><td>{figures.errors}</td>"
-            f"<td>{_clock(sum(r.wall_s for r in run.results))}</td></tr>"
+            f"<td>{fmt_clock(sum(r.wall_s for r in run.results), hours=True)}</td></tr>"
         )
     table = (f'<div class="scroll"><table class="small"><thead>{head}</thead><tbody>'
              f'{"".join(lines)}</tbody></table></div>')

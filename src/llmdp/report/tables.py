@@ -40,6 +40,16 @@ Cell = tuple[str, str | None]  # (value, sd or None)
 BLANK: Cell = ("—", None)
 
 
+def fmt_clock(seconds: float, hours: bool = False) -> str:
+    """A duration as 4:07, 1:02:03 past an hour (``hours``: always 0:04:07, as table columns)."""
+    seconds = int(round(seconds))
+    whole_hours, rest = divmod(seconds, 3600)
+    minutes, secs = divmod(rest, 60)
+    if whole_hours or hours:
+        return f"{whole_hours}:{minutes:02d}:{secs:02d}"
+    return f"{minutes}:{secs:02d}"
+
+
 def fmt_tokens(value: float) -> str:
     """Token counts as the paper prints them: 633k, 67k, 9.16M, 4.7k."""
     if value < 1_000:

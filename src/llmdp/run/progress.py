@@ -24,7 +24,7 @@ from rich.progress import (
 from rich.progress import Progress as RichProgress
 
 from llmdp.console import LogConsole
-from llmdp.report.tables import fmt_tokens
+from llmdp.report.tables import fmt_clock, fmt_tokens
 from llmdp.run.records import EpisodeResult
 
 
@@ -161,17 +161,11 @@ class Progress:
         n = len(self._results)
         percent = 100 * n / self.total if self.total else 100.0
         eta = self.eta_seconds()
-        tail = f" · eta {_clock(eta)}" if eta is not None and n < self.total else ""
+        tail = f" · eta {fmt_clock(eta)}" if eta is not None and n < self.total else ""
         self.console.print(
             f"{self.description} {n}/{self.total} ({percent:.0f}%) · {self.stats()} · "
-            f"{_clock(time.monotonic() - self._started)} elapsed{tail}",
+            f"{fmt_clock(time.monotonic() - self._started)} elapsed{tail}",
             markup=False, highlight=False, soft_wrap=True,
         )
         self._printed_at = n
 
-
-def _clock(seconds: float) -> str:
-    seconds = int(round(seconds))
-    hours, rest = divmod(seconds, 3600)
-    minutes, secs = divmod(rest, 60)
-    return f"{hours}:{minutes:02d}:{secs:02d}" if hours else f"{minutes}:{secs:02d}"

@@ -154,7 +154,7 @@ def run_loop(config: RunConfig, console: Console | None = None) -> RunOutcome:
 def _recorded(config: RunConfig, folder: RunFolder, games: list[Game]) -> list[EpisodeResult]:
     """The results already there (none for a new folder), once they fit the selection: the
     folder's record must never be rewritten to describe fewer games than it holds."""
-    recorded = folder.load() if folder.results.is_file() else []
+    recorded = folder.read_results() if folder.results.is_file() else []
     check_selection_holds((r.game for r in recorded), games, folder.path, config.limit,
                           config.first)
     return recorded
@@ -167,7 +167,7 @@ def _resume(config: RunConfig, folder: RunFolder, games: list[Game],
     if dropped:
         say(console, f"repaired {folder.results}: dropped {dropped} damaged or duplicate "
                      "line(s); their games are played again")
-    results = folder.load()
+    results = folder.read_results()
     if config.retry_errors:
         kept = [r for r in results if not r.error]
         if len(kept) != len(results):

@@ -1,5 +1,6 @@
 """A run folder on disk: ``config.json``, ``results.jsonl``, ``summary.json`` and ``traces/``,
-read and written here.
+read and written here and nowhere else (the run loop, the report, the ablation grid, the seed
+sweep and the benchmarks all go through `RunFolder`).
 
 The results file is the run's source of truth (`records`); each game's trace is written before
 its result line, so a result always has its trace, and atomically, so a reader never sees half
@@ -24,7 +25,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
-from llmdp.episode import legacy_trace_file_name, trace_file_name, trace_lines
+from llmdp.episode import legacy_trace_file_name, read_trace, trace_file_name, trace_lines
 from llmdp.errors import ConfigError
 from llmdp.files import (
     read_plain_file,
@@ -32,24 +33,14 @@ from llmdp.files import (
     unsafe_file_error,
     write_text_atomically,
 )
-from llmdp.run.records import EpisodeResult, append_result, read_results, repair, write_results
+from llmdp.run.records import EpisodeResult, Scan, append_result, repair, scan, write_results
 
+CONFIG = "config.json"
+RESULTS = "results.jsonl"
 TRACES = "traces"
 SUMMARY = "summary.json"
 LOCK = ".lock"
 MAX_SUMMARY_BYTES = 16 << 20  # a summary is a few KB
-
-
-def read_summary(folder: Path) -> dict:
-    """A run folder's summary.json, or {} when it has none or it is damaged (a summary is
-    derived from the results, so nothing is lost: the next `llmdp eval` rewrites it); an
-    UnsafeFileError when it is a link, a pipe, a device or far too large."""
-    raw = read_plain_file(Path(folder) / SUMMARY, MAX_SUMMARY_BYTES)
-    try:
-        data = json.loads(raw.decode("utf-8")) if raw is not None else {}
-    except (ValueError, RecursionError):
-        return {}
-    return data if isinstance(data, dict) else {}
 
 
 @dataclass(frozen=True)
@@ -58,17 +49,47 @@ class RunFolder:
 
     path: Path
 
+    @classmethod
+    def holding(cls, path: Path) -> RunFolder:
+        """The run folder at ``path``, or the one whose results file ``path`` is."""
+        path = Path(path)
+        return cls(path.parent if path.is_file() and path.name == RESULTS else path)
+
     @property
     def config(self) -> Path:
-        return self.path / "config.json"
+        return self.path / CONFIG
 
     @property
     def results(self) -> Path:
-        return self.path / "results.jsonl"
+        return self.path / RESULTS
 
     @property
     def summary(self) -> Path:
         return self.path / SUMMARY
+
+    def has_results(self) -> bool:
+        """Whether its results file exists and holds anything (a run that recorded a game)."""
+        return self.results.is_file() and self.results.stat().st_size > 0
+
+    def read_config(self) -> dict:
+        """Its config.json as `llmdp.config.read_config` checks it, or {} when it has none; a
+        ConfigError naming the damage (a link, a folder, not JSON, a field of the wrong type)."""
+        if not self.config.exists() and not self.config.is_symlink():
+            return {}
+        from llmdp.config import read_config
+
+        return read_config(self.config)
+
+    def read_summary(self) -> dict:
+        """Its summary.json, or {} when it has none or it is damaged (a summary is derived from
+        the results, so nothing is lost: the next `llmdp eval` rewrites it); an UnsafeFileError
+        when it is a link, a pipe, a device or far too large."""
+        raw = read_plain_file(self.summary, MAX_SUMMARY_BYTES)
+        try:
+            data = json.loads(raw.decode("utf-8")) if raw is not None else {}
+        except (ValueError, RecursionError):
+            return {}
+        return data if isinstance(data, dict) else {}
 
     def write_summary(self, summary: dict) -> None:
         """Atomically: a reader sees the previous summary or this one, never half of one."""
@@ -90,6 +111,21 @@ class RunFolder:
             if path is not None and path.is_file() and not path.is_symlink():
                 return path
         return None
+
+    def has_traces(self) -> bool:
+        return (self.path / TRACES).is_dir()
+
+    def trace_files(self) -> list[Path]:
+        """Every trace file here, by name (links are no traces: never followed)."""
+        traces = self.path / TRACES
+        if traces.is_symlink() or not traces.is_dir():
+            return []
+        return sorted(p for p in traces.glob("*.jsonl") if p.is_file() and not p.is_symlink())
+
+    def read_trace(self, game: str) -> dict | None:
+        """The game's trace as `llmdp.episode.read_trace` reads it; None without one."""
+        path = self.existing_trace(game)
+        return read_trace(path) if path is not None else None
 
     def prepare(self) -> None:
         """Create the folder, or say why it cannot be written; refuse one whose files are
@@ -158,8 +194,13 @@ class RunFolder:
         """Drop damaged and duplicate lines; how many were dropped."""
         return repair(self.results)
 
-    def load(self) -> list[EpisodeResult]:
-        return read_results(self.results)
+    def scan(self) -> Scan:
+        """Its results file line by line: the good records and how many lines were not."""
+        return scan(self.results)
+
+    def read_results(self) -> list[EpisodeResult]:
+        """Its good records (each game once; damaged lines skipped); [] without a results file."""
+        return self.scan().results
 
     def rewrite(self, results: list[EpisodeResult]) -> None:
         write_results(self.results, results)

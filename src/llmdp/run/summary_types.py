@@ -149,7 +149,9 @@ class Summary:
     @classmethod
     def read(cls, folder: str | Path) -> Summary:
         """The typed summary.json of a run folder; DataError if it has none or it is damaged."""
-        path = Path(folder) / "summary.json"
+        from llmdp.run.run_folder import RunFolder
+
+        path = RunFolder(Path(folder)).summary
         try:
             data = json.loads(path.read_text(encoding="utf-8"))
         except (OSError, ValueError) as exc:

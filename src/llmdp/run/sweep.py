@@ -16,6 +16,7 @@ from rich.text import Text
 from llmdp.config import RunConfig
 from llmdp.errors import ConfigError
 from llmdp.run.run import run
+from llmdp.run.run_folder import RunFolder
 
 SEEDS_HELP = "comma-separated seeds and ranges, e.g. 1,2,3 or 1-3"
 
@@ -55,8 +56,7 @@ def report(outs: Sequence[str | Path], console: Console, markdown: Path | None =
     from llmdp.files import write_text_atomically
     from llmdp.report.tables import print_summary, render, summarize
 
-    finished = [Path(o) for o in outs if (Path(o) / "results.jsonl").is_file()
-                and (Path(o) / "results.jsonl").stat().st_size]
+    finished = [Path(o) for o in outs if RunFolder(Path(o)).has_results()]
     if not finished:
         console.print("no run finished an episode: nothing to report", style="yellow")
         return
