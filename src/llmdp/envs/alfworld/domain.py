@@ -110,18 +110,24 @@ def type_facts(objects: Iterable[tuple[str, str]]) -> frozenset[Atom]:
     facts: set[Atom] = set()
     for name, cls in objects:
         if is_receptacle_class(cls):
-            facts.add(Atom("isReceptacle", (name,)))
-            if cls in openable:
-                facts.add(Atom("openable", (name,)))
-            if cls == "sinkbasin":
-                facts.add(Atom("isSink", (name,)))
-            elif cls == "microwave":
-                facts.add(Atom("isMicrowave", (name,)))
-            elif cls == "fridge":
-                facts.add(Atom("isFridge", (name,)))
+            facts |= receptacle_facts(name, cls, cls in openable)
         elif cls in lights:
             facts.add(Atom("isLight", (name,)))
     return frozenset(facts)
+
+
+_SPECIAL_RECEPTACLES = {"sinkbasin": "isSink", "microwave": "isMicrowave", "fridge": "isFridge"}
+
+
+def receptacle_facts(name: str, cls: str, openable: bool) -> set[Atom]:
+    """A receptacle's intrinsic facts: it is one, whether it opens, and the three classes the
+    domain's actions single out (a sink cleans, a microwave heats, a fridge cools)."""
+    facts = {Atom("isReceptacle", (name,))}
+    if openable:
+        facts.add(Atom("openable", (name,)))
+    if cls in _SPECIAL_RECEPTACLES:
+        facts.add(Atom(_SPECIAL_RECEPTACLES[cls], (name,)))
+    return facts
 
 
 @cache

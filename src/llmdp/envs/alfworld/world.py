@@ -20,6 +20,7 @@ from typing import Protocol
 
 from llmdp.envs.alfworld import vocabulary
 from llmdp.envs.alfworld.commands import MOVE_TEMPLATE
+from llmdp.envs.alfworld.domain import receptacle_facts
 from llmdp.envs.alfworld.looking import LookRules
 from llmdp.envs.alfworld.names import to_pddl
 from llmdp.envs.alfworld.observe import Kind, Observation, parse_observation, parse_scene
@@ -140,14 +141,8 @@ class WorldState(WorldUpdates, LookRules):
                 )
         objects = dict(self.objects())
         atoms: set[Atom] = set()
-        special = {"sinkbasin": "isSink", "microwave": "isMicrowave", "fridge": "isFridge"}
         for r in self.receptacles:
-            cls = self.types[r]
-            atoms.add(Atom("isReceptacle", (r,)))
-            if r in self.openable:
-                atoms.add(Atom("openable", (r,)))
-            if cls in special:
-                atoms.add(Atom(special[cls], (r,)))
+            atoms |= receptacle_facts(r, self.types[r], r in self.openable)
         atoms |= {Atom("opened", (r,)) for r in self.opened}
         atoms |= {Atom("atReceptacleLocation", (r,)) for r in self.here()}
         lights = vocabulary.light_types()

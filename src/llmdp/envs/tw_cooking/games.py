@@ -40,7 +40,6 @@ from llmdp.envs.tw_cooking.settings import (
 from llmdp.errors import ConfigError, DataError
 
 DATA_ENV = "LLMDP_TW_COOKING"
-TASK_TYPES = ("kitchen", "1 room", "2 rooms", "3 rooms")
 KITCHEN = "kitchen"
 BBQ = "BBQ"
 GRILLED = "grilled"
