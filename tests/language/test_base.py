@@ -22,7 +22,7 @@ def test_registry_names_the_modules() -> None:
 
 def test_building_offline_says_it_stands_in_for_the_llm() -> None:
     out = io.StringIO()
-    parts = Parts(RunConfig(), ENVIRONMENT, Console(file=out, width=200))
+    parts = Parts(RunConfig(), ENVIRONMENT, Console(file=out, width=200, soft_wrap=True))
     language = LANGUAGES.get("offline").build(parts)
     assert isinstance(language, OfflineLanguage) and isinstance(language, LanguageModel)
     assert "stand-in for the LLM" in out.getvalue()

@@ -202,7 +202,7 @@ def test_build_llm_language_from_config_and_env(openai_server, tmp_path, monkeyp
         build(config)
     monkeypatch.setenv("OPENAI_BASE_URL", openai_server.url)
     monkeypatch.setenv("OPENAI_API_KEY", "sk-test-SECRET123")
-    console = Console(record=True, width=200)
+    console = Console(record=True, width=200, soft_wrap=True)
     writer = build(config, console)
     shown = console.export_text()
     assert openai_server.url in shown and str(tmp_path / "c.sqlite") in shown

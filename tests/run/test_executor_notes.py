@@ -16,7 +16,7 @@ def _notes(**values) -> str:
     out = io.StringIO()
     config = RunConfig(out="runs/x", base_url="http://localhost:9/v1", model="m",
                        no_cache=True, **values)
-    Executor(config, Console(file=out, width=200)).announce()
+    Executor(config, Console(file=out, width=200, soft_wrap=True)).announce()
     return out.getvalue()
 
 

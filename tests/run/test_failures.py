@@ -70,7 +70,7 @@ def test_the_watch_stops_on_k_in_a_row_of_one_cause_only() -> None:
 
 
 def test_the_first_error_of_each_kind_is_printed_once(capsys) -> None:
-    watch = FailureWatch(0, Console(width=200, color_system=None))
+    watch = FailureWatch(0, Console(width=200, color_system=None, soft_wrap=True))
     for game, error in (("a", "step limit (50) reached"), ("b", LLM_DOWN), ("c", LLM_DOWN),
                         ("d", "step limit (50) reached"), ("e", "RuntimeError: [bold]x[/]")):
         watch.see(result(error, game))
@@ -154,6 +154,6 @@ def test_the_tables_say_how_the_lost_episodes_ended(tmp_path: Path) -> None:
     (run / "config.json").write_text(json.dumps({"split": "test", "seed": 1}))
     lines = [result(None, "a", success=True), result("lost: You burned the red potato!", "b")]
     (run / "results.jsonl").write_text("".join(r.to_json() + "\n" for r in lines))
-    console = Console(width=200, color_system=None, record=True)
+    console = Console(width=200, color_system=None, record=True, soft_wrap=True)
     print_summary(summarize([run]), console, compact=True)
     assert "#1 not won: 1 of 2 (lost 1)" in console.export_text()

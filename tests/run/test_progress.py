@@ -30,7 +30,7 @@ def test_running_figures() -> None:
 
 def test_not_a_terminal_prints_one_line_per_tenth() -> None:
     buffer = io.StringIO()
-    console = Console(file=buffer, width=300)
+    console = Console(file=buffer, width=300, soft_wrap=True)
     assert not console.is_terminal
     with Progress(20, console=console, description="eval valid_train") as progress:
         assert progress.quiet
@@ -47,7 +47,7 @@ def test_not_a_terminal_prints_one_line_per_tenth() -> None:
 def test_resumed_run_counts_earlier_episodes_and_prints_the_end() -> None:
     buffer = io.StringIO()
     done = [result(i, True, 12) for i in range(5)]
-    with Progress(12, done=done, console=Console(file=buffer, width=300)) as progress:
+    with Progress(12, done=done, console=Console(file=buffer, width=300, soft_wrap=True)) as progress:
         progress.update(result(5, False, 50))
     lines = buffer.getvalue().splitlines()
     # 6/12 is the fifth tenth; the exit line is not repeated
@@ -57,7 +57,7 @@ def test_resumed_run_counts_earlier_episodes_and_prints_the_end() -> None:
 def test_interrupted_run_still_prints_where_it_stopped() -> None:
     buffer = io.StringIO()
     try:
-        with Progress(100, console=Console(file=buffer, width=300)) as progress:
+        with Progress(100, console=Console(file=buffer, width=300, soft_wrap=True)) as progress:
             progress.update(result(0, True, 9))
             raise KeyboardInterrupt
     except KeyboardInterrupt:
@@ -67,7 +67,7 @@ def test_interrupted_run_still_prints_where_it_stopped() -> None:
 
 def test_terminal_shows_a_bar_with_the_figures() -> None:
     buffer = io.StringIO()
-    console = Console(file=buffer, force_terminal=True, width=160, color_system=None)
+    console = Console(file=buffer, force_terminal=True, width=160, color_system=None, soft_wrap=True)
     with Progress(3, console=console, description="eval") as progress:
         assert not progress.quiet
         progress.update(result(0, True, 8, 300))
