@@ -104,6 +104,8 @@ def test_interpreter_escapes_and_line_breaks_reach_the_game_as_one_plain_command
 
     assert engine_command("\\help") == "help"
     assert engine_command("look\ninventory\t") == "look inventory"
+    long = engine_command("take " + "é" * 300)  # cut to Jericho's bytes, never mid-character
+    assert len(long.encode()) <= 197 and long.startswith("take é") and long.endswith("é")
     env.reset()
     answers: list = []
     worker = threading.Thread(

@@ -46,11 +46,16 @@ def strip_banner(text: str) -> str:
     return text[at:] if at >= 0 else text
 
 
+MAX_COMMAND_BYTES = 197  # Jericho's limit: it cuts a longer command itself, with a warning
+
+
 def engine_command(command: str) -> str:
     """``command`` as one line the Z-machine reads as a command: its interpreter (frotz) takes a
     backslash for one of its own hotkeys (``\\help`` prints frotz's help and then waits for
-    input forever) and a line break for the end of the command."""
-    return " ".join(str(command).replace("\\", " ").split())
+    input forever) and a line break for the end of the command; cut to the bytes Jericho
+    takes."""
+    line = " ".join(str(command).replace("\\", " ").split())
+    return line.encode()[:MAX_COMMAND_BYTES].decode(errors="ignore")
 
 
 class CookingEnv(EngineBase):
