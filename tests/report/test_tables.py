@@ -229,7 +229,8 @@ def test_unknown_format_is_an_error(summary) -> None:
 def test_print_table_for_one_run_in_memory() -> None:
     results = read_results(LLMDP_RUNS[0] / "results.jsonl")
     buffer = io.StringIO()
-    console = Console(file=buffer, width=220, color_system=None, force_terminal=True, soft_wrap=True)  # wide
+    console = Console(file=buffer, width=220, color_system=None, force_terminal=True,
+                      soft_wrap=True)  # wide
     print_table(results[:6], console, config={"agent": "llmdp", "language": "offline",
                                                "sampler": "random", "selector": "shortest", "n": 3},
                 title="partial results (interrupted)")

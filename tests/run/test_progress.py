@@ -47,7 +47,8 @@ def test_not_a_terminal_prints_one_line_per_tenth() -> None:
 def test_resumed_run_counts_earlier_episodes_and_prints_the_end() -> None:
     buffer = io.StringIO()
     done = [result(i, True, 12) for i in range(5)]
-    with Progress(12, done=done, console=Console(file=buffer, width=300, soft_wrap=True)) as progress:
+    console = Console(file=buffer, width=300, soft_wrap=True)
+    with Progress(12, done=done, console=console) as progress:
         progress.update(result(5, False, 50))
     lines = buffer.getvalue().splitlines()
     # 6/12 is the fifth tenth; the exit line is not repeated
@@ -67,7 +68,8 @@ def test_interrupted_run_still_prints_where_it_stopped() -> None:
 
 def test_terminal_shows_a_bar_with_the_figures() -> None:
     buffer = io.StringIO()
-    console = Console(file=buffer, force_terminal=True, width=160, color_system=None, soft_wrap=True)
+    console = Console(file=buffer, force_terminal=True, width=160, color_system=None,
+                      soft_wrap=True)
     with Progress(3, console=console, description="eval") as progress:
         assert not progress.quiet
         progress.update(result(0, True, 8, 300))
