@@ -10,15 +10,14 @@ saying so. ``--settings`` names ScienceWorld's simplifications (``easy`` is Swif
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, ClassVar
 
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
 from llmdp.envs.scienceworld.games import TASK_TYPES
 
 if TYPE_CHECKING:
-    from llmdp.pddl.domain import PlanningDomain
     from llmdp.pddl.goal import Goal
     from llmdp.pddl.model import Action
     from llmdp.world.base import WorldModel
@@ -42,9 +41,8 @@ class ScienceWorld(Environment):
                         "use thermometer on ice", "wait1", "inventory")
     packages = ("scienceworld", "py4j")
 
-    @property
-    def domain(self) -> PlanningDomain:
-        raise self._not_yet()
+    domains: ClassVar[Mapping[str, str]] = {
+        "scienceworld": "llmdp.envs.scienceworld.domain:DOMAIN"}
 
     def list_games(self, split: str, data: str | None = None, settings: str = "") -> list[Game]:
         from llmdp.envs.scienceworld.games import list_games
@@ -85,16 +83,33 @@ class ScienceWorld(Environment):
             return ""
 
     def new_world(self, reset: Reset, goal: Goal) -> WorldModel:
-        raise self._not_yet()
+        from llmdp.envs.scienceworld.games import EASY
+        from llmdp.envs.scienceworld.knowledge import categories
+        from llmdp.envs.scienceworld.tasks import read_task
+        from llmdp.envs.scienceworld.world import ScienceWorldModel
+
+        simplifications = str(reset.info.get("simplifications", ""))
+        teleport = simplifications == EASY or "teleportAction" in simplifications.split(",")
+        world = ScienceWorldModel(goal, read_task(reset.task), teleport=teleport,
+                                  categories=categories)
+        world.observe(reset.text)
+        return world
 
     def to_command(self, action: Action, world: WorldModel, admissible: Sequence[str]) -> str:
-        raise self._not_yet()
+        from llmdp.envs.scienceworld.commands import to_command
+
+        return to_command(world, action)  # type: ignore[arg-type]
 
     def to_action(self, command: str, world: WorldModel) -> Action | None:
         return None
 
+    def spell(self, constant: str) -> str:
+        return constant.replace("_", " ")
+
     def offline_goal(self, task: str) -> str:
-        raise self._not_yet()
+        from llmdp.envs.scienceworld.goals import translate
+
+        return translate(task)
 
     def describe_data(self, split: str | None, data: str | None = None, settings: str = "",
                       workers: int | None = None) -> str:

@@ -1,0 +1,152 @@
+"""One planning problem from ScienceWorld's W, one completion of B, and the goal.
+
+The known rooms and doors, every thing seen with where it is and what it can do, the kinds
+knowledge gives its name (living, plant, ...), the answer boxes the task names, each family's
+facts (`FACTS`), and the placeholders where the sampled world puts them. A goal constant
+never seen is renamed to its placeholder.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING
+
+from llmdp.envs.scienceworld.items import slug
+from llmdp.envs.scienceworld.world_goal import KINDS
+from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not, Problem
+
+if TYPE_CHECKING:
+    from llmdp.envs.scienceworld.world import ScienceWorldModel
+
+BOX_SLOTS = ("box", "above", "below", "conductive", "nonconductive", "dominant", "recessive")
+
+
+class Builder:
+    """Objects and init atoms, gathered part by part."""
+
+    def __init__(self) -> None:
+        self.objects: dict[str, str] = {}
+        self.atoms: set[Atom] = set()
+
+    def add(self, predicate: str, *args: str) -> None:
+        self.atoms.add(Atom(predicate, args))
+
+
+def _rooms(b: Builder, world: ScienceWorldModel) -> None:
+    for room in world.house.known_rooms():
+        b.objects[slug(room)] = "room"
+        if room in world.looked:
+            b.add("looked", slug(room))
+    for pair, is_open in world.house.doors.items():
+        if len(pair) != 2:
+            continue
+        x, y = sorted(pair)
+        for a, c in ((x, y), (y, x)):
+            b.add("door", slug(a), slug(c))
+            if is_open:
+                b.add("door-open", slug(a), slug(c))
+    if world.location:
+        b.objects[world.location] = "room"
+        b.add("at", world.location)
+    if world.teleport:
+        b.add("teleport-ok")
+        for room in world.house.known_rooms():  # teleport reaches any room known by name
+            if world.location and slug(room) != world.location:
+                b.add("door", world.location, slug(room))
+
+
+def _things(b: Builder, world: ScienceWorldModel, sample: Mapping[str, str]) -> None:
+    boxes = {slug(f"{world.task.slots[s]} box") for s in BOX_SLOTS if s in world.task.slots}
+    keep = set(world.relevant())
+    for place in sample.values():  # a container a placeholder is sampled in, and its holders
+        if world.items.get(place) is not None:
+            keep |= {place, *(a.const for a in world.items.ancestors(place))}
+    for item in world.items:
+        if item.const not in keep:
+            continue
+        c = item.const
+        b.objects[c] = "thing"
+        if item.room is None:
+            b.add("held", c)
+        elif world.items.reachable(c):
+            b.add("in-room", c, slug(item.room))
+        if item.parent is not None and item.parent in keep:
+            b.add("inside", c, item.parent)
+            b.add("contained", c)
+            holder = world.items.get(item.parent)
+            if holder is not None and holder.movable and holder.name not in world.unmovable:
+                b.add("carried-by", c, item.parent)
+        if item.contents_seen:
+            b.add("contents-known", c)
+        for flag, predicate in ((item.container, "container"), (item.openable, "openable"),
+                                (item.is_open, "is-open"), (item.switch, "switch"),
+                                (item.active, "active")):
+            if flag:
+                b.add(predicate, c)
+        if item.movable and item.name not in world.unmovable:
+            b.add("movable", c)
+        if c in world.focused:
+            b.add("focused", c)
+        if c in boxes:
+            b.add("answer-box", c)
+        for kind in world.categories(item.name) & set(KINDS):
+            b.add(kind, c)
+
+
+def _placeholders(b: Builder, world: ScienceWorldModel, sample: Mapping[str, str]) -> None:
+    boxes = {slug(f"{world.task.slots[s]} box") for s in BOX_SLOTS if s in world.task.slots}
+    for placeholder, stands_for in world.placeholders().items():
+        b.objects[placeholder] = "thing"
+        if stands_for in boxes:
+            b.add("answer-box", placeholder)
+            b.add("container", placeholder)
+            b.add("is-open", placeholder)
+        else:
+            b.add("movable", placeholder)
+        for kind in stands_for.split("+"):
+            if kind in KINDS:
+                b.add(kind, placeholder)
+        place = sample.get(placeholder)
+        if place is None:
+            continue
+        if world.items.get(place) is not None:
+            b.add("hidden-in", placeholder, place)
+        else:
+            b.objects.setdefault(place, "room")
+            b.add("hidden-in-room", placeholder, place)
+
+
+def rename(formula: Formula, names: Mapping[str, str]) -> Formula:
+    """The formula with constants renamed (a thing not seen yet is its placeholder)."""
+    if isinstance(formula, Atom):
+        return Atom(formula.predicate, tuple(names.get(a, a) for a in formula.args))
+    if isinstance(formula, Equals):
+        return Equals(names.get(formula.left, formula.left),
+                      names.get(formula.right, formula.right))
+    if isinstance(formula, Not):
+        return Not(rename(formula.arg, names))
+    if isinstance(formula, And):
+        return And(tuple(rename(p, names) for p in formula.parts))
+    if isinstance(formula, Exists):
+        return Exists(formula.variables, rename(formula.body, names))
+    raise TypeError(f"not a formula: {formula!r}")
+
+
+#: Each task family's facts: functions of (builder, world) run after the core's.
+FACTS: list[Callable[[Builder, ScienceWorldModel], None]] = []
+
+
+def problem_for(world: ScienceWorldModel, sample: Mapping[str, str],
+                name: str = "scienceworld") -> Problem:
+    """W, the sampled places of B's placeholders, and the goal, as one problem."""
+    b = Builder()
+    _rooms(b, world)
+    _things(b, world, sample)
+    _placeholders(b, world, sample)
+    for facts in FACTS:
+        facts(b, world)
+    formula = world.needs.formula
+    assert formula is not None, "a problem needs a goal"
+    names = {const: ph for ph, const in world.placeholders().items()}
+    return Problem(name, tuple(sorted(b.objects.items())), frozenset(b.atoms),
+                   rename(formula, names))
