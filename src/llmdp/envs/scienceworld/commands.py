@@ -12,13 +12,15 @@ import re
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
+from llmdp.envs.scienceworld.families import FAMILIES
 from llmdp.pddl.model import Action
 
 if TYPE_CHECKING:
     from llmdp.envs.scienceworld.world import ScienceWorldModel
 
-#: Family parts add their own: action name -> (world, action) -> command.
-SPELLINGS: dict[str, Callable[[ScienceWorldModel, Action], str]] = {}
+#: The families' own: action name -> (world, action) -> command.
+SPELLINGS: dict[str, Callable[[ScienceWorldModel, Action], str]] = {
+    name: spelling for family in FAMILIES for name, spelling in family.spellings.items()}
 
 _TEMPLATES = {
     "go": "go to {1}", "open-door": "open door to {1}", "teleport": "teleport to {1}",

@@ -1,18 +1,19 @@
 """ScienceWorld's planning domain: the core (`domain_core`) and the task families' parts.
 
 A STRIPS domain written as data (`llmdp.pddl.strips`), so the PDDL text, the simulator of plans
-and the fast grounding for LAPKT all come from the same schemas. Each family of tasks adds a
-`DomainPart` here; the world model fills in the facts each part's schemas read.
+and the fast grounding for LAPKT all come from the same schemas. Each task family
+(`families`) adds its `DomainPart`; the world model fills in the facts each part's schemas read.
 """
 
 from __future__ import annotations
 
 from llmdp.envs.scienceworld.domain_core import CORE, DomainPart
+from llmdp.envs.scienceworld.families import FAMILIES
 from llmdp.pddl.model import Atom, Exists, Problem
 from llmdp.pddl.strips import StripsDomain
 
 NAME = "scienceworld"
-PARTS: tuple[DomainPart, ...] = (CORE,)
+PARTS: tuple[DomainPart, ...] = (CORE, *(family.part for family in FAMILIES))
 TYPES = {"object": "", "room": "object", "thing": "object"}
 
 

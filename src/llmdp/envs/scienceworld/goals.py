@@ -1,32 +1,17 @@
 """The offline language module for ScienceWorld: a task sentence's goal in PDDL.
 
-`tasks.read_task` reads which of the 30 tasks a sentence states and its slots; each family adds
-its goal writer to `WRITERS` (task id -> slots -> goal text). Goals name things by their
-constants (`items.slug` of the game's name: ``orange_box``).
+`tasks.read_task` reads which of the 30 tasks a sentence states and its slots; each task family
+(`families`) writes the goals of its tasks. Goals name things by their constants (`items.slug`
+of the game's name: ``orange_box``).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
-from llmdp.envs.scienceworld.items import slug
+from llmdp.envs.scienceworld.families import FAMILIES
 from llmdp.envs.scienceworld.tasks import read_task
 from llmdp.errors import TaskParseError
 
-Writer = Callable[[dict[str, str]], str]
-
-_FIND_KINDS = {"4-1": "living", "4-2": "nonliving", "4-3": "plant", "4-4": "animal"}
-
-
-def _find(kind: str) -> Writer:
-    def write(slots: dict[str, str]) -> str:
-        box = slug(f"{slots['box']} box")
-        return (f"(:goal (exists (?x - thing) (and ({kind} ?x) (focused ?x) "
-                f"(boxed ?x {box}))))")
-    return write
-
-
-WRITERS: dict[str, Writer] = {task: _find(kind) for task, kind in _FIND_KINDS.items()}
+WRITERS = {task: writer for family in FAMILIES for task, writer in family.goals.items()}
 
 
 def translate(task: str) -> str:

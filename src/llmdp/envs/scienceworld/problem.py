@@ -2,15 +2,16 @@
 
 The known rooms and doors, every thing seen with where it is and what it can do, the kinds
 knowledge gives its name (living, plant, ...), the answer boxes the task names, each family's
-facts (`FACTS`), and the placeholders where the sampled world puts them. A goal constant
+facts (`families`), and the placeholders where the sampled world puts them. A goal constant
 never seen is renamed to its placeholder.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from typing import TYPE_CHECKING
 
+from llmdp.envs.scienceworld.families import FAMILIES
 from llmdp.envs.scienceworld.items import slug
 from llmdp.envs.scienceworld.world_goal import KINDS
 from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not, Problem
@@ -132,10 +133,6 @@ def rename(formula: Formula, names: Mapping[str, str]) -> Formula:
     raise TypeError(f"not a formula: {formula!r}")
 
 
-#: Each task family's facts: functions of (builder, world) run after the core's.
-FACTS: list[Callable[[Builder, ScienceWorldModel], None]] = []
-
-
 def problem_for(world: ScienceWorldModel, sample: Mapping[str, str],
                 name: str = "scienceworld") -> Problem:
     """W, the sampled places of B's placeholders, and the goal, as one problem."""
@@ -143,8 +140,8 @@ def problem_for(world: ScienceWorldModel, sample: Mapping[str, str],
     _rooms(b, world)
     _things(b, world, sample)
     _placeholders(b, world, sample)
-    for facts in FACTS:
-        facts(b, world)
+    for family in FAMILIES:
+        family.facts(b, world)
     formula = world.needs.formula
     assert formula is not None, "a problem needs a goal"
     names = {const: ph for ph, const in world.placeholders().items()}

@@ -12,8 +12,9 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
+from llmdp.envs.scienceworld.families import FAMILIES
 from llmdp.envs.scienceworld.house import House
-from llmdp.envs.scienceworld.items import INVENTORY, Item, Items, slug
+from llmdp.envs.scienceworld.items import INVENTORY, Items, slug
 from llmdp.envs.scienceworld.observe import Kind, parse_inventory, parse_room
 from llmdp.envs.scienceworld.tasks import TaskSpec
 from llmdp.envs.scienceworld.world_goal import GoalNeeds
@@ -22,10 +23,6 @@ from llmdp.pddl.model import Action, Problem
 from llmdp.world.base import PLACEHOLDER_MARK
 
 Categories = Callable[[str], frozenset[str]]
-#: Each family's rule for news in an answer the core does not read (world, action, text).
-NEWS: list[Callable[[ScienceWorldModel, Action, str], bool]] = []
-#: Each family's rule for things its problems need besides the goal's (world, item) -> bool.
-RELEVANT: list[Callable[[ScienceWorldModel, Item], bool]] = []
 
 
 def no_categories(name: str) -> frozenset[str]:
@@ -46,6 +43,7 @@ class ScienceWorldModel(LookRules):
         self.categories = categories
         self.looked: set[str] = set()  # rooms whose full description was seen
         self.focused: set[str] = set()  # constants focused on
+        self.state = {family.name: family.start_state() for family in FAMILIES}  # theirs
         self.unmovable: set[str] = set()  # names the game refused to move
         self.set_goal(goal)
 
@@ -80,10 +78,9 @@ class ScienceWorldModel(LookRules):
             if item is not None:
                 self.unmovable.add(item.name)
                 news = True
-        return news or kind is Kind.OTHER and self._family_news(action, observation)
-
-    def _family_news(self, action: Action, observation: str) -> bool:
-        return any(rule(self, action, observation) for rule in NEWS)
+        for family in FAMILIES:  # each reads its own W from the answer (all of them run)
+            news = family.observe(self, action, command, observation) or news
+        return news
 
     def _take(self, command: str, text: str) -> tuple[Kind, bool]:
         before = self.fingerprint()
@@ -190,7 +187,7 @@ class ScienceWorldModel(LookRules):
         for item in self.items:
             kinds = self.categories(item.name)
             if item.const in wanted or any(set(k) <= kinds for k in self.needs.kinds) \
-                    or any(rule(self, item) for rule in RELEVANT):
+                    or any(family.relevant(self, item) for family in FAMILIES):
                 keep.add(item.const)
                 keep.update(a.const for a in self.items.ancestors(item.const))
         return sorted(keep)

@@ -1,0 +1,57 @@
+"""A task family's share of the ScienceWorld agent, in one value the core reads.
+
+The core (`domain_core`, `world`, `problem`, `commands`, `goals`) knows rooms, doors, finding,
+carrying, containers, devices and focus. A family (the find tasks, heating, thermometers,
+circuits, growing) adds its schemas, the facts its schemas read, the things its problems need,
+what counts as news in an answer, how its plan steps are spelled as commands, and the goal
+writers of its tasks. `families.FAMILIES` lists them; nothing in the core names one.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+from llmdp.envs.scienceworld.domain_core import DomainPart
+
+if TYPE_CHECKING:
+    from llmdp.envs.scienceworld.items import Item
+    from llmdp.envs.scienceworld.problem import Builder
+    from llmdp.envs.scienceworld.world import ScienceWorldModel
+    from llmdp.pddl.model import Action
+
+GoalWriter = Callable[[dict[str, str]], str]
+
+
+def _no_facts(b: Builder, world: ScienceWorldModel) -> None:
+    return None
+
+
+def _nothing(world: ScienceWorldModel, item: Item) -> bool:
+    return False
+
+
+def _no_news(world: ScienceWorldModel, action: Action, command: str, text: str) -> bool:
+    return False
+
+
+@dataclass(frozen=True)
+class Family:
+    """One family of tasks (see the module's docstring)."""
+
+    name: str
+    part: DomainPart = field(default_factory=lambda: DomainPart({}, ()))
+    #: task id -> the goal writer of its task sentence's slots
+    goals: Mapping[str, GoalWriter] = field(default_factory=dict)
+    #: the init facts its schemas read, added to each problem
+    facts: Callable[[Builder, ScienceWorldModel], None] = _no_facts
+    #: whether a seen thing belongs in a problem besides what the goal names
+    relevant: Callable[[ScienceWorldModel, Item], bool] = _nothing
+    #: take in a step's answer (its own W, e.g. readings); True if it is news (replan)
+    observe: Callable[[ScienceWorldModel, Action, str, str], bool] = _no_news
+    #: plan step name -> (world, action) -> command
+    spellings: Mapping[str, Callable[[ScienceWorldModel, Action], str]] = field(
+        default_factory=dict)
+    #: what its W starts as (`world.state[name]`)
+    start_state: Callable[[], Any] = dict
