@@ -1,0 +1,117 @@
+"""W and B from recorded ScienceWorld text, the core domain through both planner paths, and the
+commands plan steps become (no JVM: the text is what the game printed)."""
+
+from __future__ import annotations
+
+import pytest
+
+from llmdp.envs.scienceworld.commands import to_command
+from llmdp.envs.scienceworld.domain import DOMAIN
+from llmdp.envs.scienceworld.goals import translate
+from llmdp.envs.scienceworld.tasks import read_task
+from llmdp.envs.scienceworld.world import ScienceWorldModel
+from llmdp.pddl.goal import parse_goal
+from llmdp.pddl.model import Action
+from llmdp.pddl.simulate import validate_plan
+
+TASK = ("Your task is to find a(n) living thing. First, focus on the thing. Then, move it to the "
+        "orange box in the kitchen.")
+OUTSIDE = """This outside location is called the outside. Here you see: 
+\tthe agent
+\ta substance called air
+\tan axe
+\ta blue jay egg
+\ta fire pit (containing nothing)
+\tthe ground
+You also see:
+\tA door to the foundry (that is closed)
+\tA door to the kitchen (that is closed)"""
+KITCHEN = """This room is called the kitchen. In it, you see: 
+\tthe agent
+\ta substance called air
+\ta cupboard. The cupboard door is closed. 
+\ta orange box (containing nothing)
+\ta table. On the table is: a glass cup (containing nothing).
+You also see:
+\tA door to the outside (that is open)
+\tA door to the hallway (that is closed)"""
+
+
+def living(name: str) -> frozenset[str]:
+    return frozenset({"living"}) if name.endswith("egg") else frozenset()
+
+
+def world() -> ScienceWorldModel:
+    goal = parse_goal(translate(TASK), DOMAIN)
+    w = ScienceWorldModel(goal, read_task(TASK), categories=living)
+    w.observe(f"{TASK}\n\n{OUTSIDE}")
+    return w
+
+
+def test_w_reads_the_room_and_b_puts_the_box_beyond_the_doors() -> None:
+    w = world()
+    assert w.location == "outside" and w.looked == {"outside"}
+    assert w.items.get("blue_jay_egg") is not None and "agent" not in w.items.by_const
+    assert w.placeholders() == {"orange_box_h1": "orange_box"}  # the egg is a known living one
+    assert w.beliefs() == {"orange_box_h1": frozenset({"kitchen"})}  # the task says where
+
+
+def test_a_hinted_room_not_known_yet_is_beyond_the_rooms_never_looked_at() -> None:
+    task = TASK.replace("kitchen", "bathroom")
+    w = ScienceWorldModel(parse_goal(translate(task), DOMAIN), read_task(task),
+                          categories=living)
+    w.observe(f"{task}\n\n{OUTSIDE}")
+    assert w.beliefs() == {"orange_box_h1": frozenset({"foundry", "kitchen"})}
+
+
+def test_a_look_in_the_hinted_room_settles_the_box() -> None:
+    w = world()
+    w.update(Action("go", ("outside", "kitchen")), "go to kitchen", "You move to the kitchen.")
+    news = w.update(Action("look-around", ("kitchen",)), "look around", KITCHEN)
+    assert news and w.placeholders() == {}
+    problem = w.to_problem(w.needs, {})
+    assert ("orange_box", "thing") in problem.objects
+    assert ("glass_cup", "thing") not in problem.objects  # only what the goal needs
+
+
+def test_a_step_as_planned_is_no_news_but_a_refusal_is() -> None:
+    w = world()
+    assert not w.update(Action("open-door", ("outside", "kitchen")), "open door to kitchen",
+                        "The door is now open.")
+    assert w.house.doors[frozenset({"outside", "kitchen"})]
+    refused = w.update(Action("pick-up", ("fire_pit", "outside")), "pick up fire pit",
+                       "The fire pit is not moveable.")
+    assert refused and "fire pit" in w.unmovable
+
+
+@pytest.fixture(scope="module")
+def planners():
+    from llmdp.planners.pool import PlannerPool
+
+    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
+            PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
+        yield fast, reference
+
+
+def test_both_paths_plan_the_find_task_and_the_plan_validates(planners) -> None:
+    fast, reference = planners
+    w = world()
+    problem = w.to_problem(w.needs, {"orange_box_h1": "kitchen"})
+    ours, theirs = fast.solve(problem, 30.0), reference.solve(problem, 60.0)
+    assert ours.solved and theirs.solved, (ours.message, theirs.message)
+    for plan in (ours.plan, theirs.plan):
+        assert validate_plan(problem, plan, DOMAIN)
+        names = [a.name for a in plan]
+        assert names.index("focus") < names.index("pick-up")  # focus first, as the task says
+    assert len(ours.plan) == len(theirs.plan)
+
+
+def test_commands_name_things_and_answer_the_ambiguity_prompt() -> None:
+    w = world()
+    assert to_command(w, Action("focus", ("blue_jay_egg", "outside"))) == "focus on blue jay egg"
+    assert to_command(w, Action("open-door", ("outside", "kitchen"))) == "open door to kitchen"
+    prompt = ("Ambiguous request: Please enter the number for the action you intended (or blank "
+              "to cancel):\n0:\tfocus on blue jay egg (in inventory)\n1:\tfocus on blue jay egg "
+              "(in outside)")
+    w.update(Action("focus", ("blue_jay_egg", "outside")), "focus on blue jay egg", prompt)
+    assert to_command(w, Action("focus", ("blue_jay_egg", "outside"))) == "1"
