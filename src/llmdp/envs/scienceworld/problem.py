@@ -34,7 +34,7 @@ class Builder:
 
 
 def _rooms(b: Builder, world: ScienceWorldModel) -> None:
-    for room in world.house.known_rooms():
+    for room in world.known_rooms():
         b.objects[slug(room)] = "room"
         if room in world.looked:
             b.add("looked", slug(room))
@@ -51,7 +51,7 @@ def _rooms(b: Builder, world: ScienceWorldModel) -> None:
         b.add("at", world.location)
     if world.teleport:
         b.add("teleport-ok")
-        for room in world.house.known_rooms():  # teleport reaches any room known by name
+        for room in world.known_rooms():  # teleport reaches any room known by name
             if world.location and slug(room) != world.location:
                 b.add("door", world.location, slug(room))
 

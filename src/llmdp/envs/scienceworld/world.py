@@ -23,6 +23,7 @@ from llmdp.pddl.model import Action, Problem
 from llmdp.world.base import PLACEHOLDER_MARK
 
 Categories = Callable[[str], frozenset[str]]
+ROOM_NAME_SLOTS = ("room", "box_room")
 
 
 def no_categories(name: str) -> frozenset[str]:
@@ -42,6 +43,8 @@ class ScienceWorldModel(LookRules):
         self.teleport = teleport
         self.categories = categories
         self.looked: set[str] = set()  # rooms whose full description was seen
+        #: rooms the task sentence names: with teleport they are reachable before any door
+        self.named_rooms = {task.slots[s] for s in ROOM_NAME_SLOTS if s in task.slots}
         self.focused: set[str] = set()  # constants focused on
         self.state = {family.name: family.start_state() for family in FAMILIES}  # theirs
         self.unmovable: set[str] = set()  # names the game refused to move
@@ -53,8 +56,12 @@ class ScienceWorldModel(LookRules):
     def location(self) -> str | None:  # type: ignore[override]
         return slug(self.house.here) if self.house.here else None
 
+    def known_rooms(self) -> set[str]:
+        """Rooms seen or behind a seen door; with teleport also those the task names."""
+        return self.house.known_rooms() | (self.named_rooms if self.teleport else set())
+
     def room_name(self, const: str) -> str:
-        return next((r for r in self.house.known_rooms() if slug(r) == const),
+        return next((r for r in self.known_rooms() if slug(r) == const),
                     const.replace("_", " "))
 
     def set_goal(self, goal: object) -> None:
@@ -121,7 +128,7 @@ class ScienceWorldModel(LookRules):
         return self.needs.placeholders(self)
 
     def unlooked_rooms(self) -> set[str]:
-        return {slug(r) for r in self.house.known_rooms() - self.looked}
+        return {slug(r) for r in self.known_rooms() - self.looked}
 
     def closed_holders(self) -> set[str]:
         return {i.const for i in self.items
@@ -134,7 +141,7 @@ class ScienceWorldModel(LookRules):
         places = rooms | self.closed_holders()
         hint = self.needs.room_hint(placeholder, self)
         if hint is not None:
-            known = {slug(r) for r in self.house.known_rooms()}
+            known = {slug(r) for r in self.known_rooms()}
             places = ({p for p in places if p == hint or self._room_of_place(p) == hint}
                       if hint in known else rooms)
         return frozenset(places)
