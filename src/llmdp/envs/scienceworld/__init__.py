@@ -18,6 +18,7 @@ from llmdp.envs.contract import Environment, Game, GameEnv, Reset
 from llmdp.envs.scienceworld.games import TASK_TYPES
 
 if TYPE_CHECKING:
+    from llmdp.language.base import GoalPrompt
     from llmdp.pddl.goal import Goal
     from llmdp.pddl.model import Action
     from llmdp.world.base import WorldModel
@@ -110,6 +111,11 @@ class ScienceWorld(Environment):
         from llmdp.envs.scienceworld.goals import translate
 
         return translate(task)
+
+    def goal_prompt(self) -> GoalPrompt:
+        from llmdp.envs.scienceworld.llm_prompt import goal_prompt
+
+        return goal_prompt()
 
     def describe_data(self, split: str | None, data: str | None = None, settings: str = "",
                       workers: int | None = None) -> str:
