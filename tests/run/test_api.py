@@ -73,6 +73,16 @@ def test_a_damaged_summary_reads_as_one_data_error(tmp_path: Path) -> None:
         Summary.read(tmp_path / "absent")
 
 
+def test_a_summary_that_is_a_pipe_is_refused_without_hanging(tmp_path: Path) -> None:
+    import os
+
+    from llmdp.errors import UnsafeFileError
+
+    os.mkfifo(tmp_path / "summary.json")
+    with pytest.raises(UnsafeFileError, match="summary.json"):
+        Summary.read(tmp_path)
+
+
 def test_ctrl_c_writes_the_partial_summary_and_raises_keyboard_interrupt(
         tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     import llmdp.run.run as run_module

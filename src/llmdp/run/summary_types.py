@@ -161,13 +161,18 @@ class Summary:
 
     @classmethod
     def read(cls, folder: str | Path) -> Summary:
-        """The typed summary.json of a run folder; DataError if it has none or it is damaged."""
-        from llmdp.run.run_folder import RunFolder
+        """The typed summary.json of a run folder; DataError if it has none or it is damaged,
+        UnsafeFileError if it is a link, a pipe, a device or far too large."""
+        from llmdp.files import read_plain_file
+        from llmdp.run.run_folder import MAX_SUMMARY_BYTES, RunFolder
 
         path = RunFolder(Path(folder)).summary
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, ValueError) as exc:
+        try:  # never through a link, a pipe or a device, and of a bounded size
+            raw = read_plain_file(path, MAX_SUMMARY_BYTES)
+            if raw is None:
+                raise FileNotFoundError("no such file")
+            data = json.loads(raw.decode("utf-8"))
+        except (OSError, ValueError, RecursionError) as exc:
             raise DataError(f"cannot read {path} ({exc}): re-run `llmdp eval` on its run folder "
                             "to write it") from None
         if not isinstance(data, dict):
