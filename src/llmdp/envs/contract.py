@@ -116,6 +116,14 @@ class Environment(ABC):
     default_split: str = ""
     #: Task types in the order of the paper's table columns.
     task_types: tuple[str, ...] = ()
+    #: Column groups of the tables: label -> its task types (labels other than the task
+    #: types), in table order. The console's tables then give each group one column (the mean
+    #: over its played task types) and a per-task table where the console is wide enough;
+    #: summary.json and the HTML report give both. Default: none, each task type its own column.
+    task_groups: ClassVar[Mapping[str, tuple[str, ...]]] = {}
+    #: The tables give every task type a column, played or not (the paper's fixed columns);
+    #: False: only the task types (and groups) the report's runs played.
+    every_task_column: bool = True
     default_step_limit: int = 0  # each environment's own (`--step-limit`)
     #: A few commands in the game's own spelling, for `llmdp play`'s help.
     example_commands: tuple[str, ...] = ()

@@ -4,7 +4,8 @@ Runs whose config.json differ only by seed (and output folder) and that played t
 form one row; every figure is computed per run first and then averaged, so the sd is the spread
 across seeds, not across episodes. Runs of one configuration over different games (a 12-game and
 a 25-game run) are separate rows with a warning, and a run over part of its split says so
-("12/134 games"). The task columns are the environment's (`Environment.task_types`).
+("12/134 games"). The task columns are the environment's (`Environment.task_types`), and its
+column groups (`task_groups`) have figures too: the mean over their task types.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from pathlib import Path
 
 from llmdp.errors import LLMDPError, ReportError
 from llmdp.printable import printable
+from llmdp.report import task_groups as tg
 from llmdp.report.labels import config_label, unique_labels
 from llmdp.run.records import EpisodeResult
 from llmdp.run.run_folder import RunFolder
@@ -118,9 +120,12 @@ class RunFigures:
     tokens: int
     tokens_per_episode: float | None
     errors: int
+    score: dict[str, float | None] = field(default_factory=dict)  # mean final game score
 
     @classmethod
-    def of(cls, run: Run, task_types: Sequence[str]) -> RunFigures:
+    def of(cls, run: Run, task_types: Sequence[str], groups: tg.Groups = ()) -> RunFigures:
+        """The figures per task type and overall, and per group of ``groups`` (the mean over
+        its task types, `task_groups`)."""
         results = run.results
         by_type = {column: [r for r in results if r.task_type == column] for column in task_types}
         by_type[OVERALL] = list(results)
@@ -131,6 +136,12 @@ class RunFigures:
             c: (statistics.fmean(r.steps for r in rs if r.success) if won[c] else None)
             for c, rs in by_type.items()
         }
+        scored = {c: [r.score for r in rs if r.score is not None] for c, rs in by_type.items()}
+        score = {c: (statistics.fmean(v) if v else None) for c, v in scored.items()}  # type: ignore[arg-type]
+        if groups:
+            episodes, won = (tg.with_groups(d, tg.group_sums(d, groups)) for d in (episodes, won))
+            success, steps, score = (tg.with_groups(d, tg.group_means(d, groups))
+                                     for d in (success, steps, score))
         tokens = sum(r.llm_tokens for r in results)
         return cls(
             run=run,
@@ -138,6 +149,7 @@ class RunFigures:
             won=won,
             success=success,
             steps=steps,
+            score=score,
             tokens=tokens,
             tokens_per_episode=tokens / len(results) if results else None,
             errors=sum(r.error is not None for r in results),
@@ -153,6 +165,7 @@ class Row:
     runs: tuple[RunFigures, ...]
     success: dict[str, Stat] = field(default_factory=dict)
     steps: dict[str, Stat] = field(default_factory=dict)
+    score: dict[str, Stat] = field(default_factory=dict)
     tokens: Stat = Stat(None, None)
     tokens_per_episode: Stat = Stat(None, None)
     errors: Stat = Stat(None, None)
@@ -169,6 +182,7 @@ class Row:
             games_in_label=games_in_label,
             success={c: Stat.of(f.success[c] for f in runs) for c in columns},
             steps={c: Stat.of(f.steps[c] for f in runs) for c in columns},
+            score={c: Stat.of(f.score[c] for f in runs) for c in columns},
             tokens=Stat.of(f.tokens for f in runs),
             tokens_per_episode=Stat.of(f.tokens_per_episode for f in runs),
             errors=Stat.of(f.errors for f in runs),
@@ -204,11 +218,23 @@ class Summary:
     rows: tuple[Row, ...]
     task_types: tuple[str, ...] = ()
     warnings: tuple[str, ...] = ()  # e.g. runs of one configuration over different games
+    groups: tg.Groups = ()  # the environments' column groups, with their shown task types
 
     @property
     def columns(self) -> tuple[str, ...]:
         """The task types, then "overall"."""
         return (*self.task_types, OVERALL)
+
+    @property
+    def group_columns(self) -> tuple[str, ...]:
+        """The groups, then "overall" (without groups: `columns`)."""
+        return (*(label for label, _ in self.groups), OVERALL) if self.groups else self.columns
+
+    @property
+    def scored(self) -> bool:
+        """Whether any episode reports a game score (then the tables have a score table)."""
+        return any(r.score is not None for row in self.rows for f in row.runs
+                   for r in f.run.results)
 
     @property
     def splits(self) -> tuple[str, ...]:
@@ -298,23 +324,11 @@ def summarize(runs: Sequence[Path]) -> Summary:
     return summarize_runs(loaded)
 
 
-def task_types_of(runs: Sequence[Run]) -> tuple[str, ...]:
-    """The task columns: each run's environment's, in its order (then any other type seen)."""
-    from llmdp.registry import DEFAULT_ENVIRONMENT, ENVIRONMENTS
-
-    columns: dict[str, None] = {}
-    for run in runs:
-        env = str(run.config.get("env") or DEFAULT_ENVIRONMENT)
-        if env in ENVIRONMENTS:
-            columns.update(dict.fromkeys(ENVIRONMENTS.get(env).task_types))
-    seen = sorted({r.task_type for run in runs for r in run.results} - set(columns))
-    return (*columns, *seen)
-
-
 def summarize_runs(runs: Sequence[Run]) -> Summary:
     """Group already loaded runs into rows (used by `summarize` and `print_table`)."""
-    task_types = task_types_of(runs)
-    columns = (*task_types, OVERALL)
+    task_types = tg.task_types_of(runs)
+    column_groups = tg.task_groups_of(runs, task_types)
+    columns = (*task_types, *(label for label, _ in column_groups), OVERALL)
     groups: dict[str, list[Run]] = {}
     for run in runs:
         groups.setdefault(group_key(run), []).append(run)
@@ -333,12 +347,14 @@ def summarize_runs(runs: Sequence[Run]) -> Summary:
     rows = []
     for label, config, group, key in zip(labels, configs, members, keys, strict=True):
         ordered = sorted(group, key=lambda r: (r.seed is None, r.seed if r.seed is not None else 0))
-        rows.append(Row.of(label, config, [RunFigures.of(run, task_types) for run in ordered],
+        rows.append(Row.of(label, config,
+                           [RunFigures.of(run, task_types, column_groups) for run in ordered],
                            columns, games_in_label=key in split))
     warnings = tuple(_games_warning([g for g, k in zip(members, keys, strict=True) if k == key])
                      for key in split)
     said = (*repeated, *warnings)  # they name folders: someone's text, like the labels
-    return Summary(tuple(rows), task_types, tuple(printable(w, lines=False) for w in said))
+    return Summary(tuple(rows), task_types, tuple(printable(w, lines=False) for w in said),
+                   column_groups)
 
 
 def _once_per_seed(group: list[Run]) -> tuple[list[Run], list[str]]:

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, ClassVar
 
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
-from llmdp.envs.scienceworld.games import TASK_TYPES
+from llmdp.envs.scienceworld.games import TASK_TYPES, TOPICS
 
 if TYPE_CHECKING:
     from llmdp.pddl.goal import Goal
@@ -35,6 +35,8 @@ class ScienceWorld(Environment):
     splits = ("test", "dev", "train")
     default_split = "test"
     task_types = TASK_TYPES  # the task ids, 1-1 ... 10-2
+    task_groups: ClassVar[Mapping[str, tuple[str, ...]]] = TOPICS  # 1-x: (1-1, ..., 1-4), ...
+    every_task_column = False  # a run of 4-x alone: four task columns, not thirty
     default_step_limit = STEP_LIMIT
     example_commands = ("look around", "open door to kitchen", "go to kitchen",
                         "pick up thermometer", "focus on substance in metal pot",

@@ -66,6 +66,9 @@ TASKS = tuple(Task(*row) for row in (
 BY_ID = {task.id: task for task in TASKS}
 BY_NAME = {task.name: task for task in TASKS}
 TASK_TYPES = tuple(task.id for task in TASKS)
+#: The tables' column groups: each topic's tasks (``4-x``: 4-1 ... 4-4), as `tasks_of` reads them.
+TOPICS = {f"{topic}-x": tuple(t.id for t in TASKS if t.topic == topic)
+          for topic in dict.fromkeys(t.topic for t in TASKS)}
 FOLDS = ("train", "dev", "test")
 VARIATIONS_PREFIX = "variations:"
 SPLIT_HELP = ("train, dev or test (ScienceWorld's folds), a fold's tasks as test:1-1,4-x,boil, "
