@@ -87,12 +87,13 @@ def fitting_parts(spec, columns: Sequence[int], console: Console | None) -> list
 
 def compact_renderables(specs: Sequence, kept: Sequence[Sequence[int]],
                         extra_legend: Sequence[str] = (),
-                        console: Console | None = None) -> list[RenderableType]:
-    """The row legend, then each table spec (`tables.TableSpec`) with only the ``kept``
-    figure columns (in as many tables as fit ``console``, each with the `#` column), then
-    the header legend."""
+                        console: Console | None = None,
+                        legend: bool = True) -> list[RenderableType]:
+    """The row legend (unless not ``legend``: tables below others), then each table spec
+    (`specs.TableSpec`) with only the ``kept`` figure columns (in as many tables as fit
+    ``console``, each with the `#` column), then the header legend."""
     first = specs[0]
-    out: list[RenderableType] = list(row_legend(first.labels, first.notes))
+    out: list[RenderableType] = list(row_legend(first.labels, first.notes)) if legend else []
     headers: list[str] = []
     for spec, columns in zip(specs, kept, strict=True):
         headers += [spec.header[1 + i] for i in columns]

@@ -1,6 +1,8 @@
 """The paper's Table 1, laid out: rich tables for the terminal, Markdown, CSV and LaTeX.
 
-The figures come from `figures` (rows of mean ± sd over seeds); here they become cells.
+The figures come from `figures` (rows of mean ± sd over seeds), the cells from `specs`. The
+console shows one column per group of task types where the environment declares groups
+(ScienceWorld's topics), then the per-task tables if the console is wide enough for them.
 """
 
 from __future__ import annotations
@@ -8,7 +10,7 @@ from __future__ import annotations
 import csv
 import io
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import Literal
 
 from rich.console import Console
@@ -17,6 +19,7 @@ from rich.text import Text
 
 from llmdp.report.costs import token_line
 from llmdp.report.figures import (
+    OVERALL,
     ReportError,
     Row,
     Run,
@@ -26,105 +29,26 @@ from llmdp.report.figures import (
     summarize,
     summarize_runs,
 )
+from llmdp.report.specs import (
+    BLANK,
+    Cell,
+    TableSpec,
+    all_specs,
+    fmt_clock,
+    fmt_tokens,
+    group_note,
+    grouped_specs,
+    paper_tables,
+    task_specs,
+)
 from llmdp.run.failures import not_won
 from llmdp.run.records import EpisodeResult
 
 FORMATS = ("rich", "markdown", "csv", "latex", "json")
 Format = Literal["rich", "markdown", "csv", "latex", "json"]
 
-__all__ = ["FORMATS", "ReportError", "Row", "Run", "RunFigures", "Stat", "Summary", "summarize"]
-
-# ---------------------------------------------------------------- cells and table specs
-
-Cell = tuple[str, str | None]  # (value, sd or None)
-BLANK: Cell = ("—", None)
-
-
-def fmt_clock(seconds: float, hours: bool = False) -> str:
-    """A duration as 4:07, 1:02:03 past an hour (``hours``: always 0:04:07, as table columns)."""
-    seconds = int(round(seconds))
-    whole_hours, rest = divmod(seconds, 3600)
-    minutes, secs = divmod(rest, 60)
-    if whole_hours or hours:
-        return f"{whole_hours}:{minutes:02d}:{secs:02d}"
-    return f"{minutes}:{secs:02d}"
-
-
-def fmt_tokens(value: float) -> str:
-    """Token counts as the paper prints them: 633k, 67k, 9.16M, 4.7k."""
-    if value < 1_000:
-        return f"{value:.0f}"
-    if value < 10_000:
-        return f"{value / 1e3:.1f}k"
-    if value < 1_000_000:
-        return f"{value / 1e3:.0f}k"
-    return f"{value / 1e6:.2f}M"
-
-
-def _cell(stat: Stat, fmt) -> Cell:
-    if stat.mean is None:
-        return BLANK
-    return fmt(stat.mean), (fmt(stat.sd) if stat.sd is not None else None)
-
-
-def _fraction(value: float) -> str:
-    return f"{value:.2f}"
-
-
-def _count(value: float) -> str:
-    return f"{value:.0f}" if float(value).is_integer() else f"{value:.1f}"
-
-
-@dataclass(frozen=True)
-class TableSpec:
-    """One of the paper's two tables, already formatted, for every renderer to lay out."""
-
-    title: str
-    header: tuple[str, ...]
-    labels: tuple[str, ...]
-    notes: tuple[str, ...]  # per row: which seeds
-    cells: tuple[tuple[Cell, ...], ...]
-    caption: str
-
-
-def paper_tables(summary: Summary) -> tuple[TableSpec, TableSpec]:
-    """The accuracy table (with tokens and error counts) and the episode-length table."""
-    labels = tuple(row.label for row in summary.rows)
-    notes = tuple(row.seed_note for row in summary.rows)
-    accuracy = TableSpec(
-        title="Average accuracy",
-        header=("Model", *summary.task_types, "overall ↑", "LLM tokens ↓", "tokens/episode",
-                "episodes", "errors"),
-        labels=labels,
-        notes=notes,
-        cells=tuple(
-            (
-                *(_cell(row.success[c], _fraction) for c in summary.columns),
-                _cell(row.tokens, fmt_tokens),
-                _cell(row.tokens_per_episode, fmt_tokens),
-                _cell(row.episodes, _count),
-                (str(row.errors_total), None),
-            )
-            for row in summary.rows
-        ),
-        caption="Success rate per task type and overall, LLM tokens (prompt + completion) per "
-        "run and per episode, and episodes per run: mean ± sd over seeds. Errors: episodes that "
-        "ended in an error, summed over seeds.",
-    )
-    length = TableSpec(
-        title="Average episode length",
-        header=("Model", *summary.task_types, "overall ↓"),
-        labels=labels,
-        notes=notes,
-        cells=tuple(
-            tuple(_cell(row.steps[c], lambda v: f"{v:.2f}") for c in summary.columns)
-            for row in summary.rows
-        ),
-        caption="Actions sent to the environment per won episode (ReAct's thoughts not "
-        "counted); mean ± sd over seeds.",
-    )
-    return accuracy, length
-
+__all__ = ["BLANK", "FORMATS", "Cell", "ReportError", "Row", "Run", "RunFigures", "Stat",
+           "Summary", "TableSpec", "fmt_clock", "fmt_tokens", "paper_tables", "summarize"]
 
 # ---------------------------------------------------------------- renderers
 
@@ -152,10 +76,11 @@ def render(summary: Summary, fmt: Format = "rich") -> str:
     raise ReportError(f"unknown table format {fmt!r}: choose one of {', '.join(FORMATS)}")
 
 
-def rich_tables(summary: Summary) -> list[RichTable]:
-    """The two tables as rich Tables (sd under the mean to keep columns narrow)."""
+def rich_tables(summary: Summary, specs: Sequence[TableSpec] | None = None) -> list[RichTable]:
+    """The tables (default: `grouped_specs`) as rich Tables (sd under the mean to keep
+    columns narrow)."""
     tables = []
-    for spec in paper_tables(summary):
+    for spec in grouped_specs(summary) if specs is None else specs:
         table = RichTable(title=spec.title, caption=spec.caption, title_style="bold",
                           caption_justify="left")
         table.add_column(spec.header[0], style="bold", overflow="fold")
@@ -184,6 +109,10 @@ def print_summary(summary: Summary, console: Console, compact: bool | None = Non
         compact = not console.is_terminal or not fits(full, console)
     for renderable in compact_layout(summary, console) if compact else full:
         console.print(renderable)
+    if summary.groups and not compact:
+        console.print(group_note(summary), style="dim", markup=False,
+                      highlight=False)
+    print_task_tables(summary, console, compact)
     for number, row in enumerate(summary.rows, 1):
         line = not_won(r for f in row.runs for r in f.run.results)
         if line:
@@ -195,24 +124,55 @@ def print_summary(summary: Summary, console: Console, compact: bool | None = Non
 
 def compact_layout(summary: Summary, console: Console) -> list:
     """The compact layout's parts: every figure if they fit the console, else success per task
-    type and overall, LLM tokens and errors; and episode length per task type and overall."""
-    from rich.table import Table as RichTable
-
+    type (or group) and overall, LLM tokens and errors; episode length and score per task
+    type (or group) and overall."""
     from llmdp.report.compact import compact_renderables, fits
 
-    accuracy, length = paper_tables(summary)
-    n = len(summary.columns)
-    every = compact_renderables([accuracy, length], [list(range(n + 4)), list(range(n))])
+    accuracy, *others = grouped_specs(summary)
+    n = len(summary.group_columns)
+    rest = [list(range(n))] * len(others)
+    groups = [group_note(summary)] if summary.groups else []
+    every = compact_renderables([accuracy, *others], [list(range(n + 4)), *rest], groups)
     if fits([r for r in every if isinstance(r, RichTable)], console):
         return every
-    narrow = replace(accuracy, caption=NARROW_CAPTION)  # no tokens/episode, no episodes
-    return compact_renderables([narrow, length], [[*range(n), n, n + 3], list(range(n))],
+    caption = accuracy.caption.replace(FULL_CAPTION, NARROW_CAPTION)
+    narrow = replace(accuracy, caption=caption)  # no tokens/episode, no episodes
+    return compact_renderables([narrow, *others], [[*range(n), n, n + 3], *rest], groups,
                                console=console)
 
 
-NARROW_CAPTION = ("Success rate per task type and overall, and LLM tokens (prompt + completion) "
-                  "per run: mean ± sd over seeds. Errors: episodes that ended in an error, "
-                  "summed over seeds.")
+FULL_CAPTION = ("LLM tokens (prompt + completion) per run and per episode, and episodes per run: "
+                "mean ± sd over seeds.")
+NARROW_CAPTION = "and LLM tokens (prompt + completion) per run: mean ± sd over seeds."
+
+
+def print_task_tables(summary: Summary, console: Console, compact: bool) -> None:
+    """With column groups: the per-task tables when they fit the console (in the layout of the
+    tables above), else one line saying where to see them."""
+    from llmdp.report.compact import compact_renderables, fits
+
+    specs = task_specs(summary)
+    if not specs:
+        return
+    if not compact:
+        full = rich_tables(summary, specs)
+        if fits(full, console):
+            for table in full:
+                console.print(table)
+            return
+    parts = compact_renderables(specs, [list(range(len(summary.columns)))] * len(specs),
+                                legend=False)
+    tables = [r for r in parts if isinstance(r, RichTable)]
+    if fits(tables, console):
+        for renderable in parts:
+            console.print(renderable)
+        return
+    width = max(console.measure(t, options=console.options.update(width=10_000)).maximum
+                for t in tables)
+    console.print(f"per-task tables ({len(summary.task_types)} task types): {width} columns "
+                  f"wide, the console has {console.width}; see them in `llmdp report RUN "
+                  f"--html` or `--format markdown`, or in a wider terminal (COLUMNS={width})",
+                  style="dim", markup=False, highlight=False)
 
 
 def print_table(
@@ -248,7 +208,7 @@ def _md_escape(text: str) -> str:
 
 def _markdown(summary: Summary) -> str:
     out: list[str] = []
-    for spec in paper_tables(summary):
+    for spec in all_specs(summary):
         out.append(f"### {spec.title}\n")
         out.append("| " + " | ".join(spec.header) + " |")
         out.append("|" + "---|" + "---:|" * (len(spec.header) - 1))
@@ -265,8 +225,11 @@ def _csv(summary: Summary) -> str:
     header = ["label", "seeds", "runs", "errors_total"]  # ..., then "games" last
     metrics: list[tuple[str, Callable[[Row], Stat]]] = []
     metrics.append(("episodes", lambda row: row.episodes))
-    metrics += [(f"success_{c}", lambda row, c=c: row.success[c]) for c in summary.columns]
-    metrics += [(f"steps_{c}", lambda row, c=c: row.steps[c]) for c in summary.columns]
+    columns = (*summary.task_types, *(label for label, _ in summary.groups), OVERALL)
+    metrics += [(f"success_{c}", lambda row, c=c: row.success[c]) for c in columns]
+    metrics += [(f"steps_{c}", lambda row, c=c: row.steps[c]) for c in columns]
+    if summary.scored:
+        metrics += [(f"score_{c}", lambda row, c=c: row.score[c]) for c in columns]
     metrics += [
         ("llm_tokens", lambda row: row.tokens),
         ("tokens_per_episode", lambda row: row.tokens_per_episode),
