@@ -22,6 +22,7 @@ from pathlib import Path
 from urllib.parse import urlencode
 
 from llmdp.files import write_text_atomically
+from llmdp.report.specs import all_specs
 from llmdp.report.tables import (
     ReportError,
     Row,
@@ -30,7 +31,6 @@ from llmdp.report.tables import (
     TableSpec,
     fmt_clock,
     fmt_tokens,
-    paper_tables,
 )
 from llmdp.run.records import EpisodeResult
 from llmdp.run.run_folder import RunFolder
@@ -164,12 +164,20 @@ def plots(summary: Summary) -> list[tuple[str, str]]:
     return [
         ("Success rate per task type (mean ± sd over seeds).",
          _grouped_bars(rows, summary.columns, "success", "Success rate", "success", (0, 1.05))),
+        *(_score_plot(summary) if summary.scored else []),
         ("Average steps of won episodes per task type (mean ± sd over seeds).",
          _grouped_bars(rows, summary.columns, "steps", "Episode length (won episodes)",
                        "steps")),
         ("How many steps the won episodes took.", _steps_distribution(rows)),
         ("LLM tokens (prompt + completion) per episode, and per run in brackets.", _tokens(rows)),
     ]
+
+
+def _score_plot(summary: Summary) -> list[tuple[str, str]]:
+    means = [s.mean for row in summary.rows for s in row.score.values() if s.mean is not None]
+    low = min(0.0, min(means, default=0.0) * 1.05)  # a wrong `focus on` scores -100
+    return [("The game's final score per task type (mean ± sd over seeds).",
+             _grouped_bars(summary.rows, summary.columns, "score", "Score", "score", (low, 105)))]
 
 
 # ---------------------------------------------------------------- HTML parts
@@ -197,7 +205,7 @@ def _viewer_link(run_index: int, game: str, text: str) -> str:
     return f'<a href="#{_e(query)}">{_e(text)}</a>'
 
 
-def _runs_html(runs: Sequence[tuple[int, RunFigures]]) -> str:
+def _runs_html(runs: Sequence[tuple[int, RunFigures]], scored: bool = False) -> str:
     head = ("<tr><th>row</th><th>folder</th><th>seed</th><th>episodes</th><th>won</th>"
             "<th>success</th><th>steps (won)</th><th>LLM tokens</th><th>errors</th>"
             "<th>wall time</th></tr>")
@@ -223,16 +231,19 @@ def _runs_html(runs: Sequence[tuple[int, RunFigures]]) -> str:
         for result in figures.run.results:
             if result.success:
                 continue
+            score = "—" if result.score is None else f"{result.score:g}"
             lost.append(
                 f"<tr><td>{_e(figures.run.name)}</td><td>{_e(result.task_type)}</td>"
                 f"<td>{_viewer_link(index, result.game, result.game)}</td><td>{result.steps}</td>"
+                + (f"<td>{score}</td>" if scored else "") +
                 f"<td>{_e(result.error or '')}</td></tr>"
             )
     if lost:
         table += (
             f"<h3>Episodes not won ({len(lost)})</h3>"
             '<table class="small"><thead><tr><th>run</th><th>type</th><th>game</th>'
-            f"<th>steps</th><th>error</th></tr></thead><tbody>{''.join(lost)}</tbody></table>"
+            f"<th>steps</th>{'<th>score</th>' if scored else ''}<th>error</th></tr></thead>"
+            f"<tbody>{''.join(lost)}</tbody></table>"
         )
     return table
 
@@ -258,7 +269,7 @@ def _viewer_data(summary: Summary, runs: Sequence[tuple[int, RunFigures]]) -> di
             "name": run.name,
             "episodes": [
                 {"game": r.game, "task_type": r.task_type, "success": r.success,
-                 "steps": r.steps, "llm_tokens": r.llm_tokens, "error": r.error,
+                 "steps": r.steps, "score": r.score, "llm_tokens": r.llm_tokens, "error": r.error,
                  "wall_s": r.wall_s, "trace": traces.get(r.game)}
                 for r in run.results
             ],
@@ -300,10 +311,10 @@ def build_html(summary: Summary) -> str:
         "subtitle": _e(subtitle),
         "css": _template("report.css"),
         "tables": "\n".join([*(f'<p class="muted">warning: {_e(w)}</p>' for w in summary.warnings),
-                             *(_html_table(spec) for spec in paper_tables(summary))]),
+                             *(_html_table(spec) for spec in all_specs(summary))]),
         "legend": legend,
         "plots": figures,
-        "runs": _runs_html(runs),
+        "runs": _runs_html(runs, summary.scored),
         "data": script_json(_viewer_data(summary, runs)),
         "js": js,
     }

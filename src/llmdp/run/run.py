@@ -144,7 +144,8 @@ def run_loop(config: RunConfig, console: Console | None = None) -> RunOutcome:
                                   time.monotonic() - clock)
             try:
                 summary = run_summary(Run(folder.path, config.public(), tuple(done)),
-                                      environment.task_types, context)
+                                      environment.task_types, context,
+                                      tuple(environment.task_groups.items()))
                 folder.write_summary(summary)
             except WriteError as exc:
                 ending, summary = ending or exc, None

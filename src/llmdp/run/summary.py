@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 from llmdp.report.costs import run_cost, token_counts
 from llmdp.report.figures import OVERALL, Row, Run, RunFigures, Stat, Summary, with_defaults
 from llmdp.report.labels import config_label
+from llmdp.report.task_groups import Groups
 from llmdp.run.failures import failures, kinds
 from llmdp.run.provenance import games_hash, git_state, host, now, versions
 
@@ -50,13 +51,15 @@ def run_context(config: RunConfig, environment: Environment, split_games: int,
 
 
 def run_summary(run: Run, task_types: Sequence[str],
-                context: dict[str, Any] | None = None) -> dict[str, Any]:
-    """One run's summary: its figures from its results, the rest from ``context`` (the run
+                context: dict[str, Any] | None = None, groups: Groups = ()) -> dict[str, Any]:
+    """One run's summary: its figures per task type from its results (and per group of
+    ``groups``, the environment's `task_groups`, if any), the rest from ``context`` (the run
     loop's, else the run's stored summary.json)."""
     context = run.summary if context is None else context
     figures = RunFigures.of(run, task_types)
     results = run.results
     stored_games = context.get("games") if isinstance(context.get("games"), dict) else {}
+    by_group = {"groups": group_json(RunFigures.of(run, task_types, groups), groups)}
     return {
         "format": FORMAT,
         "run": str(run.path) if run.path is not None else None,
@@ -70,6 +73,7 @@ def run_summary(run: Run, task_types: Sequence[str],
         "success": figures.success,
         "steps": figures.steps,
         "score": mean_scores(results, task_types),
+        **(by_group if groups else {}),
         "tokens": {"total": figures.tokens, **token_counts(results),
                    "per_episode": figures.tokens_per_episode},
         "goal_repairs": sum(r.goal_repairs for r in results),
@@ -97,6 +101,21 @@ def mean_scores(results: Sequence[EpisodeResult],
             for c, v in columns.items()}
 
 
+def group_json(figures: RunFigures, groups: Groups) -> dict[str, dict[str, Any]]:
+    """Each group's task types and figures (success, steps and score: the mean over its task
+    types that have one; episodes and won: their sums)."""
+    scored = figures.score.get(OVERALL) is not None
+    return {label: {"tasks": list(members), "episodes": figures.episodes[label],
+                    "won": figures.won[label], "success": figures.success[label],
+                    "steps": figures.steps[label],
+                    "score": _rounded(figures.score[label]) if scored else None}
+            for label, members in groups}
+
+
+def _rounded(value: float | None) -> float | None:
+    return None if value is None else round(value, 2)
+
+
 def _stat(stat: Stat) -> dict[str, Any]:
     return {"mean": stat.mean, "sd": stat.sd, "values": list(stat.values)}
 
@@ -109,18 +128,27 @@ def row_json(row: Row, summary: Summary) -> dict[str, Any]:
         "coverage": row.coverage,
         "success": {c: _stat(row.success[c]) for c in summary.columns},
         "steps": {c: _stat(row.steps[c]) for c in summary.columns},
+        **({"score": {c: _stat(row.score[c]) for c in summary.columns}}
+           if summary.scored else {}),
+        **({"groups": {label: {"tasks": list(members), "success": _stat(row.success[label]),
+                               "steps": _stat(row.steps[label]),
+                               "score": _stat(row.score[label])}
+                       for label, members in summary.groups}} if summary.groups else {}),
         "tokens": _stat(row.tokens),
         "tokens_per_episode": _stat(row.tokens_per_episode),
         "episodes": _stat(row.episodes),
         "errors_total": row.errors_total,
         "config": row.config,
-        "runs": [run_summary(f.run, summary.task_types) for f in row.runs],
+        "runs": [run_summary(f.run, summary.task_types, groups=summary.groups)
+                 for f in row.runs],
     }
 
 
 def report_json(summary: Summary) -> dict[str, Any]:
     """`llmdp report --format json`: the rows of the tables, each with its runs' summaries."""
     return {"format": REPORT_FORMAT, "task_types": list(summary.task_types),
+            **({"groups": {label: list(members) for label, members in summary.groups}}
+               if summary.groups else {}),
             "warnings": list(summary.warnings),
             "rows": [row_json(row, summary) for row in summary.rows]}
 

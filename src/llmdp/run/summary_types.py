@@ -30,6 +30,23 @@ class TaskFigures:
 
 
 @dataclass(frozen=True)
+class GroupFigures:
+    """One column group's task types and figures (`Environment.task_groups`: a ScienceWorld
+    topic): success, steps and score are the means over its task types that have one."""
+
+    tasks: tuple[str, ...]
+    episodes: int
+    won: int
+    success: float | None
+    steps: float | None
+    score: float | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"tasks": list(self.tasks), "episodes": self.episodes, "won": self.won,
+                "success": self.success, "steps": self.steps, "score": self.score}
+
+
+@dataclass(frozen=True)
 class Games:
     """Which games the run chose from its split, and which it finished."""
 
@@ -89,6 +106,7 @@ class Summary:
     scored: bool = False  # whether the games keep a score (then `TaskFigures.score`)
     goal_repairs: int = 0  # invalid goals sent back to the LLM once
     cost: dict[str, Any] | None = None  # at the prices given (--price-in/--price-out)
+    groups: dict[str, GroupFigures] | None = None  # for an environment with column groups
 
     @property
     def overall(self) -> TaskFigures:
@@ -118,6 +136,8 @@ class Summary:
             "success": {t: f.success for t, f in tasks},
             "steps": {t: f.steps for t, f in tasks},
             "score": {t: f.score for t, f in tasks} if self.scored else None,
+            **({"groups": {label: g.to_dict() for label, g in self.groups.items()}}
+               if self.groups is not None else {}),
             "tokens": {"total": self.tokens.total, "prompt": self.tokens.prompt,
                        "completion": self.tokens.completion,
                        "reasoning": self.tokens.reasoning,
@@ -154,7 +174,7 @@ class Summary:
                 wall_s=WallTimes(wall["run"], wall["episodes"], wall["planner"]),
                 provenance=data["provenance"], config=dict(data["config"]),
                 scored=scores is not None, goal_repairs=data.get("goal_repairs", 0),
-                cost=data.get("cost"))
+                cost=data.get("cost"), groups=_groups(data.get("groups")))
         except (KeyError, TypeError) as exc:
             raise DataError(f"a summary lacks {exc} or has the wrong shape: re-run `llmdp eval` "
                             "on its run folder to write it again") from None
@@ -174,3 +194,11 @@ class Summary:
             raise DataError(f"{path} holds no JSON object: re-run `llmdp eval` on its run "
                             "folder to write it again")
         return cls.from_dict(data)
+
+
+def _groups(data: dict[str, Any] | None) -> dict[str, GroupFigures] | None:
+    """summary.json's "groups" (absent for an environment without column groups)."""
+    if data is None:
+        return None
+    return {label: GroupFigures(tuple(g["tasks"]), g["episodes"], g["won"], g["success"],
+                                g["steps"], g["score"]) for label, g in data.items()}

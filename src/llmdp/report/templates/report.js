@@ -90,6 +90,7 @@
       el("p", episode.success ? "outcome won" : "outcome lost",
         `${episode.success ? "\u2713" : "\u2717"} ${outcome}`,
         ` \u00b7 ${episode.task_type} \u00b7 ${episode.llm_tokens} LLM tokens`,
+        typeof episode.score === "number" ? ` \u00b7 score ${episode.score}` : "",
         typeof episode.wall_s === "number" ? ` \u00b7 ${episode.wall_s.toFixed(1)} s` : "",
         episode.error ? el("span", "error", ` \u00b7 error: ${episode.error}`) : null),
       el("p", "game", `${data.runs[run].label} \u00b7 seed ${data.runs[run].seed} \u00b7 `,
