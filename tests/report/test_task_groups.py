@@ -128,6 +128,9 @@ def test_the_score_table_is_there_only_for_games_that_keep_a_score(sw_runs) -> N
     assert "### Average score\n" in markdown and "### Average score per task" in markdown
     assert "| 93.8 ± 8.8 |" in markdown  # 1-x: 87.5 and 100 over the two seeds
     assert "score_1-x" in render(science, "csv").splitlines()[0]
+    latex = render(science, "latex")
+    assert latex.count(r"\begin{tabular}") == 3 and r"93.8 $\pm$ 8.8" not in latex  # per task
+    assert r"87.5 $\pm$ 17.7" in latex and "Average score" in latex
 
 
 def test_summary_json_keeps_per_task_figures_and_adds_the_topics(sw_runs) -> None:
@@ -154,3 +157,15 @@ def test_the_html_report_has_every_table_per_topic_and_per_task(sw_runs) -> None
                   "Average episode length per task", "Average score per task"):
         assert f"<h3>{title}</h3>" in html
     assert "<th>4-x</th>" in html and "<th>4-2</th>" in html and "<th>2-1</th>" not in html
+
+
+def test_scienceworld_declares_its_topics_and_alfworld_none() -> None:
+    from llmdp.registry import ENVIRONMENTS
+
+    science = ENVIRONMENTS.get("scienceworld")
+    members = [t for tasks in science.task_groups.values() for t in tasks]
+    assert members == list(science.task_types)  # each task in one topic, in table order
+    assert list(science.task_groups)[:2] == ["1-x", "2-x"] and not science.every_task_column
+    for name in ("alfworld", "tw-cooking"):
+        plain = ENVIRONMENTS.get(name)
+        assert plain.task_groups == {} and plain.every_task_column

@@ -39,6 +39,7 @@ from llmdp.report.specs import (
     group_note,
     grouped_specs,
     paper_tables,
+    score_table,
     task_specs,
 )
 from llmdp.run.failures import not_won
@@ -279,7 +280,9 @@ def _latex(summary: Summary) -> str:
               "LLM tokens ↓": r"LLM Tokens ($\downarrow$)"}
     out = [r"\begin{table*}", r"\centering"]
     types = "r" * len(summary.task_types)
-    for spec, columns in ((accuracy, f"l{types}|r|rr|rr"), (length, f"l{types}|r")):
+    score = score_table(summary)  # for games that keep a score
+    specs = [(accuracy, f"l{types}|r|rr|rr"), (length, f"l{types}|r")]
+    for spec, columns in [*specs, *([(score, f"l{types}|r")] if score else [])]:
         out += [r"\begin{subtable}{\textwidth}", r"\centering", rf"\begin{{tabular}}{{{columns}}}",
                 r"\toprule",
                 rf"\multicolumn{{{len(spec.header)}}}{{c}}{{{latex_escape(spec.title)}}} \\",
