@@ -192,3 +192,10 @@ def test_damaged_text_never_raises(text: str) -> None:
     split_items(text)
     kind_of(text)
     ambiguity_options(text)
+
+
+def test_a_life_stage_with_a_trait_after_it_is_read_off_the_name() -> None:
+    from llmdp.envs.scienceworld.observe import parse_entry
+
+    thing = parse_entry("a pea plant in the adult stage with a tall height")
+    assert thing is not None and (thing.name, thing.stage) == ("pea plant", "adult")

@@ -35,7 +35,7 @@ _NUMBER = r"-?\d+(?:\.\d+)?"
 _READING = re.compile(rf"currently reading a temperature of (?P<t>{_NUMBER}) degrees celsius")
 _MEASURES = re.compile(rf"the thermometer measures a temperature of (?P<t>{_NUMBER}) degrees "
                        r"celsius")
-_STAGE = re.compile(r"(?P<name>.+?) in the (?P<stage>[\w -]+?) stage$")
+_STAGE = re.compile(r"(?P<name>.+?) in the (?P<stage>[\w -]+?) stage(?: with .+)?$")
 _CALLED = re.compile(r"substance called (?P<name>.+)$")
 CONTAINING = "(containing "
 _OPTION = re.compile(r"^(?P<n>\d+):\t(?P<text>.+)$", re.M)
