@@ -111,6 +111,15 @@ class ScienceWorld(Environment):
         return (f"scienceworld: games are made by the simulator ({folder}) when played, "
                 f"nothing to make; {listed}")
 
+    rebuilds = ("knowledge",)
+
+    def rebuild(self, name: str, data: str | None = None, out: Path | None = None,
+                seed: int | None = None) -> list[str]:
+        """Remake the find tasks' knowledge file from train variations (`data_tools`)."""
+        from llmdp.envs.scienceworld.data_tools import rebuild
+
+        return rebuild(name, data, out, seed)
+
     def _not_yet(self) -> Exception:
         from llmdp.errors import ConfigError
 
