@@ -49,6 +49,16 @@ def _verdict(outcomes: Iterable[str]) -> bool | None:
     return None if len(found) != 1 else found == {"right"}
 
 
+def _evidence(probe: Probe) -> dict[str, Any]:
+    row: dict[str, Any] = {"task": probe.task_id, "variation": probe.variation,
+                           "focus": probe.outcome, "score": [probe.before, probe.after]}
+    if probe.command:
+        row["as"] = probe.command  # the referent the game took for this name
+    if probe.outcome == "unmatched":
+        row["answer"] = probe.answer
+    return row
+
+
 def _things(probes: list[Probe], sightings: list[tuple[str, int, Sighting]]
             ) -> dict[str, dict[str, Any]]:
     rooms: dict[str, Counter[str]] = defaultdict(Counter)
@@ -65,9 +75,7 @@ def _things(probes: list[Probe], sightings: list[tuple[str, int, Sighting]]
         entry: dict[str, Any] = {"base": base_name(name)}
         for task_id, (_, category) in FIND_TASKS.items():
             entry[category] = _verdict(p.outcome for p in mine if p.task_id == task_id)
-        entry["evidence"] = [{"task": p.task_id, "variation": p.variation,
-                              "focus": p.outcome, "score": [p.before, p.after]}
-                             for p in mine]
+        entry["evidence"] = [_evidence(p) for p in mine]
         entry["rooms"] = dict(rooms[name].most_common())
         entry["in_something"] = contained[name][True]
         entry["loose"] = contained[name][False]

@@ -16,12 +16,14 @@ import re
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
+from llmdp.envs.scienceworld.knowledge import base_name
 from llmdp.envs.scienceworld.observe import ambiguity_options, parse_room
 
 #: The find tasks: id -> (simulator name, the category a right focus proves).
 FIND_TASKS = {"4-1": ("find-living-thing", "living"), "4-2": ("find-non-living-thing",
               "non-living"), "4-3": ("find-plant", "plant"), "4-4": ("find-animal", "animal")}
 MAX_EXPLORE_STEPS = 400  # a variation's walk never needs this many commands
+MAX_REFERENTS = 12  # the game's own referents tried for a name it does not take
 _STAGE_TAIL = re.compile(r"^(?P<name>.+?) in the (?P<stage>[\w -]+?) stage\b.*$")
 _OPTION = re.compile(r"^(?P<verb>\w+(?: \w+)?) (?P<name>.+?)(?: \((?:in|on) .+\))?$")
 
@@ -35,6 +37,7 @@ class Sighting:
     room: str
     depth: int  # 0: in the room; 1: in or on something there; ...
     route: tuple[str, ...]  # the commands from the start that make it visible
+    moves: int = 0  # the game's move count when it was seen (things age: eggs hatch)
 
 
 @dataclass(frozen=True)
@@ -47,6 +50,7 @@ class Probe:
     before: int  # the score (0-100) just before the focus
     after: int  # the score just after it
     answer: str  # what the game printed
+    command: str = ""  # the focus sent, when not ``focus on <name>``
 
     @property
     def outcome(self) -> str:
@@ -85,6 +89,9 @@ class Player:
 
     def score(self) -> int:
         return round(100 * float(self.sim.call("getScore")))  # type: ignore[attr-defined]
+
+    def moves(self) -> int:
+        return int(self.sim.call("getNumMoves"))  # type: ignore[attr-defined]
 
     def look(self) -> str:
         return str(self.sim.call("freeActionLook")).strip()  # type: ignore[attr-defined]
@@ -129,7 +136,8 @@ def explore(player: Player) -> list[Sighting]:
         seen = parse_room(player.look()) or room
         for thing, depth in seen.walk():
             name, stage = printed_name(thing.name, thing.stage)
-            sightings.append(Sighting(name, stage, seen.name, depth, tuple(here)))
+            sightings.append(Sighting(name, stage, seen.name, depth, tuple(here),
+                                      player.moves()))
         for door, is_open in seen.doors.items():
             if door in visited:
                 continue
@@ -154,20 +162,60 @@ def _choose(options: dict[int, str], name: str) -> int | None:
     return None
 
 
-def probe(player: Player, sighting: Sighting) -> Probe:
-    """``focus on`` the thing after a fresh load and the replayed route; the game's answer."""
+def _replay(player: Player, sighting: Sighting, same_time: bool) -> int:
+    """Load afresh, walk the route (then wait until as many moves passed as when the thing
+    was seen, if ``same_time``); the score then."""
     player.load()
     for command in sighting.route:
         player.step(command)
+    while same_time and sighting.moves - player.moves() >= 2:  # wait: 11 moves, wait1: 2
+        player.step("wait" if sighting.moves - player.moves() >= 11 else "wait1")
     player.step("look around")  # free; a load leaves the last game's score until a step
-    before = player.score()
-    answer = player.step(f"focus on {sighting.name}")
+    return player.score()
+
+
+def _focus(player: Player, name: str) -> str:
+    answer = player.step(f"focus on {name}")
     options = ambiguity_options(answer)
     if options:
-        number = _choose(options, sighting.name)
+        number = _choose(options, name)
         answer = player.step(str(number)) if number is not None else player.step("")
-    return Probe(sighting.name, player.task_id, player.variation, before, player.score(),
-                 answer.splitlines()[0][:120] if answer else "")
+    return answer.splitlines()[0][:120] if answer else ""
+
+
+def _referents(player: Player, printed: set[str]) -> list[str]:
+    """The game's own focus referents here that are no printed name (``dove`` for a
+    ``hatchling dove``): the valid commands the game lists."""
+    found = []
+    for command in player.sim.valid_actions():  # type: ignore[attr-defined]
+        name = command[len("focus on "):] if command.startswith("focus on ") else ""
+        if name and name not in printed and not any(
+                word in f" {name} " for word in (" in ", " door ", " containing ")):
+            found.append(name)
+    return found[:MAX_REFERENTS]
+
+
+def probe(player: Player, sighting: Sighting, printed: set[str] = frozenset()) -> Probe:
+    """``focus on`` the thing after a fresh load and the replayed route; the game's answer.
+    A name the game does not take is asked again at the same move count, then through the
+    base name and the game's own referents, taking the one whose answer names the thing."""
+    before = _replay(player, sighting, False)
+    answer = _focus(player, sighting.name)
+    result = Probe(sighting.name, player.task_id, player.variation, before, player.score(),
+                   answer)
+    if result.outcome != "unmatched":
+        return result
+    before = _replay(player, sighting, True)
+    loose = _referents(player, printed) if sighting.depth == 0 else []
+    candidates = [sighting.name, base_name(sighting.name), *loose]
+    for command in dict.fromkeys(candidates):
+        before = _replay(player, sighting, True)
+        answer = _focus(player, command)
+        said = answer.startswith(f"You focus on the {sighting.name}.")
+        if said or (command == sighting.name and answer.startswith("You focus on")):
+            return Probe(sighting.name, player.task_id, player.variation, before,
+                         player.score(), answer, "" if command == sighting.name else command)
+    return result
 
 
 def learn(sim: object, plan: Iterable[tuple[str, int]], *, repeats: int = 1,
@@ -189,7 +237,7 @@ def learn(sim: object, plan: Iterable[tuple[str, int]], *, repeats: int = 1,
             if sighting.name in tried or decided.get(key, 0) >= repeats:
                 continue
             tried.add(sighting.name)
-            probes.append(probe(player, sighting))
+            probes.append(probe(player, sighting, {s.name for s in seen}))
             decided[key] = decided.get(key, 0) + 1  # unmatched too: its spelling will not do
         log(f"{task_id} var {variation}: {len(seen)} things seen, {len(tried)} probed, "
             f"{player.steps} commands")
