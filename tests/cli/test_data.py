@@ -44,7 +44,7 @@ def test_custom_settings_reach_the_same_folder(capsys) -> None:
     (("--env", "tw-cooking", "--rebuild", "react-examples", "--seed", "5"),
      "must come from a train seed"),
     (("--env", "scienceworld", "--rebuild", "react-examples"),
-     "scienceworld environment has no shipped data to rebuild: alfworld, tw-cooking have one"),
+     "scienceworld environment rebuilds no 'react-examples': choose one of knowledge"),
     (("--env", "alfworld", "--data", "/nonexistent/alfworld"), "does not exist"),
 ])
 def test_bad_input_is_one_line(capsys, args: tuple[str, ...], message: str) -> None:
