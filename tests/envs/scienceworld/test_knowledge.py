@@ -51,6 +51,22 @@ def test_names_are_looked_up_as_printed_then_by_base_name(small) -> None:
     assert small.is_living("wolf egg") is True
 
 
+def test_another_life_stage_fills_what_the_game_never_answered(small) -> None:
+    assert small.categories("wolf egg")["plant"] is False  # from baby/adult wolf
+    assert small.categories("juvenile wolf") == _cats(True, False, False, True)
+
+
+def test_a_focus_the_game_ignored_is_no_target(tmp_path: Path) -> None:
+    sink = {**_cats(living=False), "evidence": [
+        {"task": "4-1", "variation": 0, "focus": "wrong", "score": [17, -100]},
+        {"task": "4-2", "variation": 1, "focus": "ignored", "score": [17, 17]}]}
+    known = knowledge.read(_file(tmp_path, {"sink": sink, "table": _cats(nonliving=True)}))
+    assert known.is_living("sink") is False and known.ignored_in("sink") == ("4-2",)
+    assert not known.target("sink", "non-living", "4-2")
+    assert known.target("table", "non-living", "4-2")
+    assert not known.target("table", "living", "4-1")
+
+
 def test_unknown_names_are_none(small) -> None:
     assert small.answered("unicorn") is None
     assert small.categories("unicorn") == _cats()
@@ -96,6 +112,8 @@ def test_the_shipped_file_reads_and_knows_the_usual_things() -> None:
     assert knowledge.is_plant("apple tree") is True
     assert knowledge.is_living("axe") is False
     assert knowledge.categories("table")["non-living"] is True
+    assert shipped.ignored_in("sink") == ("4-2",)
+    assert shipped.is_animal("hatchling giant tortoise") is True  # another stage answered
 
 
 def test_the_environment_rebuilds_knowledge_and_refuses_other_names() -> None:
@@ -107,7 +125,8 @@ def test_the_environment_rebuilds_knowledge_and_refuses_other_names() -> None:
 def test_the_default_plan_plays_train_variations_only() -> None:
     plan = default_plan()
     assert {task for task, _ in plan} == {"4-1", "4-2", "4-3", "4-4"}
-    assert all(0 <= index < 150 and index % 5 == 0 for _, index in plan)
+    assert all(0 <= index < 150 for _, index in plan)
+    assert sorted(index for _, index in plan) == list(range(150))  # each house once
 
 
 def test_a_small_learner_run_labels_from_the_game(deadline: jvm.Simulator) -> None:

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import json
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
 from pathlib import Path
@@ -59,17 +59,31 @@ class Knowledge:
 
     things: dict[str, dict[str, bool | None]]  # name -> category -> answered
     source: dict[str, Any]
+    ignored: dict[str, tuple[str, ...]] = field(default_factory=dict)  # name -> task ids
 
     def answered(self, name: str) -> dict[str, bool | None] | None:
-        """The answered categories of a name (exact, else by base name), None if unknown."""
+        """The answered categories of a name, None if unknown. A category the game never
+        answered for this name is taken from the other names of its base name (another life
+        stage of the same species) when they all agree."""
         key = normal(name)
-        if key in self.things:
-            return self.things[key]
         base = base_name(key)
         same = [cats for known, cats in self.things.items() if base_name(known) == base]
-        if not same:
+        if key not in self.things and not same:
             return None
-        return {category: _agree(cats[category] for cats in same) for category in CATEGORIES}
+        own = self.things.get(key, {})
+        return {category: own.get(category) if own.get(category) is not None else
+                _agree(cats[category] for cats in same) for category in CATEGORIES}
+
+    def ignored_in(self, name: str) -> tuple[str, ...]:
+        """The find tasks whose game ignored a focus on ``name`` (score unchanged: in 4-2 the
+        sink, stove, fridge, ...): focusing it there spends a step and gains nothing."""
+        return self.ignored.get(normal(name), ())
+
+    def target(self, name: str, category: str, task_id: str) -> bool:
+        """Whether ``name`` is a safe focus for a find task: the game said it is of
+        ``category`` and did not ignore its focus in ``task_id``."""
+        return self.categories(name).get(category) is True and \
+            task_id not in self.ignored_in(name)
 
     def categories(self, name: str) -> dict[str, bool | None]:
         """All four categories of a name, derived where the game answered one of them."""
@@ -88,6 +102,10 @@ class Knowledge:
             animal = False
         if animal is True and plant is None:
             plant = False
+        if living is True and plant is False and animal is None:
+            animal = True  # every living thing the game answered both for was one of them
+        if living is True and animal is False and plant is None:
+            plant = True
         return {"living": living, "non-living": nonliving, "plant": plant, "animal": animal}
 
     def is_living(self, name: str) -> bool | None:
@@ -141,14 +159,21 @@ def _parse(payload: Any, path: Path) -> Knowledge:
     if not isinstance(raw, dict) or not isinstance(source, dict):
         raise bad("no things or no source")
     things: dict[str, dict[str, bool | None]] = {}
+    ignored: dict[str, tuple[str, ...]] = {}
     for name, entry in raw.items():
         if not isinstance(entry, dict):
             raise bad(f"thing {str(name)[:60]!r} is no object")
         cats = {category: entry.get(category) for category in CATEGORIES}
         if any(value not in (True, False, None) for value in cats.values()):
             raise bad(f"thing {str(name)[:60]!r} has a category that is not true/false/null")
+        evidence = entry.get("evidence", [])
+        if not isinstance(evidence, list) or not all(isinstance(e, dict) for e in evidence):
+            raise bad(f"thing {str(name)[:60]!r} has evidence that is no list of objects")
         things[normal(name)] = cats
-    return Knowledge(things, source)
+        tasks = sorted({str(e.get("task")) for e in evidence if e.get("focus") == "ignored"})
+        if tasks:
+            ignored[normal(name)] = tuple(tasks)
+    return Knowledge(things, source, ignored)
 
 
 @lru_cache(maxsize=1)

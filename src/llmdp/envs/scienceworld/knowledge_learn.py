@@ -126,7 +126,7 @@ def explore(player: Player) -> list[Sighting]:
     sightings: list[Sighting] = []
     visited: set[str] = set()
 
-    def visit(route: list[str], parent: str | None) -> None:
+    def visit(route: list[str]) -> None:
         room = parse_room(player.look())
         if room is None or room.name in visited or player.steps > MAX_EXPLORE_STEPS:
             return
@@ -141,15 +141,16 @@ def explore(player: Player) -> list[Sighting]:
         for door, is_open in seen.doors.items():
             if door in visited:
                 continue
-            step = [] if is_open else [f"open door to {door}"]
-            for command in step:
-                player.step(command)
+            if not is_open:
+                player.step(f"open door to {door}")
             player.step(f"go to {door}")
-            visit([*route, f"open door to {door}", f"go to {door}"], seen.name)
-            if parse_room(player.look()) and parse_room(player.look()).name != seen.name:
+            # the route opens the door even if it was open here: a fresh load has it closed
+            visit([*route, f"open door to {door}", f"go to {door}"])
+            now = parse_room(player.look())
+            if now is not None and now.name != seen.name:
                 player.step(f"go to {seen.name}")
 
-    visit([], None)
+    visit([])
     return sightings
 
 
