@@ -16,8 +16,8 @@ LOG = logging.getLogger(__name__)
 
 
 def rebuild(name: str, data: str | None, out: Path | None, seed: int | None) -> list[str]:
-    """Remake one of `REBUILDS`. ``seed`` picks which spread of train variations is played
-    (every fifth from that offset; default 0)."""
+    """Remake one of `REBUILDS`. ``seed`` shifts which task plays which train variation
+    (`knowledge_build.default_plan`'s offset; default 0)."""
     if name not in REBUILDS:
         raise ConfigError(f"the scienceworld environment rebuilds no {name!r}: choose one of "
                           f"{', '.join(REBUILDS)}")

@@ -20,18 +20,22 @@ from llmdp.envs.scienceworld.knowledge import (
 from llmdp.envs.scienceworld.knowledge_learn import FIND_TASKS, Probe, Sighting
 
 BUILT_BY = "llmdp data --env scienceworld --rebuild knowledge"
-#: The default plan: a spread of each find task's train variations (0-149).
-DEFAULT_STRIDE = 5
+#: The default plan: every train variation index (0-149) played once, by one of the four
+#: tasks in turn (4-1 plays 0, 4, 8, ...; 4-2 plays 1, 5, 9, ...), so 150 different houses.
+DEFAULT_STRIDE = 4
 
 
 def default_plan(stride: int = DEFAULT_STRIDE, offset: int = 0) -> list[tuple[str, int]]:
-    """Every ``stride``-th train variation of each find task, tasks interleaved."""
+    """Each find task's train variations ``index % stride == (offset + task's place) %
+    stride``, tasks interleaved."""
     from llmdp.envs.scienceworld.games import BY_ID
 
     folds = {task_id: BY_ID[task_id].fold("train") for task_id in FIND_TASKS}
+    places = {task_id: at for at, task_id in enumerate(FIND_TASKS)}
     plan = [(task_id, index) for index in range(0, max(len(f) for f in folds.values()))
             for task_id, fold in folds.items() if index in fold]
-    return [(task_id, index) for task_id, index in plan if index % stride == offset % stride]
+    return [(task_id, index) for task_id, index in plan
+            if index % stride == (offset + places[task_id]) % stride]
 
 
 def _version() -> str:
