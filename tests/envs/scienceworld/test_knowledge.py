@@ -130,7 +130,8 @@ def test_the_default_plan_plays_train_variations_only() -> None:
 
 
 def test_a_small_learner_run_labels_from_the_game(deadline: jvm.Simulator) -> None:
-    player = Player(deadline, "4-4", 3)  # a train variation of find-animal
+    player = Player(jvm.shared(), "4-4", 3)  # a train variation of find-animal (shared():
+    # an earlier test may have stopped the session's JVM)
     seen = {s.name: s for s in explore(player)}
     assert {"butterfly egg", "axe", "table"} <= set(seen)
     right, wrong = probe(player, seen["butterfly egg"]), probe(player, seen["axe"])
