@@ -86,15 +86,16 @@ class ScienceWorld(Environment):
             return ""
 
     def new_world(self, reset: Reset, goal: Goal) -> WorldModel:
+        from llmdp.envs.scienceworld.families.find import kinds_for
         from llmdp.envs.scienceworld.games import EASY
-        from llmdp.envs.scienceworld.knowledge import categories
         from llmdp.envs.scienceworld.tasks import read_task
         from llmdp.envs.scienceworld.world import ScienceWorldModel
 
         simplifications = str(reset.info.get("simplifications", ""))
         teleport = simplifications == EASY or "teleportAction" in simplifications.split(",")
-        world = ScienceWorldModel(goal, read_task(reset.task), teleport=teleport,
-                                  categories=categories)
+        task = read_task(reset.task)
+        world = ScienceWorldModel(goal, task, teleport=teleport,
+                                  categories=kinds_for(task.task_id))
         world.observe(reset.text)
         return world
 

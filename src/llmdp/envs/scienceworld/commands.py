@@ -45,7 +45,12 @@ def spell(world: ScienceWorldModel, const: str) -> str:
 
 
 def to_command(world: ScienceWorldModel, action: Action) -> str:
-    """The command for one plan step (a number when the game waits for one)."""
+    """The command for one plan step (a number when the game waits for one; a look first
+    when the game did not understand the last command)."""
+    if world.stale:
+        held = bool(action.args) and any(
+            (item := world.items.get(a)) is not None and item.room is None for a in action.args)
+        return "inventory" if held else "look around"
     if action.name in SPELLINGS:
         command = SPELLINGS[action.name](world, action)
     else:

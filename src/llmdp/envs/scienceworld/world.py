@@ -10,6 +10,7 @@ every placeholder's hope in that room.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Mapping
 
 from llmdp.envs.scienceworld.families import FAMILIES
@@ -24,6 +25,7 @@ from llmdp.world.base import PLACEHOLDER_MARK
 
 Categories = Callable[[str], frozenset[str]]
 ROOM_NAME_SLOTS = ("room", "box_room")
+_MOVED = re.compile(r"(?:\(disconnecting .+?\))?You move the (?P<thing>.+?) to the (?P<to>.+)\.$")
 
 
 def no_categories(name: str) -> frozenset[str]:
@@ -48,6 +50,8 @@ class ScienceWorldModel(LookRules):
         self.focused: set[str] = set()  # constants focused on
         self.state = {family.name: family.start_state() for family in FAMILIES}  # theirs
         self.unmovable: set[str] = set()  # names the game refused to move
+        self.stale = False  # the last command was not understood: look before the next
+        self._last = ""
         self.set_goal(goal)
 
     # ----- W -----
@@ -77,9 +81,13 @@ class ScienceWorldModel(LookRules):
         """Take in a step; True only for news (a room or inventory shown that differs from
         W, a refusal): a step that did what its plan expected keeps the plan, so a walk
         towards a sampled place is not re-sampled at every door."""
-        kind, news = self._take(command, observation.strip())
+        self._last = observation.strip()
+        kind, news = self._take(command, self._last)
         if kind not in (Kind.UNKNOWN, Kind.REFUSED, Kind.AMBIGUOUS):
             self._effects(action, kind)
+        # a command the game did not understand names something W has wrong (a hatched egg,
+        # a renamed thing): the next step looks again first
+        self.stale = kind is Kind.UNKNOWN and not command.strip().isdigit()
         if kind is Kind.REFUSED and "not moveable" in observation and action.args:
             item = self.items.get(action.args[0])
             if item is not None:
@@ -107,13 +115,16 @@ class ScienceWorldModel(LookRules):
         item = self.items.get(args[0]) if args else None
         if name in ("pick-up", "pick-up-from") and kind is Kind.MOVED and item:
             self.items.move(item.const, None, None)
+            if (moved := _MOVED.match(self._last)) and moved["to"] == "inventory":
+                item.name = moved["thing"]  # the game's referent now ("bee 0")
         elif name.startswith(("put", "move")) and kind is Kind.MOVED and item:
             holder = self.items.get(args[-2])
             if holder is not None:
                 self.items.move(item.const, holder.room, holder.const)
         elif name == "open" and kind in (Kind.OPENED, Kind.ALREADY) and item:
             item.is_open = True
-        elif name in ("activate", "deactivate") and item:
+        elif name in ("activate", "deactivate") and item and kind in (
+                Kind.ACTIVATED, Kind.DEACTIVATED, Kind.ALREADY):
             item.active = name == "activate"
         elif name.startswith("focus") and kind is Kind.FOCUS and item:
             self.focused.add(item.const)

@@ -65,8 +65,8 @@ class GoalNeeds:
             if world.items.get(const) is None:
                 out[f"{const}_h1"] = const
         for kinds in self.kinds:
-            if not any(set(kinds) <= world.categories(i.name) and i.name not in world.unmovable
-                       for i in world.items):
+            if not any(set(kinds) <= world.categories(i.name) and i.movable
+                       and i.name not in world.unmovable for i in world.items):
                 out[f"{'_'.join(kinds)}_h1"] = "+".join(kinds)
         return out
 
