@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
 from llmdp.envs.scienceworld.games import TASK_TYPES
@@ -125,6 +125,32 @@ class ScienceWorld(Environment):
         listed = ", ".join(f"{name} {n} games" for name, n in counts.items())
         return (f"scienceworld: games are made by the simulator ({folder}) when played, "
                 f"nothing to make; {listed}")
+
+    def location_prior(self) -> Any:
+        """The train-fitted prior of ``--sampler prior`` (`priors`), with the knowledge
+        file's categories for kind placeholders when this llmdp has it."""
+        from llmdp.envs.scienceworld.priors import load
+
+        return load()
+
+    def fit_prior(self, split: str, data: str | None = None, settings: str = "",
+                  out: Path | None = None, *, alpha: float | None = None,
+                  limit: int | None = None, force: bool = False) -> list[str]:
+        """Play ``limit`` train variations per task (default 12, spread) and count where
+        each printed name is (`prior_fit`); ``--alpha`` is not chosen here (fixed smoothing)."""
+        from llmdp.envs.scienceworld.prior_fit import fit_prior
+        from llmdp.errors import ConfigError
+
+        self.data_folder(data)
+        if alpha is not None:
+            raise ConfigError("the scienceworld prior's smoothing is fixed: drop --alpha")
+        return fit_prior(split, settings, out, limit=limit, force=force)
+
+    def show_prior(self, item: str, scene: str | None = None, top: int = 10,
+                   file: str | None = None) -> Any:
+        from llmdp.envs.scienceworld.prior_fit import show_prior
+
+        return show_prior(item, scene, top, file)
 
     def _not_yet(self) -> Exception:
         from llmdp.errors import ConfigError

@@ -15,6 +15,7 @@ import datetime
 from collections import Counter
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
+from typing import Any
 
 from llmdp.envs.scienceworld.items import slug
 from llmdp.envs.scienceworld.observe import Room, Thing, parse_room
@@ -169,3 +170,32 @@ def fit_prior(split: str, settings: str = "", out: Path | None = None, *,
     looks = sum(sum(c.visits.values()) for c in tasks.values())
     return [f"wrote {out}: {len(prior.names)} names from {len(pairs)} {split} variations of "
             f"{len(tasks)} tasks ({looks} room looks)"]
+
+
+def show_prior(item: str, scene: str | None = None, top: int = 10,
+               file: str | None = None) -> Any:
+    """`llmdp prior show --env scienceworld thermometer`: where the prior looks for a class
+    (a name, or a kind: living, plant, animal, nonliving), over ``scene`` (comma-separated
+    rooms and containers; default: every room and container class counted), pooled over tasks."""
+    from rich.table import Table
+
+    from llmdp.envs.scienceworld import priors
+
+    prior = priors.load(file)
+    cls = prior.class_of(slug(item))
+    if scene:
+        places = [slug(p) for p in scene.split(",") if p.strip()]
+    else:
+        places = sorted(prior.rooms) + sorted(prior.containers)
+    weights = prior.weights(cls, {p: prior.class_of(p) for p in places})
+    total = sum(weights.values()) or 1.0
+    note = "" if prior.known(cls) else " (never counted: uniform)"
+    table = Table(title=f"where to look for {cls}{note}")
+    for column, justify in (("place", "left"), ("sort", "left"), ("weight", "right"),
+                            ("P(here)", "right")):
+        table.add_column(column, justify=justify)  # type: ignore[arg-type]
+    for place, weight in sorted(weights.items(), key=lambda kv: (-kv[1], kv[0]))[:top]:
+        sort = ("room" if place in prior.rooms else
+                "container" if prior.class_of(place) in prior.containers else "unknown")
+        table.add_row(place, sort, f"{weight:.3f}", f"{weight / total:.3f}")
+    return table

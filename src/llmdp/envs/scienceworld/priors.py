@@ -199,9 +199,21 @@ class ScienceWorldPrior:
         return 1.0
 
     def to_json(self) -> str:
-        data = {"format": FORMAT, "version": VERSION, "source": dict(self.source),
-                "tasks": {t: c.to_data() for t, c in sorted(self.tasks.items())}}
-        return json.dumps(data, indent=1) + "\n"
+        """The file's text: the header and source indented, then one line per table row."""
+        head = {"format": FORMAT, "version": VERSION, "source": dict(self.source)}
+        lines = [json.dumps(head, indent=1)[:-2] + ",", ' "tasks": {']
+        for at, (task, counts) in enumerate(sorted(self.tasks.items())):
+            lines.append(f"  {json.dumps(task)}: {{")
+            data = counts.to_data()
+            for i, name in enumerate(TABLES):
+                rows = [f"    {json.dumps(k)}: {json.dumps(v, separators=(',', ':'))}"
+                        for k, v in data[name].items()]
+                end = "," if i < len(TABLES) - 1 else ""
+                lines.append(f"   {json.dumps(name)}: {{" + ("\n" if rows else ""))
+                lines[-1] += ",\n".join(rows) + ("\n   }" if rows else "}") + end
+            lines.append("  }" + ("," if at < len(self.tasks) - 1 else ""))
+        lines += [" }", "}"]
+        return "\n".join(lines) + "\n"
 
     @classmethod
     def from_json(cls, text: str, where: str = "scienceworld prior",
