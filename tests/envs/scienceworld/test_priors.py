@@ -16,7 +16,8 @@ KITCHEN = """This room is called the kitchen. In it, you see:
 \tthe agent
 \ta substance called air
 \ta counter. On the counter is: a bowl (containing a red apple, a banana), a drawer.
-\ta cupboard. The cupboard door is open. In the cupboard is: a ceramic cup (containing nothing), a metal pot (containing nothing).
+\ta cupboard. The cupboard door is open. In the cupboard is: a ceramic cup (containing nothing), \
+a metal pot (containing nothing).
 \ta fridge. The fridge door is open. In the fridge is: a wood cup (containing orange juice).
 \ta thermometer, currently reading a temperature of 10 degrees celsius
 You also see:
