@@ -69,7 +69,8 @@ def test_things_inside_a_container_count_for_it_not_the_room(prior):
     places = {"fridge": "fridge", "cupboard": "cupboard", "kitchen": "kitchen"}
     weights = prior.weights("metal_pot", places)
     assert weights["cupboard"] > 5 * weights["fridge"]
-    assert weights["cupboard"] > 5 * weights["kitchen"]  # not visible without opening
+    assert weights["cupboard"] > 2 * weights["kitchen"]
+    assert "metal_pot" not in prior.pooled.seen  # not visible without opening the cupboard
     assert prior.pooled.hidden["metal_pot"] == {"kitchen": 3}
 
 

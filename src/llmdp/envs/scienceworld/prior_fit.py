@@ -197,5 +197,5 @@ def show_prior(item: str, scene: str | None = None, top: int = 10,
     for place, weight in sorted(weights.items(), key=lambda kv: (-kv[1], kv[0]))[:top]:
         sort = ("room" if place in prior.rooms else
                 "container" if prior.class_of(place) in prior.containers else "unknown")
-        table.add_row(place, sort, f"{weight:.3f}", f"{weight / total:.3f}")
+        table.add_row(place, sort, f"{weight:.3g}", f"{weight / total:.3g}")
     return table

@@ -8,11 +8,12 @@ openable container class that held it. The counts ship as ``envs/scienceworld/da
 
 A place's weight for a class is a smoothed rate: for a room, the share of that room's visits
 where the class was visible; for a container, the share of that container class's instances
-that held it. The task's own counts come first, backed off to the counts pooled over all
-tasks, backed off to a flat rate. A class never counted gets the same weight everywhere (the
-uniform sampler's answer). A kind placeholder (``living_h1``, ``animal_h1``) aggregates the
-names of that kind, when a ``categories`` function (the knowledge file's) says which names are
-of it; without one, kinds are unknown classes too.
+that held it. The task's own counts come first, backed off to the counts pooled over all tasks,
+backed off to the place's base rate (how likely any one counted name is there), so a place seen
+rarely (6-x's paint cupboard) does not look likely for everything. A class never counted gets
+the same weight everywhere (the uniform sampler's answer). A kind placeholder (``living_h1``,
+``animal_h1``) aggregates the names of that kind, when a ``categories`` function (the knowledge
+file's) says which names are of it; without one, kinds are unknown classes too.
 """
 
 from __future__ import annotations
@@ -34,7 +35,7 @@ FORMAT = "llmdp-scienceworld-priors"
 VERSION = 1
 FILE_NAME = "priors.json"
 FIX = "rebuild it with `llmdp prior fit --env scienceworld --split train`"
-ALPHA = 0.5  # add-alpha smoothing of the pooled rates (towards 1/2 for a place never seen)
+ALPHA = 2.0  # pseudo-looks of the pooled rates, at the place's base rate (see `base`)
 BETA = 4.0  # strength of the pooled rate in a task's own rate (pseudo-visits)
 FLOOR = 1e-4  # no candidate place gets zero weight: every world keeps a chance
 KINDS = ("living", "nonliving", "plant", "animal")
@@ -116,6 +117,19 @@ class ScienceWorldPrior:
         return frozenset(p.seen) | frozenset(p.hidden) | frozenset(p.inside)
 
     @cached_property
+    def base(self) -> dict[str, float]:
+        """Place class -> the chance one counted name is there on a look (a room: visible;
+        a container class: inside one instance)."""
+        p, names = self.pooled, max(len(self.names), 1)
+        out = {}
+        for table, total in (("seen", p.visits), ("inside", p.instances)):
+            hits: Counter[str] = Counter()
+            for row in getattr(p, table).values():
+                hits.update(row)
+            out.update({place: hits[place] / (n * names) for place, n in total.items() if n})
+        return out
+
+    @cached_property
     def rooms(self) -> frozenset[str]:
         return frozenset(self.pooled.visits)
 
@@ -168,7 +182,7 @@ class ScienceWorldPrior:
         else:
             return None
         pooled = _rate(self.pooled, table, total, item, place, self.kind_names(item))
-        pooled = (pooled[0] + ALPHA) / (pooled[1] + 2 * ALPHA)
+        pooled = (pooled[0] + ALPHA * self.base.get(place, 0.0)) / (pooled[1] + ALPHA)
         counts = self.tasks.get(task or "")
         if counts is None:
             return pooled
