@@ -15,11 +15,12 @@ def run(capsys, *args: str) -> tuple[int, str, str]:
     return code, out, err
 
 
-def test_an_environment_without_a_prior_says_which_have_one(capsys) -> None:
-    code, _, err = run(capsys, "--env", "scienceworld")
-    assert code == 2 and err.strip().splitlines() == [
-        "llmdp: error: the scienceworld environment has no location prior to fit: alfworld, "
-        "tw-cooking have one"], err
+def test_scienceworld_refuses_evaluation_variations_before_it_plays(capsys) -> None:
+    code, _, err = run(capsys, "--env", "scienceworld", "--split", "dev")
+    assert code == 2 and len(err.strip().splitlines()) == 1
+    assert "refusing to fit the prior on split 'dev'" in err
+    code, _, err = run(capsys, "--env", "scienceworld", "--alpha", "1")
+    assert code == 2 and "drop --alpha" in err
 
 
 def test_tw_cooking_refuses_test_seeds_unless_forced(capsys, tmp_path: Path) -> None:

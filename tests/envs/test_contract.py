@@ -36,7 +36,7 @@ def test_the_data_tools_each_environment_provides() -> None:
     have = {name: {tool for tool in ("describe_data", "fit_prior", "rebuild")
                    if provides(ENVIRONMENTS.get(name), tool)} for name in ENVIRONMENTS.names()}
     assert have["alfworld"] == have["tw-cooking"] == {"describe_data", "fit_prior", "rebuild"}
-    assert have["scienceworld"] == {"describe_data"}
+    assert have["scienceworld"] == {"describe_data", "fit_prior"}
     assert ENVIRONMENTS.get("alfworld").rebuilds == ("react-examples", "vocabulary",
                                                      "planner-problems")
     assert ENVIRONMENTS.get("tw-cooking").rebuilds == ("react-examples",)
@@ -47,9 +47,5 @@ def test_a_missing_data_tool_is_one_line_naming_who_has_it() -> None:
     from llmdp.registry import ENVIRONMENTS
 
     science = ENVIRONMENTS.get("scienceworld")
-    with pytest.raises(ConfigError) as prior:
-        science.fit_prior("train")
-    assert str(prior.value) == ("the scienceworld environment has no location prior to fit: "
-                                "alfworld, tw-cooking have one")
     with pytest.raises(ConfigError, match="has no shipped data to rebuild: alfworld, tw-cooking"):
         science.rebuild("react-examples")
