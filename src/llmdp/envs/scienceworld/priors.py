@@ -280,5 +280,11 @@ def read(path: str | None = None) -> ScienceWorldPrior:
 
 
 def load(path: str | None = None, categories: Categories | None = None) -> ScienceWorldPrior:
-    """The prior, with ``categories`` (default: the knowledge file's, if present)."""
-    return read(path).with_categories(categories or shipped_categories())
+    """The prior, with ``categories`` (default: the knowledge file's, if present); one per
+    (file, categories), so its kind lists are worked out once per process."""
+    return _with(path, categories or shipped_categories())
+
+
+@cache
+def _with(path: str | None, categories: Categories | None) -> ScienceWorldPrior:
+    return read(path).with_categories(categories)
