@@ -36,7 +36,8 @@ def test_the_data_tools_each_environment_provides() -> None:
     have = {name: {tool for tool in ("describe_data", "fit_prior", "rebuild")
                    if provides(ENVIRONMENTS.get(name), tool)} for name in ENVIRONMENTS.names()}
     assert have["alfworld"] == have["tw-cooking"] == {"describe_data", "fit_prior", "rebuild"}
-    assert have["scienceworld"] == {"describe_data", "fit_prior"}
+    assert have["scienceworld"] == {"describe_data", "fit_prior", "rebuild"}
+    assert ENVIRONMENTS.get("scienceworld").rebuilds == ("knowledge",)
     assert ENVIRONMENTS.get("alfworld").rebuilds == ("react-examples", "vocabulary",
                                                      "planner-problems")
     assert ENVIRONMENTS.get("tw-cooking").rebuilds == ("react-examples",)
@@ -47,5 +48,6 @@ def test_a_missing_data_tool_is_one_line_naming_who_has_it() -> None:
     from llmdp.registry import ENVIRONMENTS
 
     science = ENVIRONMENTS.get("scienceworld")
-    with pytest.raises(ConfigError, match="has no shipped data to rebuild: alfworld, tw-cooking"):
+    with pytest.raises(ConfigError, match="rebuilds no 'react-examples': choose one of "
+                                          "knowledge"):
         science.rebuild("react-examples")

@@ -15,9 +15,10 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, ClassVar
 
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
-from llmdp.envs.scienceworld.games import TASK_TYPES
+from llmdp.envs.scienceworld.games import TASK_TYPES, TOPICS
 
 if TYPE_CHECKING:
+    from llmdp.language.base import GoalPrompt
     from llmdp.pddl.goal import Goal
     from llmdp.pddl.model import Action
     from llmdp.world.base import WorldModel
@@ -35,6 +36,8 @@ class ScienceWorld(Environment):
     splits = ("test", "dev", "train")
     default_split = "test"
     task_types = TASK_TYPES  # the task ids, 1-1 ... 10-2
+    task_groups: ClassVar[Mapping[str, tuple[str, ...]]] = TOPICS  # 1-x: (1-1, ..., 1-4), ...
+    every_task_column = False  # a run of 4-x alone: four task columns, not thirty
     default_step_limit = STEP_LIMIT
     example_commands = ("look around", "open door to kitchen", "go to kitchen",
                         "pick up thermometer", "focus on substance in metal pot",
@@ -111,6 +114,11 @@ class ScienceWorld(Environment):
 
         return translate(task)
 
+    def goal_prompt(self) -> GoalPrompt:
+        from llmdp.envs.scienceworld.llm_prompt import goal_prompt
+
+        return goal_prompt()
+
     def describe_data(self, split: str | None, data: str | None = None, settings: str = "",
                       workers: int | None = None) -> str:
         """Nothing to make or download: the simulator makes each game; count the splits'."""
@@ -151,6 +159,15 @@ class ScienceWorld(Environment):
         from llmdp.envs.scienceworld.prior_fit import show_prior
 
         return show_prior(item, scene, top, file)
+
+    rebuilds = ("knowledge",)
+
+    def rebuild(self, name: str, data: str | None = None, out: Path | None = None,
+                seed: int | None = None) -> list[str]:
+        """Remake the find tasks' knowledge file from train variations (`data_tools`)."""
+        from llmdp.envs.scienceworld.data_tools import rebuild
+
+        return rebuild(name, data, out, seed)
 
     def _not_yet(self) -> Exception:
         from llmdp.errors import ConfigError

@@ -12,8 +12,9 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 
+from llmdp.envs.scienceworld.families import FAMILIES
 from llmdp.envs.scienceworld.house import House
-from llmdp.envs.scienceworld.items import INVENTORY, Item, Items, slug
+from llmdp.envs.scienceworld.items import INVENTORY, Items, slug
 from llmdp.envs.scienceworld.observe import Kind, parse_inventory, parse_room
 from llmdp.envs.scienceworld.tasks import TaskSpec
 from llmdp.envs.scienceworld.world_goal import GoalNeeds
@@ -22,10 +23,7 @@ from llmdp.pddl.model import Action, Problem
 from llmdp.world.base import PLACEHOLDER_MARK
 
 Categories = Callable[[str], frozenset[str]]
-#: Each family's rule for news in an answer the core does not read (world, action, text).
-NEWS: list[Callable[[ScienceWorldModel, Action, str], bool]] = []
-#: Each family's rule for things its problems need besides the goal's (world, item) -> bool.
-RELEVANT: list[Callable[[ScienceWorldModel, Item], bool]] = []
+ROOM_NAME_SLOTS = ("room", "box_room")
 
 
 def no_categories(name: str) -> frozenset[str]:
@@ -45,7 +43,10 @@ class ScienceWorldModel(LookRules):
         self.teleport = teleport
         self.categories = categories
         self.looked: set[str] = set()  # rooms whose full description was seen
+        #: rooms the task sentence names: with teleport they are reachable before any door
+        self.named_rooms = {task.slots[s] for s in ROOM_NAME_SLOTS if s in task.slots}
         self.focused: set[str] = set()  # constants focused on
+        self.state = {family.name: family.start_state() for family in FAMILIES}  # theirs
         self.unmovable: set[str] = set()  # names the game refused to move
         self.set_goal(goal)
 
@@ -55,8 +56,12 @@ class ScienceWorldModel(LookRules):
     def location(self) -> str | None:  # type: ignore[override]
         return slug(self.house.here) if self.house.here else None
 
+    def known_rooms(self) -> set[str]:
+        """Rooms seen or behind a seen door; with teleport also those the task names."""
+        return self.house.known_rooms() | (self.named_rooms if self.teleport else set())
+
     def room_name(self, const: str) -> str:
-        return next((r for r in self.house.known_rooms() if slug(r) == const),
+        return next((r for r in self.known_rooms() if slug(r) == const),
                     const.replace("_", " "))
 
     def set_goal(self, goal: object) -> None:
@@ -80,10 +85,9 @@ class ScienceWorldModel(LookRules):
             if item is not None:
                 self.unmovable.add(item.name)
                 news = True
-        return news or kind is Kind.OTHER and self._family_news(action, observation)
-
-    def _family_news(self, action: Action, observation: str) -> bool:
-        return any(rule(self, action, observation) for rule in NEWS)
+        for family in FAMILIES:  # each reads its own W from the answer (all of them run)
+            news = family.observe(self, action, command, observation) or news
+        return news
 
     def _take(self, command: str, text: str) -> tuple[Kind, bool]:
         before = self.fingerprint()
@@ -124,7 +128,7 @@ class ScienceWorldModel(LookRules):
         return self.needs.placeholders(self)
 
     def unlooked_rooms(self) -> set[str]:
-        return {slug(r) for r in self.house.known_rooms() - self.looked}
+        return {slug(r) for r in self.known_rooms() - self.looked}
 
     def closed_holders(self) -> set[str]:
         return {i.const for i in self.items
@@ -137,7 +141,7 @@ class ScienceWorldModel(LookRules):
         places = rooms | self.closed_holders()
         hint = self.needs.room_hint(placeholder, self)
         if hint is not None:
-            known = {slug(r) for r in self.house.known_rooms()}
+            known = {slug(r) for r in self.known_rooms()}
             places = ({p for p in places if p == hint or self._room_of_place(p) == hint}
                       if hint in known else rooms)
         return frozenset(places)
@@ -190,7 +194,7 @@ class ScienceWorldModel(LookRules):
         for item in self.items:
             kinds = self.categories(item.name)
             if item.const in wanted or any(set(k) <= kinds for k in self.needs.kinds) \
-                    or any(rule(self, item) for rule in RELEVANT):
+                    or any(family.relevant(self, item) for family in FAMILIES):
                 keep.add(item.const)
                 keep.update(a.const for a in self.items.ancestors(item.const))
         return sorted(keep)
