@@ -54,7 +54,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="a game folder (or its game file), or a game as results.jsonl names it: for "
         "ALFWorld <split>/<task folder>/<trial folder> under the data folder's json_2.1.1 "
         "(example below); for tw-cooking <preset or settings>/seed-<N>, e.g. hard/seed-7 "
-        "(generated if missing)",
+        "(generated if missing); for scienceworld <id>-<task>/var-<N>, e.g. "
+        "4-1-find-living-thing/var-3",
     )
     parser.epilog = ("example: llmdp play valid_unseen/pick_and_place_simple-Mug-None-Desk-308/"
                      "trial_T20190908_125200_737896")
@@ -125,7 +126,8 @@ class Session:
             examples = ", ".join(f"`{c}`" for c in self.environment.example_commands)
             self.say(wrap(HELP.format(examples=examples or "`look`"), 96))
         elif word in ("commands", "admissible"):
-            self.say("\n".join(f"  {c}" for c in self.admissible) or "  (none)")
+            self.say("\n".join(f"  {c}" for c in self.admissible)
+                     or "  (this game lists none: `help` shows a few)")
         elif word == "restart":
             self.restart()
             self.say(self.reset.text.strip())
@@ -144,8 +146,9 @@ class Session:
         self.history.append((command, step.observation))
         self.admissible = step.admissible or self.admissible
         self.say(step.observation)
-        if step.no_effect and not applied:
-            self.say("(that command does not apply here: `commands` lists those that do)")
+        if step.no_effect and not applied and not step.info.get("ambiguous"):
+            listed = ": `commands` lists those that do" if self.admissible else ""
+            self.say(f"(that command does not apply here{listed})")
         if step.won:
             self.say(f"\nYou won in {len(self.history)} steps.")
             return 0
