@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
 from llmdp.envs.scienceworld.games import TASK_TYPES
@@ -111,6 +111,19 @@ class ScienceWorld(Environment):
 
         return translate(task)
 
+    def react_examples(self) -> Mapping[str, Sequence[Any]]:
+        from llmdp.envs.scienceworld.react_examples import load_examples
+
+        return load_examples(self.task_types)
+
+    def react_opening(self, reset: Reset) -> str:
+        return reset.text.strip()
+
+    def read_command(self, text: str, reset: Reset) -> str | None:
+        from llmdp.envs.scienceworld.react_examples import read_command
+
+        return read_command(text)
+
     def describe_data(self, split: str | None, data: str | None = None, settings: str = "",
                       workers: int | None = None) -> str:
         """Nothing to make or download: the simulator makes each game; count the splits'."""
@@ -125,6 +138,15 @@ class ScienceWorld(Environment):
         listed = ", ".join(f"{name} {n} games" for name, n in counts.items())
         return (f"scienceworld: games are made by the simulator ({folder}) when played, "
                 f"nothing to make; {listed}")
+
+    rebuilds = ("react-examples",)
+
+    def rebuild(self, name: str, data: str | None = None, out: Path | None = None,
+                seed: int | None = None) -> list[str]:
+        """Remake a shipped data file from train variations (`data_tools`)."""
+        from llmdp.envs.scienceworld.data_tools import rebuild
+
+        return rebuild(name, data, out, seed)
 
     def _not_yet(self) -> Exception:
         from llmdp.errors import ConfigError
