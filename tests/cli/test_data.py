@@ -43,8 +43,10 @@ def test_custom_settings_reach_the_same_folder(capsys) -> None:
     (("--env", "alfworld", "--rebuild", "vocabulary", "--seed", "1"), "--seed means nothing"),
     (("--env", "tw-cooking", "--rebuild", "react-examples", "--seed", "5"),
      "must come from a train seed"),
-    (("--env", "scienceworld", "--rebuild", "react-examples"),
-     "scienceworld environment has no shipped data to rebuild: alfworld, tw-cooking have one"),
+    (("--env", "scienceworld", "--rebuild", "priors"),
+     "scienceworld environment rebuilds no 'priors': choose one of react-examples"),
+    (("--env", "scienceworld", "--rebuild", "react-examples", "--seed", "3"),
+     "--seed means nothing to react-examples"),
     (("--env", "alfworld", "--data", "/nonexistent/alfworld"), "does not exist"),
 ])
 def test_bad_input_is_one_line(capsys, args: tuple[str, ...], message: str) -> None:

@@ -36,10 +36,11 @@ def test_the_data_tools_each_environment_provides() -> None:
     have = {name: {tool for tool in ("describe_data", "fit_prior", "rebuild")
                    if provides(ENVIRONMENTS.get(name), tool)} for name in ENVIRONMENTS.names()}
     assert have["alfworld"] == have["tw-cooking"] == {"describe_data", "fit_prior", "rebuild"}
-    assert have["scienceworld"] == {"describe_data"}
+    assert have["scienceworld"] == {"describe_data", "rebuild"}
     assert ENVIRONMENTS.get("alfworld").rebuilds == ("react-examples", "vocabulary",
                                                      "planner-problems")
     assert ENVIRONMENTS.get("tw-cooking").rebuilds == ("react-examples",)
+    assert "react-examples" in ENVIRONMENTS.get("scienceworld").rebuilds
 
 
 def test_a_missing_data_tool_is_one_line_naming_who_has_it() -> None:
@@ -51,5 +52,5 @@ def test_a_missing_data_tool_is_one_line_naming_who_has_it() -> None:
         science.fit_prior("train")
     assert str(prior.value) == ("the scienceworld environment has no location prior to fit: "
                                 "alfworld, tw-cooking have one")
-    with pytest.raises(ConfigError, match="has no shipped data to rebuild: alfworld, tw-cooking"):
-        science.rebuild("react-examples")
+    with pytest.raises(ConfigError, match="has no location prior to show: alfworld has one"):
+        science.show_prior("thermometer")
