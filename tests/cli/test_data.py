@@ -44,7 +44,7 @@ def test_custom_settings_reach_the_same_folder(capsys) -> None:
     (("--env", "tw-cooking", "--rebuild", "react-examples", "--seed", "5"),
      "must come from a train seed"),
     (("--env", "scienceworld", "--rebuild", "priors"),
-     "scienceworld environment rebuilds no 'priors': choose one of react-examples"),
+     "scienceworld environment rebuilds no 'priors': choose one of knowledge, react-examples"),
     (("--env", "scienceworld", "--rebuild", "react-examples", "--seed", "3"),
      "--seed means nothing to react-examples"),
     (("--env", "alfworld", "--data", "/nonexistent/alfworld"), "does not exist"),
