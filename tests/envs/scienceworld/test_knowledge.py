@@ -117,9 +117,9 @@ def test_the_shipped_file_reads_and_knows_the_usual_things() -> None:
 
 
 def test_the_environment_rebuilds_knowledge_and_refuses_other_names() -> None:
-    assert ENVIRONMENT.rebuilds == ("knowledge",)
-    with pytest.raises(ConfigError, match="choose one of knowledge"):
-        ENVIRONMENT.rebuild("react-examples")
+    assert ENVIRONMENT.rebuilds == ("knowledge", "react-examples")
+    with pytest.raises(ConfigError, match="choose one of knowledge, react-examples"):
+        ENVIRONMENT.rebuild("priors")
 
 
 def test_the_default_plan_plays_train_variations_only() -> None:
