@@ -115,6 +115,19 @@ class ScienceWorld(Environment):
 
         return translate(task)
 
+    def react_examples(self) -> Mapping[str, Sequence[Any]]:
+        from llmdp.envs.scienceworld.react_examples import load_examples
+
+        return load_examples(self.task_types)
+
+    def react_opening(self, reset: Reset) -> str:
+        return reset.text.strip()
+
+    def read_command(self, text: str, reset: Reset) -> str | None:
+        from llmdp.envs.scienceworld.react_examples import read_command
+
+        return read_command(text)
+
     def goal_prompt(self) -> GoalPrompt:
         from llmdp.envs.scienceworld.llm_prompt import goal_prompt
 
@@ -161,11 +174,12 @@ class ScienceWorld(Environment):
 
         return show_prior(item, scene, top, file)
 
-    rebuilds = ("knowledge",)
+    rebuilds = ("knowledge", "react-examples")
 
     def rebuild(self, name: str, data: str | None = None, out: Path | None = None,
                 seed: int | None = None) -> list[str]:
-        """Remake the find tasks' knowledge file from train variations (`data_tools`)."""
+        """Remake a shipped data file from train variations (`data_tools`): the find tasks'
+        knowledge, or ReAct's worked examples."""
         from llmdp.envs.scienceworld.data_tools import rebuild
 
         return rebuild(name, data, out, seed)

@@ -1,5 +1,6 @@
 """ScienceWorld's data tools (`llmdp data --rebuild`): remake the find tasks' knowledge file
-(``knowledge``) from the game's answers on train variations (`knowledge_learn`)."""
+(``knowledge``) from the game's answers on train variations (`knowledge_learn`), and ReAct's
+worked examples (``react-examples``) from the gold paths of train variations (`react_build`)."""
 
 from __future__ import annotations
 
@@ -10,17 +11,19 @@ from pathlib import Path
 from llmdp.errors import ConfigError
 from llmdp.files import write_text_atomically
 
-REBUILDS = ("knowledge",)
+REBUILDS = ("knowledge", "react-examples")
 REPEATS = 2  # each (find task, name) is asked in this many variations
 LOG = logging.getLogger(__name__)
 
 
 def rebuild(name: str, data: str | None, out: Path | None, seed: int | None) -> list[str]:
-    """Remake one of `REBUILDS`. ``seed`` shifts which task plays which train variation
-    (`knowledge_build.default_plan`'s offset; default 0)."""
+    """Remake one of `REBUILDS`. For ``knowledge``, ``seed`` shifts which task plays which
+    train variation (`knowledge_build.default_plan`'s offset; default 0)."""
     if name not in REBUILDS:
         raise ConfigError(f"the scienceworld environment rebuilds no {name!r}: choose one of "
                           f"{', '.join(REBUILDS)}")
+    if name == "react-examples":
+        return _react_examples(out, seed)
     return _knowledge(out, 0 if seed is None else seed)
 
 
@@ -41,3 +44,19 @@ def _knowledge(out: Path | None, offset: int) -> list[str]:
     return [f"wrote {out}: {len(things)} names seen, {known} with a category, from "
             f"{len(plan)} train variations ({len(probes)} probes, "
             f"{payload['source']['seconds']:.0f} s)"]
+
+
+def _react_examples(out: Path | None, seed: int | None) -> list[str]:
+    from llmdp.envs.scienceworld import react_build
+    from llmdp.envs.scienceworld.react_examples import examples_path
+
+    if seed is not None:
+        raise ConfigError("--seed means nothing to react-examples: its train variations are "
+                          "chosen per topic (react_build.SPECS)")
+    payload = react_build.build_file()
+    out = out or examples_path()
+    write_text_atomically(out, react_build.to_json(payload))
+    examples = payload["examples"]
+    steps = sum(1 for e in examples for kind, _, _ in e["turns"] if kind == "act")
+    return [f"wrote {out}: {len(examples)} examples ({steps} game steps) from train variations "
+            f"{', '.join(e['game'].split('/', 1)[1] for e in examples)}"]
