@@ -102,7 +102,8 @@ def test_both_paths_plan_the_find_task_and_the_plan_validates(planners) -> None:
     for plan in (ours.plan, theirs.plan):
         assert validate_plan(problem, plan, DOMAIN)
         names = [a.name for a in plan]
-        assert names.index("focus") < names.index("pick-up")  # focus first, as the task says
+        # in hand first, then the one focus: never spent on a thing the game won't let go of
+        assert names.index("pick-up") < names.index("focus-held") and "focus" not in names
     assert len(ours.plan) == len(theirs.plan)
 
 

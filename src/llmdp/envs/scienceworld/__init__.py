@@ -88,6 +88,7 @@ class ScienceWorld(Environment):
     def new_world(self, reset: Reset, goal: Goal) -> WorldModel:
         from llmdp.envs.scienceworld.families.find import kinds_for
         from llmdp.envs.scienceworld.games import EASY
+        from llmdp.envs.scienceworld.house_map import shipped_doors
         from llmdp.envs.scienceworld.tasks import read_task
         from llmdp.envs.scienceworld.world import ScienceWorldModel
 
@@ -95,7 +96,8 @@ class ScienceWorld(Environment):
         teleport = simplifications == EASY or "teleportAction" in simplifications.split(",")
         task = read_task(reset.task)
         world = ScienceWorldModel(goal, task, teleport=teleport,
-                                  categories=kinds_for(task.task_id))
+                                  categories=kinds_for(task.task_id),
+                                  house_map=shipped_doors())
         world.observe(reset.text)
         return world
 

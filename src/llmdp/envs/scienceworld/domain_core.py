@@ -8,7 +8,9 @@ a room never looked at (``hidden-in-room``) or in a container whose inside was n
 (``hidden-in``): finding it is a ``look around`` (``find``), which the agent never sends as a
 plan step on a placeholder (it looks instead, `WorldModel.look_step`) . ``focus`` is planned
 only where the goal wants a thing focused, and the goal's conditions on that thing (``living``,
-an answer box) are facts the world asserts only with certainty: the focus rule.
+an answer box) are facts the world asserts only with certainty: the focus rule. ``may-focus``
+holds while fewer focuses were made than the goal names, so no renamed or forgotten thing is
+ever focused a second time.
 """
 
 from __future__ import annotations
@@ -35,7 +37,7 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     "hidden-in-room": (T, R), "hidden-in": (T, T), "looked": (R,), "contents-known": (T,),
     "container": (T,), "openable": (T,), "is-open": (T,), "movable": (T,),
     "switch": (T,), "active": (T,), "focused": (T,), "answer-box": (T,),
-    "carried-by": (T, T), "boxed": (T, T),
+    "carried-by": (T, T), "boxed": (T, T), "may-focus": (), "focus-in-hand": (),
     "living": (T,), "nonliving": (T,), "plant": (T,), "animal": (T,),
 }
 
@@ -122,9 +124,11 @@ def _devices_and_focus() -> tuple[Schema, ...]:
                add=lits("active ?d")),
         Schema("deactivate", d, lits("at ?r", "in-room ?d ?r", "switch ?d", "active ?d"),
                delete=lits("active ?d")),
-        Schema("focus", (("?x", T), *_HERE), lits("at ?r", "in-room ?x ?r", "not focused ?x"),
+        Schema("focus", (("?x", T), *_HERE),
+               lits("may-focus", "not focus-in-hand", "at ?r", "in-room ?x ?r",
+                    "not focused ?x"),
                add=lits("focused ?x")),
-        Schema("focus-held", (("?x", T),), lits("held ?x", "not focused ?x"),
+        Schema("focus-held", (("?x", T),), lits("may-focus", "held ?x", "not focused ?x"),
                add=lits("focused ?x")),
     )
 

@@ -49,6 +49,8 @@ def _rooms(b: Builder, world: ScienceWorldModel) -> None:
     if world.location:
         b.objects[world.location] = "room"
         b.add("at", world.location)
+    if len(world.house.focused) < world.needs.focuses:
+        b.add("may-focus")
     if world.teleport:
         b.add("teleport-ok")
         for room in world.known_rooms():  # teleport reaches any room known by name
@@ -90,7 +92,10 @@ def _things(b: Builder, world: ScienceWorldModel, sample: Mapping[str, str]) -> 
             b.add("focused", c)
         if c in boxes:
             b.add("answer-box", c)
-        for kind in world.categories(item.name) & set(KINDS):
+        for holder in world.items.ancestors(c)[:2]:  # in a box, or in a pot in a box
+            if holder.const in boxes:
+                b.add("boxed", c, holder.const)
+        for kind in world.kinds(item) & set(KINDS):
             b.add(kind, c)
 
 

@@ -15,7 +15,8 @@ from collections.abc import Callable, Mapping
 
 from llmdp.envs.scienceworld.families import FAMILIES
 from llmdp.envs.scienceworld.house import House
-from llmdp.envs.scienceworld.items import INVENTORY, Items, slug
+from llmdp.envs.scienceworld.house_map import assumed_doors
+from llmdp.envs.scienceworld.items import INVENTORY, Item, Items, slug
 from llmdp.envs.scienceworld.observe import Kind, parse_inventory, parse_room
 from llmdp.envs.scienceworld.tasks import TaskSpec
 from llmdp.envs.scienceworld.world_goal import GoalNeeds
@@ -38,8 +39,10 @@ class ScienceWorldModel(LookRules):
     location_predicate = "in-room"
 
     def __init__(self, goal: object, task: TaskSpec, *, teleport: bool = False,
-                 categories: Categories = no_categories) -> None:
+                 categories: Categories = no_categories,
+                 house_map: frozenset[frozenset[str]] = frozenset()) -> None:
         self.house = House()
+        self.house_map = house_map  # the doors train variations printed (`house_map`)
         self.items = Items()
         self.task = task
         self.teleport = teleport
@@ -50,6 +53,7 @@ class ScienceWorldModel(LookRules):
         self.focused: set[str] = set()  # constants focused on
         self.state = {family.name: family.start_state() for family in FAMILIES}  # theirs
         self.unmovable: set[str] = set()  # names the game refused to move
+        self._kinds: dict[str, frozenset[str]] = {}  # const -> kinds known under any name
         self.stale = False  # the last command was not understood: look before the next
         self._last = ""
         self.set_goal(goal)
@@ -88,7 +92,8 @@ class ScienceWorldModel(LookRules):
         # a command the game did not understand names something W has wrong (a hatched egg,
         # a renamed thing): the next step looks again first
         self.stale = kind is Kind.UNKNOWN and not command.strip().isdigit()
-        if kind is Kind.REFUSED and "not moveable" in observation and action.args:
+        carries = action.name.startswith(("pick-up", "move", "put"))
+        if kind is Kind.REFUSED and carries and action.args:  # not moveable; a liquid
             item = self.items.get(action.args[0])
             if item is not None:
                 self.unmovable.add(item.name)
@@ -103,6 +108,7 @@ class ScienceWorldModel(LookRules):
         if kind is Kind.ROOM and (room := parse_room(text)) is not None:
             self.items.see_room(room)
             self.looked.add(room.name)
+            self._assume_doors()
         elif kind is Kind.INVENTORY and (things := parse_inventory(text)) is not None:
             self.items.see_inventory(things)
         else:
@@ -128,6 +134,25 @@ class ScienceWorldModel(LookRules):
             item.active = name == "activate"
         elif name.startswith("focus") and kind is Kind.FOCUS and item:
             self.focused.add(item.const)
+
+    def kinds(self, item: Item) -> frozenset[str]:
+        """The kinds a thing certainly has: those of every name it was seen under (an egg
+        that hatched into a moth stays the living thing it was known to be)."""
+        known = self._kinds.get(item.const, frozenset()) | self.categories(item.name)
+        self._kinds[item.const] = known
+        return known
+
+    def _assume_doors(self) -> None:
+        """The map's doors W has not seen, assumed closed; a looked room keeps only the doors
+        it printed."""
+        seen = {name: set(room.doors) for name, room in self.house.rooms.items()}
+        assumed = assumed_doors(seen, self.house_map)
+        for door in list(self.house.doors):
+            printed = any(room in seen and (door - {room}) <= seen[room] for room in door)
+            if door not in assumed and not printed:
+                del self.house.doors[door]
+        for door in assumed:
+            self.house.doors.setdefault(door, False)
 
     def held(self) -> list[str]:
         return [i.const for i in self.items if i.room is None]
@@ -196,6 +221,22 @@ class ScienceWorldModel(LookRules):
                 tuple(sorted((tuple(sorted(k)), v) for k, v in self.house.doors.items())),
                 things, tuple(sorted(self.focused)), tuple(sorted(self.unmovable)))
 
+    def _may_bind(self, item: Item) -> bool:
+        """Whether a thing may fill a kind the goal asks for: once something was focused,
+        only what was focused (the task's thing is chosen); before, things of the kind in
+        the room, held, or one per other room (a whole house of them swamps the planner)."""
+        kinds = self.kinds(item)
+        if not any(set(k) <= kinds for k in self.needs.kinds):
+            return False
+        if self.focused:
+            return item.const in self.focused
+        if item.room is None or slug(item.room) == self.location:
+            return True
+        first = next((i for i in self.items if i.room == item.room
+                      and any(set(k) <= self.kinds(i) for k in self.needs.kinds)
+                      and i.movable and i.name not in self.unmovable), None)
+        return first is not None and first.const == item.const
+
     def relevant(self) -> list[str]:
         """The things a problem includes: what the goal names or may bind (by kind), what
         each family asks for (`RELEVANT`), and what holds them; the rest of the house would
@@ -203,8 +244,7 @@ class ScienceWorldModel(LookRules):
         wanted = set(self.needs.constants)
         keep = set()
         for item in self.items:
-            kinds = self.categories(item.name)
-            if item.const in wanted or any(set(k) <= kinds for k in self.needs.kinds) \
+            if item.const in wanted or self._may_bind(item) \
                     or any(family.relevant(self, item) for family in FAMILIES):
                 keep.add(item.const)
                 keep.update(a.const for a in self.items.ancestors(item.const))

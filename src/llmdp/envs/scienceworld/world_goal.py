@@ -40,6 +40,7 @@ class GoalNeeds:
     formula: Formula | None
     constants: tuple[str, ...] = ()
     kinds: tuple[tuple[str, ...], ...] = ()  # per variable that wants a kind: its kinds
+    focuses: int = 0  # how many focus atoms the goal has: the episode's focus budget
 
     @classmethod
     def of(cls, goal: object) -> GoalNeeds:
@@ -57,7 +58,10 @@ class GoalNeeds:
                         wanted.setdefault(arg, set()).add(atom.predicate)
                 elif positive:
                     constants[arg] = None
-        return cls(formula, tuple(constants), tuple(tuple(sorted(k)) for k in wanted.values()))
+        focuses = sum(1 for atom, positive in _atoms(formula)
+                      if positive and atom.predicate == "focused")
+        return cls(formula, tuple(constants), tuple(tuple(sorted(k)) for k in wanted.values()),
+                   focuses)
 
     def placeholders(self, world: ScienceWorldModel) -> dict[str, str]:
         out: dict[str, str] = {}
@@ -65,7 +69,7 @@ class GoalNeeds:
             if world.items.get(const) is None:
                 out[f"{const}_h1"] = const
         for kinds in self.kinds:
-            if not any(set(kinds) <= world.categories(i.name) and i.movable
+            if not any(set(kinds) <= world.kinds(i) and i.movable
                        and i.name not in world.unmovable for i in world.items):
                 out[f"{'_'.join(kinds)}_h1"] = "+".join(kinds)
         return out

@@ -1,13 +1,19 @@
 """Topic 4, find a living thing / non-living thing / plant / animal: focus on one, then put it
-in the named box. The kinds are knowledge (`knowledge`); the core's schemas do the rest (a
-plant goes to the box in its pot)."""
+in the named box. The kinds are knowledge (`knowledge`); the core's schemas do the rest. The
+thing is picked up before it is focused (the game takes a focus on a thing in hand), so the one
+focus is never spent on a liquid or a fixture that cannot be carried to the box."""
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 from llmdp.envs.scienceworld.families.base import Family, GoalWriter
 from llmdp.envs.scienceworld.items import slug
+
+if TYPE_CHECKING:
+    from llmdp.envs.scienceworld.problem import Builder
+    from llmdp.envs.scienceworld.world import ScienceWorldModel
 
 KINDS = {"4-1": "living", "4-2": "nonliving", "4-3": "plant", "4-4": "animal"}
 
@@ -19,7 +25,15 @@ def _writer(kind: str) -> GoalWriter:
     return write
 
 
-FAMILY = Family("find", goals={task: _writer(kind) for task, kind in KINDS.items()})
+def _facts(b: Builder, world: ScienceWorldModel) -> None:
+    """The thing is focused once it is in hand: a liquid or a fixture the game will not let
+    go of is found out before the one focus is spent on it."""
+    if world.task.task_id in KINDS:
+        b.add("focus-in-hand")
+
+
+FAMILY = Family("find", goals={task: _writer(kind) for task, kind in KINDS.items()},
+                facts=_facts)
 
 
 #: the knowledge file's category names -> the domain's kind predicates
