@@ -1,0 +1,222 @@
+"""Topic 2, the thermometer: 2-1 measure a thing's temperature and box it by a threshold;
+2-2 / 2-3 find which side of a threshold a substance's melting point lies, and focus on that
+side's box.
+
+The plan: pick up and focus the thermometer, then focus the thing, then measure it
+(``use thermometer on X``: a sensing step). A reading is optimistic in the plan (``decided``:
+"this reading settles it"); the answer is W's knowledge (`thermo_w`) and always news, so the
+agent replans: either the readings decide (W asserts ``box-for`` only for the right box and
+``decided``), or the next experiment is planned: a solid heated in the metal pot on the stove or
+in the oven, a liquid cooled in the freezer (``wait`` then a reading). Before the decision both
+boxes are ``box-for`` (the plan walks to either), and nothing but ``decided`` lets a plan reach
+the goal: a box is focused (or filled) only when the readings decided.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from llmdp.envs.scienceworld.domain_core import DomainPart
+from llmdp.envs.scienceworld.families.base import Family
+from llmdp.envs.scienceworld.families.thermo_w import MELT_TASKS, Thermo, knowledge
+from llmdp.envs.scienceworld.items import slug
+from llmdp.envs.scienceworld.observe import Kind, kind_of, temperature
+from llmdp.pddl.model import Atom
+from llmdp.pddl.strips import Schema, lits
+
+if TYPE_CHECKING:
+    from llmdp.envs.scienceworld.items import Item
+    from llmdp.envs.scienceworld.problem import Builder
+    from llmdp.envs.scienceworld.world import ScienceWorldModel
+    from llmdp.pddl.model import Action
+
+NAME = "thermo"
+T = "thing"
+SIGNATURES = {
+    "is-thermometer": (T,), "is-pot": (T,), "heater": (T,), "cooler": (T,),
+    "noted": (T,), "measured": (T,), "decided": (T,), "answered": (T,),
+    "box-for": (T, T), "read-first": (T,), "needs-heat": (T,), "needs-cool": (T,),
+    "near": (T,), "answer-by-box": (T,), "answer-by-focus": (T,),
+}
+TOOLS = ("thermometer", "metal pot", "stove", "oven", "freezer")
+_TX = (("?t", T), ("?x", T))
+_R = (("?r", "room"),)
+_HELD_T = ("is-thermometer ?t", "held ?t")
+
+
+def _schemas() -> tuple[Schema, ...]:
+    sensed = lits("measured ?x", "decided ?x")
+    return (
+        # the thing is focused second, after the thermometer (the task's order)
+        Schema("focus-second", (("?x", T), ("?t", T), *_R),
+               lits(*_HELD_T, "focused ?t", "at ?r", "in-room ?x ?r", "not noted ?x"),
+               add=lits("focused ?x", "noted ?x")),
+        Schema("focus-second-held", (("?x", T), ("?t", T)),
+               lits(*_HELD_T, "focused ?t", "held ?x", "not noted ?x"),
+               add=lits("focused ?x", "noted ?x")),
+        Schema("measure", (*_TX, *_R),
+               lits(*_HELD_T, "at ?r", "in-room ?x ?r", "read-first ?x"), add=sensed),
+        Schema("measure-held", _TX, lits(*_HELD_T, "held ?x", "read-first ?x"), add=sensed),
+        Schema("measure-heated", (*_TX, ("?p", T), ("?h", T), *_R),
+               lits(*_HELD_T, "needs-heat ?x", "inside ?x ?p", "is-pot ?p", "inside ?p ?h",
+                    "heater ?h", "active ?h", "at ?r", "in-room ?h ?r"), add=sensed),
+        Schema("wait-cool", (("?x", T), ("?p", T), ("?f", T), *_R),
+               lits("needs-cool ?x", "inside ?x ?p", "inside ?p ?f", "cooler ?f",
+                    "not near ?x", "at ?r", "in-room ?f ?r"), add=lits("near ?x")),
+        Schema("measure-cooled", (*_TX, ("?p", T), ("?f", T), *_R),
+               lits(*_HELD_T, "needs-cool ?x", "near ?x", "inside ?x ?p", "inside ?p ?f",
+                    "cooler ?f", "at ?r", "in-room ?f ?r"), add=sensed),
+        # 2-1: the measured thing goes to the box the reading chose
+        Schema("put-right", (("?x", T), ("?b", T), *_R),
+               lits("answer-by-box ?x", "at ?r", "held ?x", "noted ?x", "decided ?x",
+                    "box-for ?x ?b", "in-room ?b ?r"),
+               add=lits("boxed ?x ?b", "answered ?x", "inside ?x ?b", "in-room ?x ?r",
+                        "contained ?x"), delete=lits("held ?x")),
+        # 2-2 / 2-3: the box the readings chose is focused
+        Schema("focus-answer", (("?b", T), ("?x", T), *_R),
+               lits("answer-by-focus ?x", "at ?r", "noted ?x", "decided ?x", "box-for ?x ?b",
+                    "in-room ?b ?r"),
+               add=lits("focused ?b", "answered ?x")),
+    )
+
+
+PART = DomainPart(SIGNATURES, _schemas(),
+                  goal_predicates=("is-thermometer", "is-pot", "noted", "answered"))
+
+
+def _boxes(slots: dict[str, str]) -> tuple[str, str]:
+    return slug(f"{slots['above']} box"), slug(f"{slots['below']} box")
+
+
+def write_2_1(slots: dict[str, str]) -> str:
+    x = slug(slots["thing"])
+    above, below = _boxes(slots)
+    return (f"(:goal (and (is-thermometer thermometer) (focused thermometer) (noted {x}) "
+            f"(answer-box {above}) (answer-box {below}) (answered {x})))")
+
+
+def write_melt(slots: dict[str, str]) -> str:
+    x = slug(slots["substance"])
+    above, below = _boxes(slots)
+    # the metal pot is named so that a plan may look for it when the substance needs heating
+    return (f"(:goal (and (is-thermometer thermometer) (focused thermometer) (noted {x}) "
+            f"(is-pot metal_pot) (answer-box {above}) (answer-box {below}) (answered {x})))")
+
+
+def spell(world: ScienceWorldModel, const: str) -> str:
+    """The game's name of a seen thing (as `commands.spell`, which imports the families)."""
+    item = world.items.get(const)
+    return item.name if item is not None else world.room_name(const)
+
+
+def state_of(world: ScienceWorldModel) -> Thermo:
+    return world.state[NAME].setup(world)
+
+
+def _class(const: str) -> str:
+    head, mark, tail = const.rpartition("_h")
+    return head if mark and tail.isdigit() else const
+
+
+def facts(b: Builder, world: ScienceWorldModel) -> None:
+    if world.task.task_id not in ("2-1", *MELT_TASKS):
+        return
+    w = state_of(world)
+    for const in list(b.objects):
+        item = world.items.get(const)
+        name = item.name if item else _class(const).replace("_", " ")
+        if name == "thermometer":
+            b.add("is-thermometer", const)
+        elif name == "metal pot":
+            b.add("is-pot", const)
+    _experiment_facts(b, world, w)
+    slots = world.task.slots
+    above, below = _boxes(slots)
+    boxes = {"above": above, "below": below}
+    names = {ph: c for ph, c in world.placeholders().items()}
+    for side, box in boxes.items():
+        if w.decision in (None, side):
+            const = next((ph for ph, c in names.items() if c == box), box)
+            b.add("box-for", names_of(world, w.subject), const)
+
+
+def names_of(world: ScienceWorldModel, const: str) -> str:
+    return next((ph for ph, c in world.placeholders().items() if c == const), const)
+
+
+def _experiment_facts(b: Builder, world: ScienceWorldModel, w: Thermo) -> None:
+    x = names_of(world, w.subject)
+    b.add("answer-by-box" if w.task == "2-1" else "answer-by-focus", x)
+    if w.subject in world.focused:
+        b.add("noted", x)
+    if w.readings and w.task == "2-1":
+        b.add("measured", x)
+    if w.decision is not None:
+        b.add("decided", x)
+        return
+    phase = {"first": "read-first", "heat": "needs-heat", "cool": "needs-cool"}[w.phase]
+    b.add(phase, x)
+    if w.near:
+        b.add("near", x)
+    heater = "oven" if w.threshold >= knowledge()["oven_from"] else "stove"
+    for item in world.items:
+        if item.const not in b.objects:
+            continue
+        if item.name == heater:
+            b.add("heater", item.const)
+        elif item.name == "freezer":
+            b.add("cooler", item.const)
+        if item.substance and item.const == w.subject and w.state_now == "liquid":
+            b.atoms.discard(Atom("movable", (item.const,)))  # a liquid goes in its holder
+
+
+def relevant(world: ScienceWorldModel, item: Item) -> bool:
+    task = world.task.task_id
+    if task == "2-1":
+        return item.name == "thermometer"
+    return task in MELT_TASKS and item.name in TOOLS
+
+
+def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -> bool:
+    if world.task.task_id not in ("2-1", *MELT_TASKS):
+        return False
+    w = state_of(world)
+    if action.name.startswith("measure"):
+        t = temperature(text)
+        if t is not None:
+            w.reading(command, t)
+        elif kind_of(text) is Kind.UNKNOWN:
+            w.no_match(command)
+        return True
+    if action.name == "wait-cool" and kind_of(text) is Kind.WAITED:
+        w.near = True
+        return True
+    return False
+
+
+def _measure(world: ScienceWorldModel, action: Action) -> str:
+    w = state_of(world)
+    thing = action.args[1]
+    name = w.measure_name() if _class(thing) == w.subject else spell(world, thing)
+    return f"use thermometer on {name}"
+
+
+def _focus_second(world: ScienceWorldModel, action: Action) -> str:
+    w = state_of(world)
+    thing = action.args[0]
+    name = w.name_in(w.state_now) if thing == w.subject else spell(world, thing)
+    return f"focus on {name}"
+
+
+SPELLINGS = {
+    "focus-second": _focus_second, "focus-second-held": _focus_second,
+    "measure": _measure, "measure-held": _measure, "measure-heated": _measure,
+    "measure-cooled": _measure, "wait-cool": lambda world, action: "wait",
+    "put-right": lambda world, action: (f"move {spell(world, action.args[0])} to "
+                                        f"{spell(world, action.args[1])}"),
+    "focus-answer": lambda world, action: f"focus on {spell(world, action.args[0])}",
+}
+
+FAMILY = Family(NAME, part=PART, goals={"2-1": write_2_1, "2-2": write_melt, "2-3": write_melt},
+                facts=facts, relevant=relevant, observe=observe, spellings=SPELLINGS,
+                start_state=Thermo)

@@ -1,0 +1,172 @@
+"""W of the thermometer family (2-1, 2-2, 2-3): the readings the game printed, the state each
+showed, and the decision they allow, if any.
+
+A reading is ``use thermometer on X``'s answer. In 2-3 the name carries the state (``solid
+unknown substance C`` stops matching once it melts: "No known action matches", no tick), so a
+reading gives the temperature and the state at once. In 2-2 the bare name (``chocolate``) may
+match every state, so the state is probed with the other state's name (``liquid chocolate``):
+a failed probe says "still the start state" at that tick, and the bare reading follows.
+
+Decisions (only certain ones): solid at t > T: the melting point is above T. Liquid at t < T
+when first read (before any cooling) or after melting while heated: below T. A liquid cooled
+below T decides only where the knowledge says the game freezes its substances (2-2; not 2-3:
+the liquid trap). Anything else: keep experimenting (heat a solid, cool a liquid).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from functools import cache
+from importlib import resources
+from typing import TYPE_CHECKING
+
+from llmdp.envs.scienceworld.items import slug
+
+if TYPE_CHECKING:
+    from llmdp.envs.scienceworld.world import ScienceWorldModel
+
+STATES = ("solid", "liquid")
+MELT_TASKS = ("2-2", "2-3")
+
+
+@cache
+def knowledge() -> dict:
+    """The family's knowledge (data/thermo_knowledge.json: learned from train answers)."""
+    text = resources.files("llmdp.envs.scienceworld").joinpath(
+        "data", "thermo_knowledge.json").read_text(encoding="utf-8")
+    return json.loads(text)
+
+
+@dataclass
+class Reading:
+    t: float
+    state: str | None  # None: not known at that tick (2-2 bare reading without a probe)
+    phase: str
+
+
+@dataclass
+class Thermo:
+    """The family's W for one episode."""
+
+    task: str = ""
+    subject: str = ""  # the goal constant of the thing / substance
+    base: str = ""  # its name without a state word
+    default: str = "solid"  # the state it starts in
+    threshold: float = 0.0
+    state_now: str = "solid"  # the state its current name says
+    probed: str | None = None  # the state a failed probe showed at this tick
+    readings: list[Reading] = field(default_factory=list)
+    phase: str = "first"  # first | heat | cool
+    decision: str | None = None  # above | below
+    near: bool = False  # waited since the last cooled reading
+    since_probe: int = 0
+    stuck: str = ""  # why no experiment decides (reported, never guessed)
+    ready: bool = False
+
+    def setup(self, world: ScienceWorldModel) -> Thermo:
+        if self.ready:
+            return self
+        spec = world.task
+        self.task, self.ready = spec.task_id, True
+        slots = spec.slots
+        self.threshold = float(slots.get("threshold", 0))
+        name = slots.get("substance") or slots.get("thing", "")
+        self.subject = slug(name)
+        first, _, rest = name.partition(" ")
+        if spec.task_id == "2-3" and first in STATES:
+            self.base, self.default = rest, first
+        else:
+            self.base = name
+            self.default = knowledge()["start_state"].get(name, "solid")
+        self.state_now = self.default
+        return self
+
+    # ----- names -----
+
+    def name_in(self, state: str) -> str:
+        if self.task == "2-3":
+            return f"{state} {self.base}"
+        return self.base if state == self.default else f"{state} {self.base}"
+
+    def measure_name(self) -> str:
+        """The name the next reading is spelled with (a probe in 2-2 when one is due)."""
+        if self.task == "2-2" and self.probed is None and self.probe_due():
+            return self.name_in(other(self.state_now))
+        return self.name_in(self.state_now)
+
+    def probe_due(self) -> bool:
+        if not self.readings or self.phase == "cool":
+            return True
+        last = self.readings[-1].t
+        rate = self.rate()
+        gap = self.threshold - last if self.phase == "heat" else last - self.threshold
+        return gap <= 2.5 * rate or self.since_probe >= 2
+
+    def rate(self) -> float:
+        if len(self.readings) < 2:
+            return 15.0
+        return max(abs(self.readings[-1].t - self.readings[-2].t), 1.0)
+
+    # ----- answers -----
+
+    def no_match(self, command: str) -> None:
+        """The game knew no thing of that name: if it was the current name, the state
+        changed; if it was a probe of the other state, the state is still the current one."""
+        spelled = command.removeprefix("use thermometer on ").strip()
+        if spelled == self.name_in(self.state_now):
+            self.state_now = other(self.state_now)
+        else:
+            self.probed = self.state_now
+
+    def reading(self, command: str, t: float) -> None:
+        spelled = command.removeprefix("use thermometer on ").strip()
+        state = self._state_of(spelled)
+        if state is not None:
+            self.state_now = state
+            self.since_probe = 0
+        else:
+            self.since_probe += 1
+        self.probed = None
+        self.near = False
+        self.readings.append(Reading(t, state, self.phase))
+        self._decide()
+
+    def _state_of(self, spelled: str) -> str | None:
+        if self.task == "2-1":
+            return None
+        for state in STATES:
+            if spelled == f"{state} {self.base}":
+                return state
+        return self.probed  # 2-2's bare name: known only after a failed probe this tick
+
+    def _decide(self) -> None:
+        last = self.readings[-1]
+        t, state, threshold = last.t, last.state, self.threshold
+        if self.task == "2-1":
+            if t != threshold:
+                self.decision = "above" if t > threshold else "below"
+            return
+        if state is None:
+            return
+        cooled_ok = knowledge()["cooled_liquid_decides"].get(self.task, False)
+        if state == "solid" and t > threshold:
+            self.decision = "above"
+        elif state == "liquid" and t < threshold and (last.phase != "cool" or cooled_ok):
+            self.decision = "below"
+        elif self.phase == "first":
+            self.phase = "heat" if state == "solid" else "cool"
+        elif state == "liquid" and t < threshold:
+            self.stuck = f"liquid cooled to {t} < {threshold}: no certain rule (liquid trap)"
+        elif state != self._first_state():
+            self.stuck = f"{self._first_state()} first, {state} at {t}: the change straddles T"
+
+    def _first_state(self) -> str | None:
+        return next((r.state for r in self.readings if r.state is not None), None)
+
+    def box_slot(self) -> str | None:
+        return self.decision
+
+
+def other(state: str) -> str:
+    return "liquid" if state == "solid" else "solid"
