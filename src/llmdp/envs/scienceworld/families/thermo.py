@@ -129,6 +129,9 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
             b.add("is-thermometer", const)
         elif name == "metal pot":
             b.add("is-pot", const)
+            if item is None:  # a placeholder pot holds what is put in it
+                b.add("container", const)
+                b.add("is-open", const)
     _experiment_facts(b, world, w)
     slots = world.task.slots
     above, below = _boxes(slots)
