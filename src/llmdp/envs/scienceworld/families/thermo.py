@@ -157,6 +157,8 @@ def _experiment_facts(b: Builder, world: ScienceWorldModel, w: Thermo) -> None:
     if w.decision is not None:
         b.add("decided", x)
         return
+    if w.exhausted():
+        return  # a cooled liquid levelled off still liquid: no experiment left decides
     phase = {"first": "read-first", "heat": "needs-heat", "cool": "needs-cool"}[w.phase]
     b.add(phase, x)
     if w.near:

@@ -161,6 +161,11 @@ class Thermo:
         elif state != self._first_state():
             self.stuck = f"{self._first_state()} first, {state} at {t}: the change straddles T"
 
+    def exhausted(self) -> bool:
+        """Stuck, and the last three readings the same: the experiment levelled off."""
+        temps = [r.t for r in self.readings[-3:]]
+        return bool(self.stuck) and len(temps) == 3 and len(set(temps)) == 1
+
     def _first_state(self) -> str | None:
         return next((r.state for r in self.readings if r.state is not None), None)
 
