@@ -35,7 +35,8 @@ T = "thing"
 SIGNATURES = {
     "is-thermometer": (T,), "is-pot": (T,), "heater": (T,), "cooler": (T,),
     "noted": (T,), "measured": (T,), "decided": (T,), "answered": (T,),
-    "box-for": (T, T), "read-first": (T,), "needs-heat": (T,), "needs-cool": (T,),
+    "box-for": (T, T), "read-first": (T,), "read-at-box": (T,), "needs-heat": (T,),
+    "needs-cool": (T,),
     "near": (T,), "answer-by-box": (T,), "answer-by-focus": (T,),
 }
 TOOLS = ("thermometer", "metal pot", "stove", "oven", "freezer")
@@ -57,6 +58,10 @@ def _schemas() -> tuple[Schema, ...]:
         Schema("measure", (*_TX, *_R),
                lits(*_HELD_T, "at ?r", "in-room ?x ?r", "read-first ?x"), add=sensed),
         Schema("measure-held", _TX, lits(*_HELD_T, "held ?x", "read-first ?x"), add=sensed),
+        # 2-1: read right before boxing (the thing's temperature drifts as it is carried)
+        Schema("measure-at-box", (*_TX, ("?b", T), *_R),
+               lits(*_HELD_T, "held ?x", "read-at-box ?x", "at ?r", "in-room ?b ?r",
+                    "answer-box ?b"), add=sensed),
         Schema("measure-heated", (*_TX, ("?p", T), ("?h", T), *_R),
                lits(*_HELD_T, "needs-heat ?x", "inside ?x ?p", "is-pot ?p", "inside ?p ?h",
                     "heater ?h", "active ?h", "at ?r", "in-room ?h ?r"), add=sensed),
@@ -152,13 +157,16 @@ def _experiment_facts(b: Builder, world: ScienceWorldModel, w: Thermo) -> None:
     b.add("answer-by-box" if w.task == "2-1" else "answer-by-focus", x)
     if w.subject in world.focused:
         b.add("noted", x)
-    if w.readings and w.task == "2-1":
-        b.add("measured", x)
     if w.decision is not None:
+        if w.task == "2-1":
+            b.add("measured", x)
         b.add("decided", x)
         return
     if w.exhausted():
         return  # a cooled liquid levelled off still liquid: no experiment left decides
+    if w.task == "2-1":
+        b.add("read-at-box", x)
+        return
     phase = {"first": "read-first", "heat": "needs-heat", "cool": "needs-cool"}[w.phase]
     b.add(phase, x)
     if w.near:
@@ -193,6 +201,10 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         elif kind_of(text) is Kind.UNKNOWN:
             w.no_match(command)
         return True
+    w.fresh = False  # 2-1: any other step lets the thing's temperature drift
+    if w.task == "2-1" and w.decision is not None:
+        w.decision = None
+        return True
     if action.name == "wait-cool" and kind_of(text) is Kind.WAITED:
         w.near = True
         return True
@@ -215,8 +227,8 @@ def _focus_second(world: ScienceWorldModel, action: Action) -> str:
 
 SPELLINGS = {
     "focus-second": _focus_second, "focus-second-held": _focus_second,
-    "measure": _measure, "measure-held": _measure, "measure-heated": _measure,
-    "measure-cooled": _measure, "wait-cool": lambda world, action: "wait",
+    "measure": _measure, "measure-held": _measure, "measure-at-box": _measure,
+    "measure-heated": _measure, "measure-cooled": _measure, "wait-cool": lambda world, action: "wait",
     "put-right": lambda world, action: (f"move {spell(world, action.args[0])} to "
                                         f"{spell(world, action.args[1])}"),
     "focus-answer": lambda world, action: f"focus on {spell(world, action.args[0])}",

@@ -63,6 +63,8 @@ class Thermo:
     since_probe: int = 0
     stuck: str = ""  # why no experiment decides (reported, never guessed)
     ready: bool = False
+    fresh: bool = False  # the last step was a reading
+    fresh_pair: bool = False  # ... and the one before it too
 
     def setup(self, world: ScienceWorldModel) -> Thermo:
         if self.ready:
@@ -120,6 +122,7 @@ class Thermo:
             self.probed = self.state_now
 
     def reading(self, command: str, t: float) -> None:
+        self.fresh_pair, self.fresh = self.fresh, True
         spelled = command.removeprefix("use thermometer on ").strip()
         state = self._state_of(spelled)
         if state is not None:
@@ -144,8 +147,7 @@ class Thermo:
         last = self.readings[-1]
         t, state, threshold = last.t, last.state, self.threshold
         if self.task == "2-1":
-            if t != threshold:
-                self.decision = "above" if t > threshold else "below"
+            self.decision = self._side_2_1(t)
             return
         if state is None:
             return
@@ -160,6 +162,19 @@ class Thermo:
             self.stuck = f"liquid cooled to {t} < {threshold}: no certain rule (liquid trap)"
         elif state != self._first_state():
             self.stuck = f"{self._first_state()} first, {state} at {t}: the change straddles T"
+
+    def _side_2_1(self, t: float) -> str | None:
+        """The side of the reading just taken, if the drift cannot carry it over T by the
+        next tick (near T, two readings in a row give the drift)."""
+        side = "above" if t > self.threshold else "below" if t < self.threshold else None
+        if side is None or abs(t - self.threshold) >= 3:
+            return side
+        if len(self.readings) < 2 or not self.fresh_pair:
+            return None
+        drift = t - self.readings[-2].t
+        ahead = t + 2 * drift
+        return side if (ahead > self.threshold) == (side == "above") and ahead != \
+            self.threshold else None
 
     def exhausted(self) -> bool:
         """Stuck, and the last three readings the same: the experiment levelled off."""
