@@ -228,7 +228,8 @@ def _focus_second(world: ScienceWorldModel, action: Action) -> str:
 SPELLINGS = {
     "focus-second": _focus_second, "focus-second-held": _focus_second,
     "measure": _measure, "measure-held": _measure, "measure-at-box": _measure,
-    "measure-heated": _measure, "measure-cooled": _measure, "wait-cool": lambda world, action: "wait",
+    "measure-heated": _measure, "measure-cooled": _measure,
+    "wait-cool": lambda world, action: "wait",
     "put-right": lambda world, action: (f"move {spell(world, action.args[0])} to "
                                         f"{spell(world, action.args[1])}"),
     "focus-answer": lambda world, action: f"focus on {spell(world, action.args[0])}",
