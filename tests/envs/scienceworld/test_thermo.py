@@ -200,3 +200,11 @@ def test_2_1_a_reading_near_the_threshold_waits_for_the_drift() -> None:
     FAMILY.observe(w, Action("go", ("kitchen", "hallway")), "go to hallway",
                    "You move to the hallway.")
     assert state.decision is None  # a step later the reading is stale
+
+
+def test_knowledge_puts_the_thermometer_in_the_kitchen_once_its_door_is_seen() -> None:
+    hallway = ("This room is called the hallway. In it, you see: \n\tthe agent\n\ta substance "
+               "called air\nYou also see:\n\tA door to the kitchen (that is closed)\n"
+               "\tA door to the bedroom (that is closed)")
+    w = world(T21, hallway)
+    assert w.beliefs()["thermometer_h1"] == frozenset({"kitchen"})

@@ -78,4 +78,9 @@ class GoalNeeds:
             value = slots.get(slot)
             if value and room_slot in slots and stands_for in (slug(value), slug(f"{value} box")):
                 return slug(slots[room_slot])
+        from llmdp.envs.scienceworld.families import FAMILIES
+
+        for family in FAMILIES:  # what a family's knowledge says (the thermometer's kitchen)
+            if (room := family.room_hints(world).get(stands_for)) is not None:
+                return room
         return None

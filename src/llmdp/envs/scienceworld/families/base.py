@@ -32,6 +32,10 @@ def _nothing(world: ScienceWorldModel, item: Item) -> bool:
     return False
 
 
+def _no_hints(world: ScienceWorldModel) -> dict[str, str]:
+    return {}
+
+
 def _no_news(world: ScienceWorldModel, action: Action, command: str, text: str) -> bool:
     return False
 
@@ -53,5 +57,7 @@ class Family:
     #: plan step name -> (world, action) -> command
     spellings: Mapping[str, Callable[[ScienceWorldModel, Action], str]] = field(
         default_factory=dict)
+    #: goal constant -> the room knowledge puts it in (a hint like the task sentence's)
+    room_hints: Callable[[ScienceWorldModel], dict[str, str]] = _no_hints
     #: what its W starts as (`world.state[name]`)
     start_state: Callable[[], Any] = dict

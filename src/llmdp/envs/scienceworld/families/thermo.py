@@ -190,6 +190,12 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
     return task in MELT_TASKS and item.name in TOOLS
 
 
+def room_hints(world: ScienceWorldModel) -> dict[str, str]:
+    if world.task.task_id not in ("2-1", *MELT_TASKS):
+        return {}
+    return {slug(name): slug(room) for name, room in knowledge()["rooms"].items()}
+
+
 def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -> bool:
     if world.task.task_id not in ("2-1", *MELT_TASKS):
         return False
@@ -237,4 +243,5 @@ SPELLINGS = {
 
 FAMILY = Family(NAME, part=PART, goals={"2-1": write_2_1, "2-2": write_melt, "2-3": write_melt},
                 facts=facts, relevant=relevant, observe=observe, spellings=SPELLINGS,
+                room_hints=room_hints,
                 start_state=Thermo)
