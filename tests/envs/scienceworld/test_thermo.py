@@ -208,3 +208,11 @@ def test_knowledge_puts_the_thermometer_in_the_kitchen_once_its_door_is_seen() -
                "\tA door to the bedroom (that is closed)")
     w = world(T21, hallway)
     assert w.beliefs()["thermometer_h1"] == frozenset({"kitchen"})
+
+
+def test_a_teleport_answer_moves_the_agent() -> None:  # core: easy 2-1 re-teleported forever
+    from llmdp.envs.scienceworld.house import House
+
+    house = House()
+    house.observe("teleport to kitchen", "You teleport to the kitchen.")
+    assert house.here == "kitchen"
