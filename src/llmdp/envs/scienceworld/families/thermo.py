@@ -138,17 +138,14 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
                 b.add("container", const)
                 b.add("is-open", const)
     _experiment_facts(b, world, w)
-    slots = world.task.slots
-    above, below = _boxes(slots)
-    boxes = {"above": above, "below": below}
-    names = {ph: c for ph, c in world.placeholders().items()}
-    for side, box in boxes.items():
-        if w.decision in (None, side):
-            const = next((ph for ph, c in names.items() if c == box), box)
-            b.add("box-for", names_of(world, w.subject), const)
+    above, below = _boxes(world.task.slots)
+    for side, box in (("above", above), ("below", below)):
+        if w.decision in (None, side):  # before the decision either box; then the right one
+            b.add("box-for", names_of(world, w.subject), names_of(world, box))
 
 
 def names_of(world: ScienceWorldModel, const: str) -> str:
+    """A goal constant's name in the problem: its placeholder while it is unseen."""
     return next((ph for ph, c in world.placeholders().items() if c == const), const)
 
 
