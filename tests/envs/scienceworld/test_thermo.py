@@ -216,3 +216,15 @@ def test_a_teleport_answer_moves_the_agent() -> None:  # core: easy 2-1 re-telep
     house = House()
     house.observe("teleport to kitchen", "You teleport to the kitchen.")
     assert house.here == "kitchen"
+
+
+def test_2_1_a_thing_the_game_does_not_know_by_name_is_a_decoy() -> None:
+    room = KITCHEN.replace("solid unknown substance C", "sodium chloride")
+    task = T21.replace("unknown substance B", "sodium chloride")
+    w = world(task, room)
+    assert "sodium_chloride_h1" not in w.placeholders()
+    news = FAMILY.observe(w, Action("focus-second", ("sodium_chloride", "thermometer", "kitchen")),
+                          "focus on sodium chloride", "No known action matches that input.")
+    assert news and w.placeholders()["sodium_chloride_h1"] == "sodium_chloride"
+    w.observe(room)  # looked at again, the jar's sodium chloride stays the decoy
+    assert "sodium_chloride_h1" in w.placeholders()

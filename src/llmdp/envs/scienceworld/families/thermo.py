@@ -204,6 +204,8 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         elif kind_of(text) is Kind.UNKNOWN:
             w.no_match(command)
         return True
+    if w.task == "2-1" and kind_of(text) is Kind.UNKNOWN and action.name in DECOY_TESTS:
+        return _decoy(world, w.subject)
     w.fresh = False  # 2-1: any other step lets the thing's temperature drift
     if w.task == "2-1" and w.decision is not None:
         w.decision = None
@@ -212,6 +214,21 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         w.near = True
         return True
     return False
+
+
+DECOY_TESTS = ("focus-second", "pick-up", "pick-up-from")
+
+
+def _decoy(world: ScienceWorldModel, const: str) -> bool:
+    """The game knows no thing of that name here (2-1 var 20: the kitchen's jar of sodium
+    chloride, while the task's is in the bedroom): W renames the one seen, so the task's
+    thing is a placeholder again, looked for where the task sentence says."""
+    item = world.items.by_const.pop(const, None)
+    if item is None:
+        return False
+    item.const = f"{const}_decoy"
+    world.items.by_const[item.const] = item
+    return True
 
 
 def _measure(world: ScienceWorldModel, action: Action) -> str:
