@@ -47,7 +47,8 @@ def spell(world: ScienceWorldModel, const: str) -> str:
 def to_command(world: ScienceWorldModel, action: Action) -> str:
     """The command for one plan step (a number when the game waits for one; a look first
     when the game did not understand the last command)."""
-    if world.stale:
+    if world.stale:  # the plan step is not sent: the world replans after this look
+        world.looked_instead = True
         held = bool(action.args) and any(
             (item := world.items.get(a)) is not None and item.room is None for a in action.args)
         return "inventory" if held else "look around"

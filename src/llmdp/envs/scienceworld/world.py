@@ -55,6 +55,7 @@ class ScienceWorldModel(LookRules):
         self.unmovable: set[str] = set()  # names the game refused to move
         self._kinds: dict[str, frozenset[str]] = {}  # const -> kinds known under any name
         self.stale = False  # the last command was not understood: look before the next
+        self.looked_instead = False  # that look was sent instead of a plan step: replan
         self._last = ""
         self.set_goal(goal)
 
@@ -87,6 +88,7 @@ class ScienceWorldModel(LookRules):
         towards a sampled place is not re-sampled at every door."""
         self._last = observation.strip()
         kind, news = self._take(command, self._last)
+        news, self.looked_instead = news or self.looked_instead, False
         if kind not in (Kind.UNKNOWN, Kind.REFUSED, Kind.AMBIGUOUS):
             self._effects(action, kind)
         # a command the game did not understand names something W has wrong (a hatched egg,
