@@ -37,6 +37,7 @@ _MEASURES = re.compile(rf"the thermometer measures a temperature of (?P<t>{_NUMB
                        r"celsius")
 _STAGE = re.compile(r"(?P<name>.+?) in the (?P<stage>[\w -]+?) stage(?: with .+)?$")
 _CALLED = re.compile(r"substance called (?P<name>.+)$")
+_TITLED = re.compile(r"(?P<name>book \(.+?\)) titled .+ by .+$")  # the game's name: book (X)
 CONTAINING = "(containing "
 _OPTION = re.compile(r"^(?P<n>\d+):\t(?P<text>.+)$", re.M)
 AMBIGUOUS = "Ambiguous request:"
@@ -270,6 +271,8 @@ def parse_entry(text: str, depth: int = 0) -> Thing | None:
     stage = None
     if match := _STAGE.match(name):
         name, stage = match["name"], match["stage"]
+    if match := _TITLED.match(name):
+        name = match["name"]
     substance = False
     if match := _CALLED.match(name):
         name, substance = match["name"], True

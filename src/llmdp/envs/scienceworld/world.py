@@ -41,7 +41,9 @@ class ScienceWorldModel(LookRules):
                  categories: Categories = no_categories) -> None:
         self.house = House()
         self.items = Items()
-        self.task = task
+        known = {k: v for family in FAMILIES
+                 for k, v in family.known_slots(task.task_id, task.slots).items()}
+        self.task = task = TaskSpec(task.task_id, {**known, **task.slots})
         self.teleport = teleport
         self.categories = categories
         self.looked: set[str] = set()  # rooms whose full description was seen

@@ -18,7 +18,8 @@ if TYPE_CHECKING:
 KINDS = ("living", "nonliving", "plant", "animal")
 #: A task slot naming a thing -> the slot naming the room it is around.
 ROOM_SLOTS = {"box": "box_room", "above": "box_room", "below": "box_room", "thing": "room",
-              "substance": "room", "conductive": "room", "nonconductive": "room"}
+              "substance": "room", "conductive": "box_room", "nonconductive": "box_room",
+              "device": "room", "subject": "room"}
 
 
 def _atoms(formula: Formula, positive: bool = True) -> Iterator[tuple[Atom, bool]]:

@@ -4,6 +4,7 @@ the domain."""
 from __future__ import annotations
 
 from llmdp.envs.scienceworld.families.base import Family
+from llmdp.envs.scienceworld.families.circuit import FAMILY as CIRCUIT
 from llmdp.envs.scienceworld.families.find import FAMILY as FIND
 
-FAMILIES: tuple[Family, ...] = (FIND,)
+FAMILIES: tuple[Family, ...] = (FIND, CIRCUIT)

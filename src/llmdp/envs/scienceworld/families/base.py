@@ -28,6 +28,10 @@ def _no_facts(b: Builder, world: ScienceWorldModel) -> None:
     return None
 
 
+def _no_slots(task_id: str, slots: Mapping[str, str]) -> dict[str, str]:
+    return {}
+
+
 def _nothing(world: ScienceWorldModel, item: Item) -> bool:
     return False
 
@@ -53,5 +57,8 @@ class Family:
     #: plan step name -> (world, action) -> command
     spellings: Mapping[str, Callable[[ScienceWorldModel, Action], str]] = field(
         default_factory=dict)
+    #: (task id, the sentence's slots) -> slots its sentence leaves unsaid but knowledge
+    #: gives (the room its things are in on every train variation); the sentence's win
+    known_slots: Callable[[str, Mapping[str, str]], dict[str, str]] = _no_slots
     #: what its W starts as (`world.state[name]`)
     start_state: Callable[[], Any] = dict

@@ -1,0 +1,100 @@
+"""The circuit family's share of the domain (3-1..3-4): powering a device, and testing whether
+a thing conducts.
+
+Powering (3-1, 3-2): a source straight on the device, two connects (no wires needed): the
+source's anode to the device's cathode (``wire-first``), then its cathode to the device's anode
+(``wire-second``, which powers it). A source must be ready: a battery is; a generator once
+activated; a solar panel or wind generator once dropped on the ground outdoors (knowledge,
+`data/circuit.json`). The device is focused first (the task's order).
+
+Testing (3-3, 3-4): the battery, a light bulb and the focused subject in series (three
+connects), then a look at the bulb: a sensing step with two outcomes, one schema each
+(``test-conductive``: the bulb lit, ``test-nonconductive``: it stayed off). Each adds the box
+its outcome asks for as the right one and as an answer box, so a plan reaches the goal only
+through the test; W asserts ``right-box`` only once the bulb was seen, and until then the boxes
+are no answer boxes and no containers (`circuit.facts`), so no step puts the subject in a box
+before the test.
+"""
+
+from __future__ import annotations
+
+from llmdp.envs.scienceworld.domain_core import DomainPart
+from llmdp.pddl.strips import Schema, lits
+
+T, R = "thing", "room"
+
+SIGNATURES: dict[str, tuple[str, ...]] = {
+    "device": (T,), "power-source": (T,), "source-ready": (T,), "renewable": (T,),
+    "nonrenewable": (T,), "needs-outdoors": (T,), "generator": (T,), "outdoors": (R,),
+    "outdoor-mark": (T,), "half-wired": (T, T), "both-wired": (T, T), "powered-by": (T, T),
+    "test-subject": (T,), "test-bulb": (T,), "bulb-wired": (T, T, T),
+    "subject-wired": (T, T, T), "circuit-closed": (T, T, T), "box-if-conductive": (T, T),
+    "box-if-nonconductive": (T, T), "right-box": (T, T), "tested": (T,),
+}
+GOAL_PREDICATES = ("powered-by", "renewable", "nonrenewable", "right-box",
+                   "box-if-conductive", "box-if-nonconductive", "tested")
+
+S, D, X, L, B, G, P, HERE = (("?s", T), ("?d", T), ("?x", T), ("?l", T), ("?b", T), ("?g", T),
+                             ("?p", T), ("?r", R))
+
+
+def _both_reaches(name: str, var: str, params, pre: tuple[str, ...], add: tuple[str, ...]):
+    """The schema with ``var`` in the room (``name``) or carried (``name-held``)."""
+    return tuple(Schema(name + suffix, params, lits(*pre, reach), add=lits(*add))
+                 for suffix, reach in (("", f"in-room {var} ?r"), ("-held", f"held {var}")))
+
+
+def _sources() -> tuple[Schema, ...]:
+    dropped = dict(add=lits("in-room ?s ?r", "source-ready ?s"), delete=lits("held ?s"))
+    return (
+        Schema("activate-generator", (G, HERE),
+               lits("at ?r", "in-room ?g ?r", "generator ?g", "not source-ready ?g"),
+               add=lits("source-ready ?g")),
+        Schema("drop-outdoors", (S, HERE),
+               lits("at ?r", "held ?s", "needs-outdoors ?s", "outdoors ?r"), **dropped),
+        # outdoors not known yet: a room never looked at may be it (the mark is found there)
+        Schema("drop-found-outdoors", (S, P, HERE),
+               lits("at ?r", "held ?s", "needs-outdoors ?s", "in-room ?p ?r", "outdoor-mark ?p"),
+               **dropped),
+        Schema("wait-powered", (S, D), lits("both-wired ?s ?d", "not powered-by ?d ?s"),
+               add=lits("powered-by ?d ?s")),
+    )
+
+
+def _powering() -> tuple[Schema, ...]:
+    source = ("at ?r", "in-room ?s ?r", "power-source ?s", "source-ready ?s")
+    return (
+        *_both_reaches("wire-first", "?d", (S, D, HERE),
+                       (*source, "device ?d", "focused ?d", "not half-wired ?s ?d"),
+                       ("half-wired ?s ?d",)),
+        *_both_reaches("wire-second", "?d", (S, D, HERE),
+                       (*source, "half-wired ?s ?d", "not powered-by ?d ?s"),
+                       ("powered-by ?d ?s",)),
+    )
+
+
+def _testing() -> tuple[Schema, ...]:
+    args = (X, S, L, HERE)
+    bulb = ("at ?r", "test-bulb ?l", "in-room ?l ?r")
+    tests = []
+    for outcome in ("conductive", "nonconductive"):
+        tests.append(Schema(
+            f"test-{outcome}", (X, S, L, B, HERE),
+            lits(*bulb, "circuit-closed ?x ?s ?l", f"box-if-{outcome} ?x ?b", "not tested ?x"),
+            add=lits("tested ?x", "right-box ?x ?b", "answer-box ?b")))
+    return (
+        Schema("wire-bulb", args,
+               lits(*bulb, "test-subject ?x", "focused ?x", "power-source ?s", "source-ready ?s",
+                    "in-room ?s ?r", "not bulb-wired ?x ?s ?l"),
+               add=lits("bulb-wired ?x ?s ?l")),
+        *_both_reaches("wire-subject", "?x", args,
+                       (*bulb, "bulb-wired ?x ?s ?l", "not subject-wired ?x ?s ?l"),
+                       ("subject-wired ?x ?s ?l",)),
+        *_both_reaches("close-circuit", "?x", args,
+                       ("at ?r", "in-room ?s ?r", "subject-wired ?x ?s ?l",
+                        "not circuit-closed ?x ?s ?l"), ("circuit-closed ?x ?s ?l",)),
+        *tests,
+    )
+
+
+PART = DomainPart(SIGNATURES, (*_sources(), *_powering(), *_testing()), GOAL_PREDICATES)
