@@ -152,6 +152,7 @@ def _one_source(b: Builder, world: ScienceWorldModel, c: str, facts: dict, kind:
         b.add("generator", c)
     elif needs == "outdoors":
         b.add("needs-outdoors", c)
+        b.atoms.discard(Atom("movable", (c,)))  # taken by pick-up-source only
     if needs is None or (needs == "activation" and c in _state(world).activated) or \
             (needs == "outdoors" and outdoors):
         b.add("source-ready", c)
@@ -248,6 +249,8 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         state.links.add((link, *args))
     elif action.name == "activate-generator" and kind in (Kind.ACTIVATED, Kind.ALREADY):
         state.activated.add(action.args[0])
+    elif action.name == "pick-up-source" and kind is Kind.MOVED:
+        world.items.move(action.args[0], None, None)
     elif action.name.startswith("drop") and _DROPPED.match(text):
         item = world.items.get(action.args[0])
         if item is not None and world.house.here:
@@ -282,7 +285,8 @@ def _spell(template: str):
 
 
 _TEMPLATES = {
-    "activate-generator": "activate {0}", "drop-outdoors": "drop {0}",
+    "activate-generator": "activate {0}", "pick-up-source": "pick up {0}",
+    "drop-outdoors": "drop {0}",
     "drop-found-outdoors": "drop {0}", "wait-powered": "wait1",
     "wire-first": "connect {0} anode to {1} cathode",
     "wire-second": "connect {0} cathode to {1} anode",

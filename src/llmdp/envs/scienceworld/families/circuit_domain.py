@@ -5,7 +5,9 @@ Powering (3-1, 3-2): a source straight on the device, two connects (no wires nee
 source's anode to the device's cathode (``wire-first``), then its cathode to the device's anode
 (``wire-second``, which powers it). A source must be ready: a battery is; a generator once
 activated; a solar panel or wind generator once dropped on the ground outdoors (knowledge,
-`data/circuit.json`). The device is focused first (the task's order).
+`data/circuit.json`); such a source is picked up only with the device in hand (the core's
+pick-up does not take it: `circuit.facts` withdraws its ``movable``), so no plan walks out with
+the source alone. The device is focused first (the task's order).
 
 Testing (3-3, 3-4): the battery, a light bulb and the focused subject in series (three
 connects), then a look at the bulb: a sensing step with two outcomes, one schema each
@@ -50,6 +52,10 @@ def _sources() -> tuple[Schema, ...]:
         Schema("activate-generator", (G, HERE),
                lits("at ?r", "in-room ?g ?r", "generator ?g", "not source-ready ?g"),
                add=lits("source-ready ?g")),
+        # the device first: a plan that leaves with the source alone comes back for it
+        Schema("pick-up-source", (S, D, HERE),
+               lits("at ?r", "in-room ?s ?r", "needs-outdoors ?s", "held ?d", "device ?d"),
+               add=lits("held ?s"), delete=lits("in-room ?s ?r")),
         Schema("drop-outdoors", (S, HERE),
                lits("at ?r", "held ?s", "needs-outdoors ?s", "outdoors ?r"), **dropped),
         # outdoors not known yet: a room never looked at may be it (the mark is found there)
