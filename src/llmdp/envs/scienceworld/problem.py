@@ -51,10 +51,9 @@ def _rooms(b: Builder, world: ScienceWorldModel) -> None:
         b.add("at", world.location)
     if world.teleport:
         b.add("teleport-ok")
-        rooms = {slug(r) for r in world.known_rooms()} | ({world.location} - {None})
-        for a in rooms:  # teleport reaches any room known by name, from any room (a plan
-            for c in rooms - {a}:  # may teleport twice: workshop, then outside)
-                b.add("door", a, c)
+        for room in world.known_rooms():  # teleport reaches any room known by name
+            if world.location and slug(room) != world.location:
+                b.add("door", world.location, slug(room))
 
 
 def _things(b: Builder, world: ScienceWorldModel, sample: Mapping[str, str]) -> None:
