@@ -221,8 +221,22 @@ def _test_facts(b: Builder, world: ScienceWorldModel) -> None:
     _links(b, world)
 
 
+def _teleports(b: Builder, world: ScienceWorldModel) -> None:
+    """With teleport, any known room from any other: a plan here teleports twice (workshop,
+    then outside or the subject's room); the core's problem has the doors from here only."""
+    if not world.teleport:
+        return
+    rooms = {slug(r) for r in world.known_rooms()} | ({world.location} - {None})
+    for a in rooms:
+        for c in rooms - {a}:
+            b.objects.setdefault(a, "room")
+            b.add("door", a, c)
+
+
 def facts(b: Builder, world: ScienceWorldModel) -> None:
     task = world.task.task_id
+    if task in (*POWER, *TESTS):
+        _teleports(b, world)
     if task in POWER:
         _power_facts(b, world)
     elif task in TESTS:
