@@ -44,7 +44,9 @@ class ScienceWorldModel(LookRules):
         self.house = House()
         self.house_map = house_map  # the doors train variations printed (`house_map`)
         self.items = Items()
-        self.task = task
+        known = {k: v for family in FAMILIES
+                 for k, v in family.known_slots(task.task_id, task.slots).items()}
+        self.task = task = TaskSpec(task.task_id, {**known, **task.slots})
         self.teleport = teleport
         self.categories = categories
         self.looked: set[str] = set()  # rooms whose full description was seen

@@ -4,7 +4,8 @@ the domain."""
 from __future__ import annotations
 
 from llmdp.envs.scienceworld.families.base import Family
+from llmdp.envs.scienceworld.families.circuit import FAMILY as CIRCUIT
 from llmdp.envs.scienceworld.families.find import FAMILY as FIND
 from llmdp.envs.scienceworld.families.thermo import FAMILY as THERMO
 
-FAMILIES: tuple[Family, ...] = (FIND, THERMO)
+FAMILIES: tuple[Family, ...] = (FIND, THERMO, CIRCUIT)
