@@ -1,0 +1,81 @@
+"""The heat family's share of the domain (1-1 boil, 1-2 melt, 1-3 freeze, 1-4 change state).
+
+The task's substance (``task-substance``: asserted only for things W is sure are it) is solid,
+liquid or gas as printed (``liquid lead``, ``steam``) or as knowledge says for a bare name. It
+changes state only in a container on a working device: a heater (stove, oven, blast furnace)
+that knowledge says is hot enough for it (``melts-in``, ``boils-in``), or the freezer
+(``cooler``). The changes are time effects (``wait-melt``, ``wait-boil``, ``wait-freeze``): sent
+as ``wait`` (or ``look at`` the container to see whether a non-final change happened yet,
+`heat`), each adds the event the goal asks for (``melted``, ``boiled``, ``frozen``,
+``changed``) once the substance was focused. A container heated in the oven or the furnace
+(``scalds``) is far hotter than what it holds and keeps heating it in the freezer (``hot``): the
+substance is poured into another vessel first. Water comes from a sink (``fill``, sent as
+``activate sink``): a pot in a working sink fills with the tap's water (``tap-water``).
+"""
+
+from __future__ import annotations
+
+from llmdp.envs.scienceworld.domain_core import DomainPart
+from llmdp.pddl.strips import Schema, lits
+
+T, R = "thing", "room"
+
+SIGNATURES: dict[str, tuple[str, ...]] = {
+    "task-substance": (T,), "solid": (T,), "liquid": (T,), "gas": (T,),
+    "melted": (T,), "boiled": (T,), "frozen": (T,), "changed": (T,),
+    "heater": (T,), "scalds": (T,), "cooler": (T,), "heat-safe": (T,), "vessel": (T,),
+    "melts-in": (T, T), "boils-in": (T, T), "hot": (T,), "sink": (T,), "tap-water": (T,),
+}
+GOAL_PREDICATES = ("task-substance", "melted", "boiled", "frozen", "changed")
+
+C, S, D, K, W, C2, HERE = (("?c", T), ("?s", T), ("?d", T), ("?k", T), ("?w", T), ("?c2", T),
+                           ("?r", R))
+_SUBSTANCE = ("task-substance ?s", "focused ?s", "inside ?s ?c", "inside ?c ?d", "active ?d")
+
+
+def _waits() -> tuple[Schema, ...]:
+    heated = (*_SUBSTANCE, "heat-safe ?c", "heater ?d")
+    melt = dict(add=lits("liquid ?s", "melted ?s", "changed ?s"), delete=lits("solid ?s"))
+    return (
+        Schema("wait-melt", (C, S, D),
+               lits(*heated, "solid ?s", "melts-in ?s ?d", "not scalds ?d"), **melt),
+        Schema("wait-melt-scald", (C, S, D),
+               lits(*heated, "solid ?s", "melts-in ?s ?d", "scalds ?d"),
+               add=(*melt["add"], *lits("hot ?c")), delete=melt["delete"]),
+        Schema("wait-boil", (C, S, D), lits(*heated, "not gas ?s", "boils-in ?s ?d"),
+               add=lits("gas ?s", "boiled ?s", "changed ?s"), delete=lits("solid ?s", "liquid ?s")),
+        Schema("wait-freeze", (C, S, D),
+               lits("task-substance ?s", "focused ?s", "inside ?s ?c", "inside ?c ?d", "cooler ?d",
+                    "liquid ?s", "not hot ?c"),
+               add=lits("solid ?s", "frozen ?s", "changed ?s"), delete=lits("liquid ?s")),
+    )
+
+
+def _pours() -> tuple[Schema, ...]:
+    """The substance poured from one container to another, each in the room or carried."""
+    out = []
+    for src in ("in-room", "held"):
+        for dst in ("in-room", "held"):
+            reach = [f"{src} ?c ?r" if src == "in-room" else "held ?c",
+                     f"{dst} ?c2 ?r" if dst == "in-room" else "held ?c2"]
+            add = ["inside ?s ?c2", "in-room ?s ?r" if dst == "in-room" else "held ?s"]
+            delete = ["inside ?s ?c"]
+            if src != dst:
+                delete.append("held ?s" if src == "held" else "in-room ?s ?r")
+            out.append(Schema(
+                f"pour-{src}-{dst}", (C, C2, S, HERE),
+                lits("at ?r", *reach, "task-substance ?s", "inside ?s ?c", "vessel ?c",
+                     "vessel ?c2", "container ?c2", "is-open ?c2", "not inside ?s ?c2",
+                     "not hot ?c2"),
+                add=lits(*add), delete=lits(*delete)))
+    return tuple(out)
+
+
+def _fill() -> tuple[Schema, ...]:
+    return (Schema("fill", (W, C, K, HERE),
+                   lits("at ?r", "in-room ?k ?r", "sink ?k", "inside ?c ?k", "vessel ?c",
+                        "tap-water ?w", "not contained ?w"),
+                   add=lits("inside ?w ?c", "in-room ?w ?r", "contained ?w", "active ?k")),)
+
+
+PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_fill()), GOAL_PREDICATES)

@@ -1,0 +1,83 @@
+"""What the heat tasks need that the game never prints, learned from its answers on train
+variations (`data/heat.json`, with the evidence): which substances are liquid at room
+temperature, which printed names are one substance (ice, water, steam), which devices change
+which substance, where the pot, the sinks and the blast furnace are. The LLM's part of LLM-DP;
+offline it is this file."""
+
+from __future__ import annotations
+
+from functools import cache
+from importlib import resources
+from json import loads
+
+STATES = ("solid", "liquid", "gas")
+_PREFIX = {"liquid ": "liquid", "solid ": "solid", "gaseous ": "gas"}
+_FIRE = " (on fire)"
+
+
+@cache
+def knowledge() -> dict:
+    """The shipped knowledge (`data/heat.json`)."""
+    path = resources.files("llmdp.envs.scienceworld").joinpath("data", "heat.json")
+    data = loads(path.read_text(encoding="utf-8"))
+    if data.get("format") != "llmdp-scienceworld-heat-knowledge":
+        raise ValueError(f"{path}: not the heat family's knowledge file")
+    return data
+
+
+def forms(substance: str) -> dict[str, str]:
+    """Printed name -> state for the names the substance goes by (bare names only)."""
+    k = knowledge()
+    for table in k["forms"].values():
+        if substance in table:
+            return dict(table)
+    return {substance: k["room_temperature"].get(substance, k["default_state"])}
+
+
+def state_of(substance: str, name: str) -> str | None:
+    """The state a printed name says the task's substance is in; None if it is not it."""
+    if name.endswith(_FIRE):
+        return "gas" if state_of(substance, name[:-len(_FIRE)]) else None
+    table = forms(substance)
+    if name in table:
+        return table[name]
+    for prefix, state in _PREFIX.items():
+        if name.startswith(prefix) and name[len(prefix):] in table:
+            return state
+    return None
+
+
+def devices(event: str, substance: str) -> list[str]:
+    """The device names that can melt (``melt``) or boil (``boil``) the substance."""
+    k = knowledge()
+    table = k.get(f"{event}_devices", {})
+    base = next(iter(forms(substance)))
+    return list(table.get(substance, table.get(base, k[f"{event}_devices_default"])))
+
+
+def heater_kind(name: str) -> str | None:
+    return knowledge()["heaters"].get(name)
+
+
+def is_cooler(name: str) -> bool:
+    return name in knowledge()["coolers"]
+
+
+def is_sink(name: str) -> bool:
+    return name in knowledge()["sinks"]
+
+
+def from_tap(substance: str) -> bool:
+    return substance in knowledge()["tap"]
+
+
+def is_heat_safe(name: str) -> bool:
+    return name in knowledge()["heat_safe"]
+
+
+def is_vessel(name: str) -> bool:
+    return name in knowledge()["vessels"]
+
+
+def place(what: str) -> dict:
+    return dict(knowledge()["places"].get(what, {}))

@@ -1,0 +1,167 @@
+"""The heat family's W and what it reads from the game's answers (see `heat`): a broken
+device, the sink's water in the pot, a pour, the focus, each wait, ``look at`` the container,
+and the substance's state whenever its name is printed (the changes are the goal's events)."""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from llmdp.envs.scienceworld.families import heat_knowledge as kn
+from llmdp.envs.scienceworld.items import Item
+from llmdp.envs.scienceworld.observe import Kind, kind_of, parse_entry
+
+if TYPE_CHECKING:
+    from llmdp.envs.scienceworld.world import ScienceWorldModel
+    from llmdp.pddl.model import Action
+
+NAME = "heat"
+TASKS = ("1-1", "1-2", "1-3", "1-4")
+TAP = "tap_water"
+#: (state before, state after) -> the events the change is
+CHANGES = {("solid", "liquid"): ("melted",), ("liquid", "solid"): ("frozen",),
+           ("liquid", "gas"): ("boiled",), ("solid", "gas"): ("boiled",),
+           ("gas", "liquid"): (), ("gas", "solid"): ()}
+
+
+@dataclass
+class Heat:
+    """The heat family's W (see `heat`)."""
+
+    focused: bool = False
+    focus_holder: str | None = None  # the container of the substance when it was focused
+    last: str | None = None  # the state it was last printed in
+    events: set[str] = field(default_factory=set)
+    broken: set[str] = field(default_factory=set)
+    too_weak: set[str] = field(default_factory=set)
+    hot: set[str] = field(default_factory=set)
+    waits: Counter = field(default_factory=Counter)
+    check_next: bool = False  # a wait was sent: look at the container next
+
+
+def state(world: ScienceWorldModel) -> Heat:
+    return world.state[NAME]
+
+
+def active(world: ScienceWorldModel) -> bool:
+    return world.task.task_id in TASKS
+
+
+def substance(world: ScienceWorldModel) -> str:
+    return world.task.slots.get("substance", "")
+
+
+def is_substance(world: ScienceWorldModel, item: Item) -> bool:
+    """The task's substance as W is sure of it (tap water only in a vessel, never the
+    toilet's)."""
+    if kn.state_of(substance(world), item.name) is None:
+        return False
+    holder = world.items.get(item.parent) if item.parent else None
+    if kn.from_tap(substance(world)):
+        return holder is not None and kn.is_vessel(holder.name)
+    return holder is None or holder.name != "toilet"
+
+
+def _substances(world: ScienceWorldModel) -> list[Item]:
+    return [i for i in world.items if is_substance(world, i)]
+
+
+def _track(world: ScienceWorldModel, st: Heat) -> bool:
+    """The substance's printed state against the last one: a change is an event."""
+    items = _substances(world)
+    if not items:
+        return False
+    mine = next((i for i in items if i.parent == st.focus_holder), items[0])
+    now = kn.state_of(substance(world), mine.name)
+    before, st.last = st.last, now
+    if before is None or now == before:
+        return False
+    if st.focused:
+        st.events.update((*CHANGES.get((before, now), ()), "changed"))
+    holder = world.items.get(mine.parent) if mine.parent else None
+    device = world.items.get(holder.parent) if holder and holder.parent else None
+    if holder and device and kn.heater_kind(device.name) == "scalds":
+        st.hot.add(holder.const)
+    st.check_next = False
+    return True
+
+
+def _fill(world: ScienceWorldModel, action: Action) -> bool:
+    """The sink ran into the pot: the tap's water is in it."""
+    pot, sink = world.items.get(action.args[1]), world.items.get(action.args[2])
+    if pot is None or sink is None:
+        return False
+    sink.active = True
+    if not any(is_substance(world, i) for i in world.items.descendants(pot.const)):
+        const = world.items._new_const("water", {})
+        world.items.by_const[const] = Item(const, "water", pot.room, pot.const, substance=True)
+    return True
+
+
+def _pour(world: ScienceWorldModel, action: Action) -> bool:
+    target = world.items.get(action.args[1])
+    if target is None:
+        return False
+    for item in world.items.descendants(action.args[0]):
+        if is_substance(world, item):
+            world.items.move(item.const, target.room, target.const)
+    return True
+
+
+def _look_at(world: ScienceWorldModel, const: str, text: str) -> None:
+    """``look at`` a container: its substance under its printed name."""
+    holder, thing = world.items.get(const), parse_entry(text)
+    if holder is None or thing is None or thing.contents is None:
+        return
+    inside = [i for i in world.items.descendants(const) if is_substance(world, i)]
+    for printed in thing.contents:
+        if kn.state_of(substance(world), printed.name) is None:
+            continue
+        if inside:
+            inside[0].name = printed.name
+        else:
+            new = world.items._new_const(printed.name, {})
+            world.items.by_const[new] = Item(new, printed.name, holder.room, const,
+                                             substance=True)
+        return
+
+
+def _wait(world: ScienceWorldModel, st: Heat, action: Action, command: str,
+          text: str) -> None:
+    device = action.args[2]
+    if command.startswith("look at"):
+        _look_at(world, action.args[0], text)
+        st.check_next = False
+    else:
+        st.check_next = True
+    st.waits[device] += 1
+    k = kn.knowledge()
+    limit = k["wait_limit"] if command == "wait" else k["look_limit"]
+    item = world.items.get(device)
+    if st.waits[device] >= limit and item is not None and item.name != "blast furnace":
+        st.too_weak.add(device)  # it did not change the substance: try a hotter one
+
+
+def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -> bool:
+    if not active(world):
+        return False
+    st, text = state(world), text.strip()
+    kind = kind_of(text)
+    news = False
+    if "appears broken" in text and action.args:
+        device = action.args[2] if action.name == "fill" else action.args[0]
+        st.broken.add(device)
+        return True
+    if action.name == "fill" and kind is Kind.ACTIVATED:
+        news = _fill(world, action)
+    elif action.name.startswith("pour") and kind is Kind.POURED:
+        news = _pour(world, action)
+    elif action.name.startswith("focus") and kind is Kind.FOCUS:
+        item = world.items.get(action.args[0])
+        if item is not None and is_substance(world, item):
+            st.focused, st.focus_holder = True, item.parent
+    elif action.name.startswith("wait-"):
+        _wait(world, st, action, command, text)
+        news = True
+    return _track(world, st) or news
