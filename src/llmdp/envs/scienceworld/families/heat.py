@@ -24,6 +24,7 @@ from llmdp.envs.scienceworld.families.heat_observe import (
     TAP,
     Heat,
     active,
+    focused_item,
     is_substance,
     observe,
     state,
@@ -102,6 +103,7 @@ def _hide(b: Builder, world: ScienceWorldModel, const: str, what: str) -> None:
 def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str]:
     s = substance(world)
     items = [i for i in world.items if i.const in b.objects and is_substance(world, i)]
+    mine = focused_item(world, st)
     consts = []
     for item in items:
         c = item.const
@@ -111,9 +113,10 @@ def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str
         b.add(form, c)
         if form != "solid":
             b.atoms.discard(Atom("movable", (c,)))  # a liquid is poured, not moved
-        if st.focused and (c in world.focused or len(items) == 1
-                           or item.parent == st.focus_holder):
+        if item is mine:
             b.add("focused", c)
+        else:
+            b.atoms.discard(Atom("focused", (c,)))
         for event in st.events:
             b.add(event, c)
     if items:
@@ -129,8 +132,7 @@ def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str
     form = kn.state_of(s, s) or "solid"
     b.add("task-substance", ph)
     b.add(form, ph)
-    if form == "solid":
-        b.add("movable", ph)
+    b.add("movable", ph)
     return [ph]
 
 
@@ -155,7 +157,7 @@ def _device_facts(b: Builder, world: ScienceWorldModel, st: Heat, subs: list[str
             b.add("cooler", c)
             usable.add("cooler")
         if kn.is_sink(item.name):
-            b.add("sink", c)
+            b.add("runs-water", c)
             usable.add("sink")
         if kn.is_heat_safe(item.name):
             b.add("heat-safe", c)
@@ -191,7 +193,7 @@ def _missing_devices(b: Builder, world: ScienceWorldModel, usable: set[str],
             b.add(predicate, "metal_pot_h1")
     if "sink" not in usable and TAP in subs:
         _hide(b, world, "sink_h1", "sink")
-        for predicate in ("sink", "container", "is-open"):
+        for predicate in ("runs-water", "container", "is-open"):
             b.add(predicate, "sink_h1")
     if "cooler" not in usable:
         _hide(b, world, "freezer_h1", "freezer")
@@ -238,10 +240,10 @@ def _wait(world: ScienceWorldModel, action: Action) -> str:
     st = state(world)
     if final:
         return "wait"
-    c, d = action.args[0], action.args[2]
+    d = action.args[2]
     scalding = (item := world.items.get(d)) is not None and kn.heater_kind(item.name) == "scalds"
     if st.check_next or scalding:
-        return f"look at {_name(world, c)}"
+        return f"look at {_name(world, d)}"  # one of its kind: no prompt (two pots may be)
     return "wait"
 
 

@@ -24,7 +24,7 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     "task-substance": (T,), "solid": (T,), "liquid": (T,), "gas": (T,),
     "melted": (T,), "boiled": (T,), "frozen": (T,), "changed": (T,),
     "heater": (T,), "scalds": (T,), "cooler": (T,), "heat-safe": (T,), "vessel": (T,),
-    "melts-in": (T, T), "boils-in": (T, T), "hot": (T,), "sink": (T,), "tap-water": (T,),
+    "melts-in": (T, T), "boils-in": (T, T), "hot": (T,), "runs-water": (T,), "tap-water": (T,),
 }
 GOAL_PREDICATES = ("task-substance", "melted", "boiled", "frozen", "changed")
 
@@ -73,7 +73,7 @@ def _pours() -> tuple[Schema, ...]:
 
 def _fill() -> tuple[Schema, ...]:
     return (Schema("fill", (W, C, K, HERE),
-                   lits("at ?r", "in-room ?k ?r", "sink ?k", "inside ?c ?k", "vessel ?c",
+                   lits("at ?r", "in-room ?k ?r", "runs-water ?k", "inside ?c ?k", "vessel ?c",
                         "tap-water ?w", "not contained ?w"),
                    add=lits("inside ?w ?c", "in-room ?w ?r", "contained ?w", "active ?k")),)
 

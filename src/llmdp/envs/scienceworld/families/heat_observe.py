@@ -30,7 +30,9 @@ class Heat:
     """The heat family's W (see `heat`)."""
 
     focused: bool = False
-    focus_holder: str | None = None  # the container of the substance when it was focused
+    #: where the focused substance is: (room, holder); a re-printed room may give its name's
+    #: constant to another thing of that name, so it is told by where it is
+    focus_at: tuple[str | None, str | None] | None = None
     last: str | None = None  # the state it was last printed in
     events: set[str] = field(default_factory=set)
     broken: set[str] = field(default_factory=set)
@@ -67,12 +69,23 @@ def _substances(world: ScienceWorldModel) -> list[Item]:
     return [i for i in world.items if is_substance(world, i)]
 
 
+def focused_item(world: ScienceWorldModel, st: Heat) -> Item | None:
+    """The substance focused on: the one where it was left (else the only one seen)."""
+    if not st.focused:
+        return None
+    items = _substances(world)
+    mine = [i for i in items if (i.room, i.parent) == st.focus_at]
+    if mine:
+        return mine[0]
+    return items[0] if len(items) == 1 else None
+
+
 def _track(world: ScienceWorldModel, st: Heat) -> bool:
     """The substance's printed state against the last one: a change is an event."""
     items = _substances(world)
     if not items:
         return False
-    mine = next((i for i in items if i.parent == st.focus_holder), items[0])
+    mine = focused_item(world, st) or items[0]
     now = kn.state_of(substance(world), mine.name)
     before, st.last = st.last, now
     if before is None or now == before:
@@ -99,23 +112,47 @@ def _fill(world: ScienceWorldModel, action: Action) -> bool:
     return True
 
 
-def _pour(world: ScienceWorldModel, action: Action) -> bool:
+def _pour(world: ScienceWorldModel, st: Heat, action: Action) -> bool:
     target = world.items.get(action.args[1])
     if target is None:
         return False
     for item in world.items.descendants(action.args[0]):
         if is_substance(world, item):
             world.items.move(item.const, target.room, target.const)
+            if st.focused:
+                st.focus_at = (item.room, item.parent)
     return True
 
 
+def _follow(world: ScienceWorldModel, st: Heat, action: Action) -> None:
+    """The focused substance, or the container it is in, was moved (W has moved it)."""
+    item = world.items.get(action.args[0])
+    if item is None:
+        return
+    if is_substance(world, item):
+        st.focus_at = (item.room, item.parent)
+    elif st.focus_at and st.focus_at[1] == item.const:
+        st.focus_at = (item.room, item.const)
+
+
+def _contents(thing, name: str):
+    """What the printed entry shows ``name`` holding (it, or a thing inside it)."""
+    for inner, _ in thing.walk():
+        if inner.name == name and inner.contents is not None:
+            return inner.contents
+    return None
+
+
 def _look_at(world: ScienceWorldModel, const: str, text: str) -> None:
-    """``look at`` a container: its substance under its printed name."""
+    """``look at`` the device (or the container): the substance under its printed name."""
     holder, thing = world.items.get(const), parse_entry(text)
-    if holder is None or thing is None or thing.contents is None:
+    if holder is None or thing is None:
+        return
+    contents = _contents(thing, holder.name)
+    if contents is None:
         return
     inside = [i for i in world.items.descendants(const) if is_substance(world, i)]
-    for printed in thing.contents:
+    for printed in contents:
         if kn.state_of(substance(world), printed.name) is None:
             continue
         if inside:
@@ -127,17 +164,21 @@ def _look_at(world: ScienceWorldModel, const: str, text: str) -> None:
         return
 
 
-def _wait(world: ScienceWorldModel, st: Heat, action: Action, command: str,
+def _wait(world: ScienceWorldModel, st: Heat, action: Action, kind: Kind,
           text: str) -> None:
+    """A wait (then look next), or the look's answer (a prompt is answered first)."""
+    if kind is Kind.AMBIGUOUS:
+        return
     device = action.args[2]
-    if command.startswith("look at"):
+    waited = kind is Kind.WAITED
+    if waited:
+        st.check_next = True
+    else:
         _look_at(world, action.args[0], text)
         st.check_next = False
-    else:
-        st.check_next = True
     st.waits[device] += 1
     k = kn.knowledge()
-    limit = k["wait_limit"] if command == "wait" else k["look_limit"]
+    limit = k["wait_limit"] if waited else k["look_limit"]
     item = world.items.get(device)
     if st.waits[device] >= limit and item is not None and item.name != "blast furnace":
         st.too_weak.add(device)  # it did not change the substance: try a hotter one
@@ -156,12 +197,14 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     if action.name == "fill" and kind is Kind.ACTIVATED:
         news = _fill(world, action)
     elif action.name.startswith("pour") and kind is Kind.POURED:
-        news = _pour(world, action)
+        news = _pour(world, st, action)
     elif action.name.startswith("focus") and kind is Kind.FOCUS:
         item = world.items.get(action.args[0])
         if item is not None and is_substance(world, item):
-            st.focused, st.focus_holder = True, item.parent
+            st.focused, st.focus_at = True, (item.room, item.parent)
+    elif kind is Kind.MOVED and action.args and st.focused:
+        _follow(world, st, action)
     elif action.name.startswith("wait-"):
-        _wait(world, st, action, command, text)
+        _wait(world, st, action, kind, text)
         news = True
     return _track(world, st) or news
