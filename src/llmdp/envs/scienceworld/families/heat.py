@@ -67,8 +67,13 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
     if is_substance(world, item) or _is_device(item) or kn.is_heat_safe(item.name):
         return True
     if kn.is_vessel(item.name):
-        return world.task.task_id == "1-3" and not world.items.descendants(item.const)
-    return item.container and not item.contents_seen and item.movable is False
+        return world.task.task_id == "1-3" and kn.is_cool_vessel(item.name) and \
+            not world.items.descendants(item.const)
+    if not (item.container and not item.contents_seen and item.movable is False):
+        return False
+    seen = [i for i in world.items if is_substance(world, i) or kn.is_heat_safe(i.name)]
+    return not (any(is_substance(world, i) for i in seen)
+                and any(kn.is_heat_safe(i.name) for i in seen))  # still something to find
 
 
 # ----- facts -----
@@ -83,14 +88,14 @@ def _hide(b: Builder, world: ScienceWorldModel, const: str, what: str) -> None:
     if spec.get("via") and not set(rooms) & known:
         rooms.append(slug(spec["via"]))
     places: list[tuple[str, str]] = [("hidden-in-room", r) for r in rooms if r in unlooked]
-    holder = spec.get("holder")
+    holder, loose = spec.get("holder"), what in ("substance", "metal pot")
     for item in world.items:
-        if item.const in b.objects and item.container and not item.contents_seen and \
-                item.room and slug(item.room) in rooms and (holder is None or item.name == holder):
+        if loose and item.const in b.objects and item.container and not item.contents_seen \
+                and item.room and slug(item.room) in rooms and holder in (None, item.name):
             places.append(("hidden-in", item.const))
     if not places:
         places = [("hidden-in-room", r) for r in sorted(unlooked)]
-        if set(rooms) <= known:
+        if loose and set(rooms) <= known:
             places += [("hidden-in", c) for c in sorted(world.closed_holders())
                        if c in b.objects]
     b.objects[const] = "thing"
@@ -148,6 +153,9 @@ def _device_facts(b: Builder, world: ScienceWorldModel, st: Heat, subs: list[str
             b.atoms.discard(Atom("switch", (c,)))
             continue
         kind = kn.heater_kind(item.name)
+        if kind or kn.is_cooler(item.name):
+            b.atoms.discard(Atom("container", (c,)))
+            b.add("takes", c)
         if kind:
             b.add("heater", c)
             if kind == "scalds":
@@ -197,7 +205,7 @@ def _missing_devices(b: Builder, world: ScienceWorldModel, usable: set[str],
             b.add(predicate, "sink_h1")
     if "cooler" not in usable:
         _hide(b, world, "freezer_h1", "freezer")
-        for predicate in ("cooler", "container", "is-open"):
+        for predicate in ("cooler", "takes", "is-open"):
             b.add(predicate, "freezer_h1")
     need = "boil" if world.task.task_id == "1-1" else "melt"
     if need not in usable:
@@ -205,7 +213,7 @@ def _missing_devices(b: Builder, world: ScienceWorldModel, usable: set[str],
         mild = kitchen not in world.looked and "stove" in kn.devices(need, s)
         ph, what = ("stove_h1", "stove") if mild else ("blast_furnace_h1", "blast furnace")
         _hide(b, world, ph, what)
-        for predicate in ("heater", "container", "is-open", "switch"):
+        for predicate in ("heater", "takes", "is-open", "switch"):
             b.add(predicate, ph)
         if not mild:
             b.add("scalds", ph)
@@ -254,13 +262,18 @@ def _pour(world: ScienceWorldModel, action: Action) -> str:
     return f"pour {c} containing {s} into {c2}"
 
 
+def _place(world: ScienceWorldModel, action: Action) -> str:
+    return f"move {_name(world, action.args[0])} to {_name(world, action.args[-2])}"
+
+
 def _fill(world: ScienceWorldModel, action: Action) -> str:
     return f"activate {_name(world, action.args[2])}"
 
 
 SPELLINGS = {**{name: _wait for name in WAIT_EVENT},
              **{f"pour-{a}-{b}": _pour for a in ("in-room", "held") for b in ("in-room", "held")},
-             "fill": _fill}
+             "fill": _fill, "put-device": _place, "move-device": _place,
+             "move-device-from": _place}
 
 FAMILY = Family(NAME, part=PART, goals={task: _writer(e) for task, e in EVENTS.items()},
                 facts=facts, relevant=relevant, observe=observe, spellings=SPELLINGS,

@@ -25,6 +25,7 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     "melted": (T,), "boiled": (T,), "frozen": (T,), "changed": (T,),
     "heater": (T,), "scalds": (T,), "cooler": (T,), "heat-safe": (T,), "vessel": (T,),
     "melts-in": (T, T), "boils-in": (T, T), "hot": (T,), "runs-water": (T,), "tap-water": (T,),
+    "takes": (T,),
 }
 GOAL_PREDICATES = ("task-substance", "melted", "boiled", "frozen", "changed")
 
@@ -71,6 +72,24 @@ def _pours() -> tuple[Schema, ...]:
     return tuple(out)
 
 
+def _placing() -> tuple[Schema, ...]:
+    """A container goes on a device (``takes``: no container for anything else) only with the
+    substance in it, so no plan parks an empty pot in the freezer on its way to the sink."""
+    device = ("at ?r", "in-room ?d ?r", "takes ?d", "is-open ?d", "task-substance ?s",
+              "inside ?s ?c")
+    placed = ("inside ?c ?d", "in-room ?c ?r", "contained ?c")
+    o = ("?o", T)
+    return (
+        Schema("put-device", (C, S, D, HERE), lits(*device, "held ?c"),
+               add=lits(*placed), delete=lits("held ?c")),
+        Schema("move-device", (C, S, D, HERE),
+               lits(*device, "in-room ?c ?r", "movable ?c", "not contained ?c"), add=lits(*placed)),
+        Schema("move-device-from", (C, S, o, D, HERE),
+               lits(*device, "in-room ?c ?r", "movable ?c", "inside ?c ?o", "is-open ?o"),
+               add=lits(*placed), delete=lits("inside ?c ?o")),
+    )
+
+
 def _fill() -> tuple[Schema, ...]:
     return (Schema("fill", (W, C, K, HERE),
                    lits("at ?r", "in-room ?k ?r", "runs-water ?k", "inside ?c ?k", "vessel ?c",
@@ -78,4 +97,5 @@ def _fill() -> tuple[Schema, ...]:
                    add=lits("inside ?w ?c", "in-room ?w ?r", "contained ?w", "active ?k")),)
 
 
-PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_fill()), GOAL_PREDICATES)
+PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_placing(), *_fill()),
+                  GOAL_PREDICATES)

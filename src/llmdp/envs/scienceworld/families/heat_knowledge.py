@@ -79,5 +79,10 @@ def is_vessel(name: str) -> bool:
     return name in knowledge()["vessels"]
 
 
+def is_cool_vessel(name: str) -> bool:
+    """A vessel the hot pot's contents are poured into to freeze (a thin metal cup)."""
+    return name in knowledge()["cool_vessels"]
+
+
 def place(what: str) -> dict:
     return dict(knowledge()["places"].get(what, {}))
