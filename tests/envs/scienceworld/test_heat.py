@@ -180,3 +180,16 @@ def test_one_real_variation_is_won_by_the_agent() -> None:
     assert episode.success, episode.error
     assert episode.steps < 30
     assert time.perf_counter() - began < 60
+
+
+def test_a_prompt_is_answered_for_the_step_that_asked_even_after_a_replan() -> None:
+    w = world(MELT)
+    pot = Action("move-device-from", ("metal_pot", "chocolate", "cupboard", "stove", "kitchen"))
+    prompt = ("Ambiguous request: Please enter the number for the action you intended (or blank "
+              "to cancel):\n0:\tmove metal pot (in fridge, in kitchen) to stove (in kitchen)\n1:\t"
+              "move metal pot (in cupboard, in kitchen) to stove (in kitchen)")
+    w.update(pot, "move metal pot to stove", prompt)
+    other = Action("activate", ("stove", "kitchen"))  # a replan put another step first
+    assert to_command(w, other) == "1"
+    assert w.update(other, "1", "You move the metal pot to the stove.")  # news: replan
+    assert w.items.get("metal_pot").parent == "stove" and not w.items.get("stove").active

@@ -55,6 +55,9 @@ def to_command(world: ScienceWorldModel, action: Action) -> str:
         command = template.format(*(spell(world, a) for a in action.args))
     options = world.house.pending
     if options:
+        asked = getattr(world, "asked", None)  # a replan may put another step first
+        if asked is not None:
+            action, command = asked
         return str(choose_option(world, action, command, options))
     return command
 

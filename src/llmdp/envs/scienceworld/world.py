@@ -48,6 +48,9 @@ class ScienceWorldModel(LookRules):
         self.focused: set[str] = set()  # constants focused on
         self.state = {family.name: family.start_state() for family in FAMILIES}  # theirs
         self.unmovable: set[str] = set()  # names the game refused to move
+        #: the step (and command) the pending ambiguity prompt asks about: its number answers
+        #: that step, whatever step a replan put first
+        self.asked: tuple[Action, str] | None = None
         self.set_goal(goal)
 
     # ----- W -----
@@ -77,7 +80,12 @@ class ScienceWorldModel(LookRules):
         """Take in a step; True only for news (a room or inventory shown that differs from
         W, a refusal): a step that did what its plan expected keeps the plan, so a walk
         towards a sampled place is not re-sampled at every door."""
+        planned, asked = action, self.asked
+        if asked is not None and command.strip().isdigit():
+            action = asked[0]  # the number answered the step that asked
         kind, news = self._take(command, observation.strip())
+        self.asked = (action, command) if kind is Kind.AMBIGUOUS else None
+        news = news or action != planned  # the plan expected another step: replan
         if kind not in (Kind.UNKNOWN, Kind.REFUSED, Kind.AMBIGUOUS):
             self._effects(action, kind)
         if kind is Kind.REFUSED and "not moveable" in observation and action.args:

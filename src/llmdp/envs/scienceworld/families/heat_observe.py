@@ -135,12 +135,15 @@ def _follow(world: ScienceWorldModel, st: Heat, action: Action) -> None:
         st.focus_at = (item.room, item.const)
 
 
-def _contents(thing, name: str):
-    """What the printed entry shows ``name`` holding (it, or a thing inside it)."""
-    for inner, _ in thing.walk():
-        if inner.name == name and inner.contents is not None:
-            return inner.contents
-    return None
+def _contents(world: ScienceWorldModel, thing, name: str):
+    """What the printed entry shows ``name`` holding (it, or a thing inside it; of two pots
+    the one holding the substance)."""
+    held = [inner.contents for inner, _ in thing.walk()
+            if inner.name == name and inner.contents is not None]
+    for contents in held:
+        if any(kn.state_of(substance(world), t.name) for t in contents):
+            return contents
+    return held[0] if held else None
 
 
 def _look_at(world: ScienceWorldModel, const: str, text: str) -> None:
@@ -148,7 +151,7 @@ def _look_at(world: ScienceWorldModel, const: str, text: str) -> None:
     holder, thing = world.items.get(const), parse_entry(text)
     if holder is None or thing is None:
         return
-    contents = _contents(thing, holder.name)
+    contents = _contents(world, thing, holder.name)
     if contents is None:
         return
     inside = [i for i in world.items.descendants(const) if is_substance(world, i)]
