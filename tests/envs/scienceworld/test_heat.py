@@ -193,3 +193,13 @@ def test_a_prompt_is_answered_for_the_step_that_asked_even_after_a_replan() -> N
     assert to_command(w, other) == "1"
     assert w.update(other, "1", "You move the metal pot to the stove.")  # news: replan
     assert w.items.get("metal_pot").parent == "stove" and not w.items.get("stove").active
+
+
+def test_before_a_look_into_one_container_the_others_here_are_opened() -> None:
+    w = world(MELT, KITCHEN.replace("The fridge door is open. In the fridge is: a substance "
+                                    "called chocolate, a wood cup (containing a substance "
+                                    "called orange juice).", "The fridge door is closed. "))
+    look = Action("look-in", ("fridge", "kitchen"))
+    assert to_command(w, look) == "open freezer"  # not the oven: a heater
+    assert not w.update(look, "open freezer", "The freezer is now open.")
+    assert w.items.get("freezer").is_open and to_command(w, look) == "look around"

@@ -24,6 +24,7 @@ from llmdp.envs.scienceworld.families.heat_observe import (
     TAP,
     Heat,
     active,
+    closed_here,
     focused_item,
     is_substance,
     observe,
@@ -266,13 +267,21 @@ def _place(world: ScienceWorldModel, action: Action) -> str:
     return f"move {_name(world, action.args[0])} to {_name(world, action.args[-2])}"
 
 
+def _look_in(world: ScienceWorldModel, action: Action) -> str:
+    """Before looking into one container, open the others the substance or the pot may be in
+    here: one ``look around`` then shows them all."""
+    if active(world) and closed_here(world, action.args[0]):
+        return f"open {closed_here(world, action.args[0])[0].name}"
+    return "look around"
+
+
 def _fill(world: ScienceWorldModel, action: Action) -> str:
     return f"activate {_name(world, action.args[2])}"
 
 
 SPELLINGS = {**{name: _wait for name in WAIT_EVENT},
              **{f"pour-{a}-{b}": _pour for a in ("in-room", "held") for b in ("in-room", "held")},
-             "fill": _fill, "put-device": _place, "move-device": _place,
+             "look-in": _look_in, "fill": _fill, "put-device": _place, "move-device": _place,
              "move-device-from": _place}
 
 FAMILY = Family(NAME, part=PART, goals={task: _writer(e) for task, e in EVENTS.items()},

@@ -65,6 +65,17 @@ def is_substance(world: ScienceWorldModel, item: Item) -> bool:
     return holder is None or holder.name != "toilet"
 
 
+def closed_here(world: ScienceWorldModel, besides: str) -> list[Item]:
+    """Closed furniture here (no heater) while the substance or the pot is still unseen."""
+    here = world.house.here
+    seen = [i for i in world.items if is_substance(world, i) or kn.is_heat_safe(i.name)]
+    if here is None or (any(is_substance(world, i) for i in seen)
+                        and any(kn.is_heat_safe(i.name) for i in seen)):
+        return []
+    return [i for i in world.items if i.room == here and i.openable and not i.is_open
+            and not i.movable and i.const != besides and not kn.heater_kind(i.name)]
+
+
 def _substances(world: ScienceWorldModel) -> list[Item]:
     return [i for i in world.items if is_substance(world, i)]
 
@@ -193,6 +204,13 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     st, text = state(world), text.strip()
     kind = kind_of(text)
     news = False
+    if action.name == "look-in" and command.startswith("open "):  # another one opened first
+        name = command.removeprefix("open ").strip()
+        for item in world.items:
+            if item.name == name and item.room == world.house.here:
+                item.is_open = kind in (Kind.OPENED, Kind.ALREADY) or item.is_open
+                item.openable = item.openable and kind is not Kind.REFUSED
+        return False
     if "appears broken" in text and action.args:
         device = action.args[2] if action.name == "fill" else action.args[0]
         st.broken.add(device)
