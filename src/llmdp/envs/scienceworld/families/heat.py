@@ -110,6 +110,8 @@ def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str
     s = substance(world)
     items = [i for i in world.items if i.const in b.objects and is_substance(world, i)]
     mine = focused_item(world, st)
+    if mine is not None:  # focused: the referent is settled, a second soap is no longer it
+        items = [mine]
     consts = []
     for item in items:
         c = item.const

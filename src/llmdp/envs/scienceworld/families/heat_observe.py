@@ -190,11 +190,12 @@ def _wait(world: ScienceWorldModel, st: Heat, action: Action, kind: Kind,
     else:
         _look_at(world, action.args[0], text)
         st.check_next = False
-    st.waits[device] += 1
-    k = kn.knowledge()
-    limit = k["wait_limit"] if waited else k["look_limit"]
     item = world.items.get(device)
-    if st.waits[device] >= limit and item is not None and item.name != "blast furnace":
+    if item is None or (not waited and kn.heater_kind(item.name) != "scalds"):
+        return  # a look between waits: the waits count
+    key = "wait_limit" if waited else "look_limit"
+    st.waits[(device, key)] += 1
+    if st.waits[(device, key)] >= kn.knowledge()[key] and item.name != "blast furnace":
         st.too_weak.add(device)  # it did not change the substance: try a hotter one
 
 
