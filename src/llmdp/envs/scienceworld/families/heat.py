@@ -26,8 +26,10 @@ from llmdp.envs.scienceworld.families.heat_observe import (
     active,
     closed_here,
     focused_item,
+    is_candidate,
     is_substance,
     observe,
+    seen_all,
     state,
     substance,
 )
@@ -72,15 +74,13 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
             not world.items.descendants(item.const)
     if not (item.container and not item.contents_seen and item.movable is False):
         return False
-    seen = [i for i in world.items if is_substance(world, i) or kn.is_heat_safe(i.name)]
-    return not (any(is_substance(world, i) for i in seen)
-                and any(kn.is_heat_safe(i.name) for i in seen))  # still something to find
+    return not seen_all(world)  # still something to find in them
 
 
 # ----- facts -----
 
 def _hide(b: Builder, world: ScienceWorldModel, const: str, what: str) -> None:
-    """A placeholder hidden where knowledge puts ``what`` (its rooms, its holder there); with
+    """A placeholder where knowledge puts ``what`` (in its rooms, in its holder there); with
     those rooms looked at, in every room never looked at and closed container; with one of
     them not known yet, in the rooms never looked at (the house is explored first)."""
     spec = kn.place(what)
@@ -101,14 +101,15 @@ def _hide(b: Builder, world: ScienceWorldModel, const: str, what: str) -> None:
                        if c in b.objects]
     b.objects[const] = "thing"
     for predicate, where in places:
-        if predicate == "hidden-in-room":
+        if predicate == "hidden-in-room":  # as if there: the step on it is a look there
             b.objects.setdefault(where, "room")
+            predicate = "in-room"
         b.add(predicate, const, where)
 
 
 def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str]:
     s = substance(world)
-    items = [i for i in world.items if i.const in b.objects and is_substance(world, i)]
+    items = [i for i in world.items if i.const in b.objects and is_candidate(world, i)]
     mine = focused_item(world, st)
     if mine is not None:  # focused: the referent is settled, a second soap is no longer it
         items = [mine]

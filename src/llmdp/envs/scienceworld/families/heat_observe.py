@@ -65,12 +65,27 @@ def is_substance(world: ScienceWorldModel, item: Item) -> bool:
     return holder is None or holder.name != "toilet"
 
 
+def is_candidate(world: ScienceWorldModel, item: Item) -> bool:
+    """Before the focus: the substance printed under the task's own name (``ice``, not the
+    fountain's water; ``liquid lead`` is lead); after it, the focused one is followed whatever
+    it is called (`focused_item`)."""
+    s = substance(world)
+    name = item.name.removesuffix(" (on fire)")
+    named = name == s or any(name == f"{p}{s}" for p in ("liquid ", "solid ", "gaseous "))
+    return named and is_substance(world, item)
+
+
+def seen_all(world: ScienceWorldModel) -> bool:
+    """The substance and a pot both seen."""
+    items = list(world.items)
+    return any(is_candidate(world, i) for i in items) and \
+        any(kn.is_heat_safe(i.name) for i in items)
+
+
 def closed_here(world: ScienceWorldModel, besides: str) -> list[Item]:
     """Closed furniture here (no heater) while the substance or the pot is still unseen."""
     here = world.house.here
-    seen = [i for i in world.items if is_substance(world, i) or kn.is_heat_safe(i.name)]
-    if here is None or (any(is_substance(world, i) for i in seen)
-                        and any(kn.is_heat_safe(i.name) for i in seen)):
+    if here is None or seen_all(world):
         return []
     return [i for i in world.items if i.room == here and i.openable and not i.is_open
             and not i.movable and i.const != besides and not kn.heater_kind(i.name)]
@@ -84,19 +99,19 @@ def focused_item(world: ScienceWorldModel, st: Heat) -> Item | None:
     """The substance focused on: the one where it was left (else the only one seen)."""
     if not st.focused:
         return None
-    items = _substances(world)
-    mine = [i for i in items if (i.room, i.parent) == st.focus_at]
+    mine = [i for i in _substances(world) if (i.room, i.parent) == st.focus_at]
     if mine:
         return mine[0]
-    return items[0] if len(items) == 1 else None
+    named = [i for i in world.items if is_candidate(world, i)]
+    return named[0] if len(named) == 1 else None
 
 
 def _track(world: ScienceWorldModel, st: Heat) -> bool:
     """The substance's printed state against the last one: a change is an event."""
-    items = _substances(world)
-    if not items:
+    items = [i for i in world.items if is_candidate(world, i)]
+    mine = focused_item(world, st) or (items[0] if items else None)
+    if mine is None:
         return False
-    mine = focused_item(world, st) or items[0]
     now = kn.state_of(substance(world), mine.name)
     before, st.last = st.last, now
     if before is None or now == before:
