@@ -161,6 +161,7 @@ def _device_facts(b: Builder, world: ScienceWorldModel, st: Heat, subs: list[str
             b.atoms.discard(Atom("container", (c,)))
             b.add("takes", c)
         if kind:
+            b.atoms.discard(Atom("switch", (c,)))  # turned on by heat-on
             b.add("heater", c)
             if kind == "scalds":
                 b.add("scalds", c)
@@ -217,7 +218,7 @@ def _missing_devices(b: Builder, world: ScienceWorldModel, usable: set[str],
         mild = kitchen not in world.looked and "stove" in kn.devices(need, s)
         ph, what = ("stove_h1", "stove") if mild else ("blast_furnace_h1", "blast furnace")
         _hide(b, world, ph, what)
-        for predicate in ("heater", "takes", "is-open", "switch"):
+        for predicate in ("heater", "takes", "is-open"):
             b.add(predicate, ph)
         if not mild:
             b.add("scalds", ph)
@@ -278,14 +279,18 @@ def _look_in(world: ScienceWorldModel, action: Action) -> str:
     return "look around"
 
 
+def _heat_on(world: ScienceWorldModel, action: Action) -> str:
+    return f"activate {_name(world, action.args[0])}"
+
+
 def _fill(world: ScienceWorldModel, action: Action) -> str:
     return f"activate {_name(world, action.args[2])}"
 
 
 SPELLINGS = {**{name: _wait for name in WAIT_EVENT},
              **{f"pour-{a}-{b}": _pour for a in ("in-room", "held") for b in ("in-room", "held")},
-             "look-in": _look_in, "fill": _fill, "put-device": _place, "move-device": _place,
-             "move-device-from": _place}
+             "look-in": _look_in, "heat-on": _heat_on, "fill": _fill, "put-device": _place,
+             "move-device": _place, "move-device-from": _place}
 
 FAMILY = Family(NAME, part=PART, goals={task: _writer(e) for task, e in EVENTS.items()},
                 facts=facts, relevant=relevant, observe=observe, spellings=SPELLINGS,

@@ -90,6 +90,14 @@ def _placing() -> tuple[Schema, ...]:
     )
 
 
+def _heat_on() -> tuple[Schema, ...]:
+    """A heater is turned on with the substance's container in it (the core's ``activate``
+    has no heater: no plan walks to the furnace to turn it on before fetching the water)."""
+    return (Schema("heat-on", (D, C, S, HERE),
+                   lits("at ?r", "in-room ?d ?r", "heater ?d", "not active ?d", "inside ?c ?d",
+                        "inside ?s ?c", "task-substance ?s"), add=lits("active ?d")),)
+
+
 def _fill() -> tuple[Schema, ...]:
     return (Schema("fill", (W, C, K, HERE),
                    lits("at ?r", "in-room ?k ?r", "runs-water ?k", "inside ?c ?k", "vessel ?c",
@@ -97,5 +105,5 @@ def _fill() -> tuple[Schema, ...]:
                    add=lits("inside ?w ?c", "in-room ?w ?r", "contained ?w", "active ?k")),)
 
 
-PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_placing(), *_fill()),
+PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_placing(), *_heat_on(), *_fill()),
                   GOAL_PREDICATES)

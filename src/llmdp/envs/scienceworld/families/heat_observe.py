@@ -78,7 +78,7 @@ def is_candidate(world: ScienceWorldModel, item: Item) -> bool:
 def seen_all(world: ScienceWorldModel) -> bool:
     """The substance and a pot both seen."""
     items = list(world.items)
-    return any(is_candidate(world, i) for i in items) and \
+    return (kn.from_tap(substance(world)) or any(is_candidate(world, i) for i in items)) and \
         any(kn.is_heat_safe(i.name) for i in items)
 
 
@@ -231,7 +231,10 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         device = action.args[2] if action.name == "fill" else action.args[0]
         st.broken.add(device)
         return True
-    if action.name == "fill" and kind is Kind.ACTIVATED:
+    if action.name == "heat-on" and kind in (Kind.ACTIVATED, Kind.ALREADY):
+        if (item := world.items.get(action.args[0])) is not None:
+            item.active = True
+    elif action.name == "fill" and kind is Kind.ACTIVATED:
         news = _fill(world, action)
     elif action.name.startswith("pour") and kind is Kind.POURED:
         news = _pour(world, st, action)
