@@ -203,3 +203,10 @@ def test_before_a_look_into_one_container_the_others_here_are_opened() -> None:
     assert to_command(w, look) == "open freezer"  # not the oven: a heater
     assert not w.update(look, "open freezer", "The freezer is now open.")
     assert w.items.get("freezer").is_open and to_command(w, look) == "look around"
+
+
+def test_a_teleport_moves_the_agent() -> None:
+    w = world(MELT)
+    w.update(Action("teleport", ("kitchen", "foundry")), "teleport to foundry",
+             "You teleport to the foundry.")
+    assert w.location == "foundry"
