@@ -87,8 +87,11 @@ def closed_here(world: ScienceWorldModel, besides: str) -> list[Item]:
     here = world.house.here
     if here is None or seen_all(world):
         return []
+    found = kn.from_tap(substance(world)) or any(is_candidate(world, i) for i in world.items)
+    holder = kn.place("metal pot").get("holder") if found else None  # only the pot to find
     return [i for i in world.items if i.room == here and i.openable and not i.is_open
-            and not i.movable and i.const != besides and not kn.heater_kind(i.name)]
+            and not i.movable and i.const != besides and not kn.heater_kind(i.name)
+            and holder in (None, i.name)]
 
 
 def _substances(world: ScienceWorldModel) -> list[Item]:
