@@ -184,7 +184,7 @@ def test_one_real_variation_is_won_by_the_agent() -> None:
 
 def test_a_prompt_is_answered_for_the_step_that_asked_even_after_a_replan() -> None:
     w = world(MELT)
-    pot = Action("move-device-from", ("metal_pot", "chocolate", "cupboard", "stove", "kitchen"))
+    pot = Action("move-heat-from", ("metal_pot", "chocolate", "cupboard", "stove", "kitchen"))
     prompt = ("Ambiguous request: Please enter the number for the action you intended (or blank "
               "to cancel):\n0:\tmove metal pot (in fridge, in kitchen) to stove (in kitchen)\n1:\t"
               "move metal pot (in cupboard, in kitchen) to stove (in kitchen)")

@@ -261,10 +261,10 @@ def _wait(world: ScienceWorldModel, action: Action) -> str:
 
 
 def _pour(world: ScienceWorldModel, action: Action) -> str:
-    c, c2, s = (_name(world, a) for a in action.args[:3])
-    if kn.is_heat_safe(c):
-        return f"pour {c} into {c2}"
-    return f"pour {c} containing {s} into {c2}"
+    """``pour X into Y``: of two glass cups the prompt is answered by where each is (``pour X
+    containing S`` fails once S's printed name has changed)."""
+    c, c2 = (_name(world, a) for a in action.args[:2])
+    return f"pour {c} into {c2}"
 
 
 def _place(world: ScienceWorldModel, action: Action) -> str:
@@ -289,8 +289,10 @@ def _fill(world: ScienceWorldModel, action: Action) -> str:
 
 SPELLINGS = {**{name: _wait for name in WAIT_EVENT},
              **{f"pour-{a}-{b}": _pour for a in ("in-room", "held") for b in ("in-room", "held")},
-             "look-in": _look_in, "heat-on": _heat_on, "fill": _fill, "put-device": _place,
-             "move-device": _place, "move-device-from": _place}
+             **{f"{verb}-{kind}{tail}": _place for verb in ("put", "move")
+                for kind in ("heat", "cool") for tail in ("", "-from")
+                if not (verb == "put" and tail)},
+             "look-in": _look_in, "heat-on": _heat_on, "fill": _fill}
 
 FAMILY = Family(NAME, part=PART, goals={task: _writer(e) for task, e in EVENTS.items()},
                 facts=facts, relevant=relevant, observe=observe, spellings=SPELLINGS,

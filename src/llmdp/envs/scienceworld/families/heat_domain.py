@@ -74,20 +74,25 @@ def _pours() -> tuple[Schema, ...]:
 
 def _placing() -> tuple[Schema, ...]:
     """A container goes on a device (``takes``: no container for anything else) only with the
-    substance in it, so no plan parks an empty pot in the freezer on its way to the sink."""
-    device = ("at ?r", "in-room ?d ?r", "takes ?d", "is-open ?d", "task-substance ?s",
-              "inside ?s ?c")
-    placed = ("inside ?c ?d", "in-room ?c ?r", "contained ?c")
-    o = ("?o", T)
-    return (
-        Schema("put-device", (C, S, D, HERE), lits(*device, "held ?c"),
-               add=lits(*placed), delete=lits("held ?c")),
-        Schema("move-device", (C, S, D, HERE),
-               lits(*device, "in-room ?c ?r", "movable ?c", "not contained ?c"), add=lits(*placed)),
-        Schema("move-device-from", (C, S, o, D, HERE),
-               lits(*device, "in-room ?c ?r", "movable ?c", "inside ?c ?o", "is-open ?o"),
-               add=lits(*placed), delete=lits("inside ?c ?o")),
-    )
+    substance in it, so no plan parks an empty pot in the freezer on its way to the sink; on a
+    heater only a heat-safe one (a wood cup or a jug would not do)."""
+    out = []
+    for kind, fits in (("heat", ("heater ?d", "heat-safe ?c")), ("cool", ("cooler ?d",))):
+        device = ("at ?r", "in-room ?d ?r", "takes ?d", "is-open ?d", "task-substance ?s",
+                  "inside ?s ?c", *fits)
+        placed = ("inside ?c ?d", "in-room ?c ?r", "contained ?c")
+        o = ("?o", T)
+        out += [
+            Schema(f"put-{kind}", (C, S, D, HERE), lits(*device, "held ?c"),
+                   add=lits(*placed), delete=lits("held ?c")),
+            Schema(f"move-{kind}", (C, S, D, HERE),
+                   lits(*device, "in-room ?c ?r", "movable ?c", "not contained ?c"),
+                   add=lits(*placed)),
+            Schema(f"move-{kind}-from", (C, S, o, D, HERE),
+                   lits(*device, "in-room ?c ?r", "movable ?c", "inside ?c ?o", "is-open ?o"),
+                   add=lits(*placed), delete=lits("inside ?c ?o")),
+        ]
+    return tuple(out)
 
 
 def _heat_on() -> tuple[Schema, ...]:
