@@ -12,10 +12,10 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from llmdp.envs.contract import Environment, Game, GameEnv, Reset
-from llmdp.envs.scienceworld.games import TASK_TYPES
+from llmdp.envs.scienceworld.games import TASK_TYPES, TOPICS
 
 if TYPE_CHECKING:
     from llmdp.language.base import GoalPrompt
@@ -36,6 +36,8 @@ class ScienceWorld(Environment):
     splits = ("test", "dev", "train")
     default_split = "test"
     task_types = TASK_TYPES  # the task ids, 1-1 ... 10-2
+    task_groups: ClassVar[Mapping[str, tuple[str, ...]]] = TOPICS  # 1-x: (1-1, ..., 1-4), ...
+    every_task_column = False  # a run of 4-x alone: four task columns, not thirty
     default_step_limit = STEP_LIMIT
     example_commands = ("look around", "open door to kitchen", "go to kitchen",
                         "pick up thermometer", "focus on substance in metal pot",
@@ -84,15 +86,16 @@ class ScienceWorld(Environment):
             return ""
 
     def new_world(self, reset: Reset, goal: Goal) -> WorldModel:
+        from llmdp.envs.scienceworld.families.find import kinds_for
         from llmdp.envs.scienceworld.games import EASY
-        from llmdp.envs.scienceworld.knowledge import categories
         from llmdp.envs.scienceworld.tasks import read_task
         from llmdp.envs.scienceworld.world import ScienceWorldModel
 
         simplifications = str(reset.info.get("simplifications", ""))
         teleport = simplifications == EASY or "teleportAction" in simplifications.split(",")
-        world = ScienceWorldModel(goal, read_task(reset.task), teleport=teleport,
-                                  categories=categories)
+        task = read_task(reset.task)
+        world = ScienceWorldModel(goal, task, teleport=teleport,
+                                  categories=kinds_for(task.task_id))
         world.observe(reset.text)
         return world
 
@@ -111,6 +114,19 @@ class ScienceWorld(Environment):
         from llmdp.envs.scienceworld.goals import translate
 
         return translate(task)
+
+    def react_examples(self) -> Mapping[str, Sequence[Any]]:
+        from llmdp.envs.scienceworld.react_examples import load_examples
+
+        return load_examples(self.task_types)
+
+    def react_opening(self, reset: Reset) -> str:
+        return reset.text.strip()
+
+    def read_command(self, text: str, reset: Reset) -> str | None:
+        from llmdp.envs.scienceworld.react_examples import read_command
+
+        return read_command(text)
 
     def goal_prompt(self) -> GoalPrompt:
         from llmdp.envs.scienceworld.llm_prompt import goal_prompt
@@ -131,6 +147,42 @@ class ScienceWorld(Environment):
         listed = ", ".join(f"{name} {n} games" for name, n in counts.items())
         return (f"scienceworld: games are made by the simulator ({folder}) when played, "
                 f"nothing to make; {listed}")
+
+    def location_prior(self) -> Any:
+        """The train-fitted prior of ``--sampler prior`` (`priors`), with the knowledge
+        file's categories for kind placeholders when this llmdp has it."""
+        from llmdp.envs.scienceworld.priors import load
+
+        return load()
+
+    def fit_prior(self, split: str, data: str | None = None, settings: str = "",
+                  out: Path | None = None, *, alpha: float | None = None,
+                  limit: int | None = None, force: bool = False) -> list[str]:
+        """Play ``limit`` train variations per task (default 12, spread) and count where
+        each printed name is (`prior_fit`); ``--alpha`` is not chosen here (fixed smoothing)."""
+        from llmdp.envs.scienceworld.prior_fit import fit_prior
+        from llmdp.errors import ConfigError
+
+        self.data_folder(data)
+        if alpha is not None:
+            raise ConfigError("the scienceworld prior's smoothing is fixed: drop --alpha")
+        return fit_prior(split, settings, out, limit=limit, force=force)
+
+    def show_prior(self, item: str, scene: str | None = None, top: int = 10,
+                   file: str | None = None) -> Any:
+        from llmdp.envs.scienceworld.prior_fit import show_prior
+
+        return show_prior(item, scene, top, file)
+
+    rebuilds = ("knowledge", "react-examples")
+
+    def rebuild(self, name: str, data: str | None = None, out: Path | None = None,
+                seed: int | None = None) -> list[str]:
+        """Remake a shipped data file from train variations (`data_tools`): the find tasks'
+        knowledge, or ReAct's worked examples."""
+        from llmdp.envs.scienceworld.data_tools import rebuild
+
+        return rebuild(name, data, out, seed)
 
     def _not_yet(self) -> Exception:
         from llmdp.errors import ConfigError

@@ -10,6 +10,7 @@ every placeholder's hope in that room.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Mapping
 
 from llmdp.envs.scienceworld.families import FAMILIES
@@ -24,6 +25,7 @@ from llmdp.world.base import PLACEHOLDER_MARK
 
 Categories = Callable[[str], frozenset[str]]
 ROOM_NAME_SLOTS = ("room", "box_room")
+_MOVED = re.compile(r"(?:\(disconnecting .+?\))?You move the (?P<thing>.+?) to the (?P<to>.+)\.$")
 
 
 def no_categories(name: str) -> frozenset[str]:
@@ -51,6 +53,8 @@ class ScienceWorldModel(LookRules):
         #: the step (and command) the pending ambiguity prompt asks about: its number answers
         #: that step, whatever step a replan put first
         self.asked: tuple[Action, str] | None = None
+        self.stale = False  # the last command was not understood: look before the next
+        self._last = ""
         self.set_goal(goal)
 
     # ----- W -----
@@ -83,11 +87,15 @@ class ScienceWorldModel(LookRules):
         planned, asked = action, self.asked
         if asked is not None and command.strip().isdigit():
             action = asked[0]  # the number answered the step that asked
-        kind, news = self._take(command, observation.strip())
+        self._last = observation.strip()
+        kind, news = self._take(command, self._last)
         self.asked = (action, command) if kind is Kind.AMBIGUOUS else None
         news = news or action != planned  # the plan expected another step: replan
         if kind not in (Kind.UNKNOWN, Kind.REFUSED, Kind.AMBIGUOUS):
             self._effects(action, kind)
+        # a command the game did not understand names something W has wrong (a hatched egg,
+        # a renamed thing): the next step looks again first
+        self.stale = kind is Kind.UNKNOWN and not command.strip().isdigit()
         if kind is Kind.REFUSED and "not moveable" in observation and action.args:
             item = self.items.get(action.args[0])
             if item is not None:
@@ -115,13 +123,16 @@ class ScienceWorldModel(LookRules):
         item = self.items.get(args[0]) if args else None
         if name in ("pick-up", "pick-up-from") and kind is Kind.MOVED and item:
             self.items.move(item.const, None, None)
+            if (moved := _MOVED.match(self._last)) and moved["to"] == "inventory":
+                item.name = moved["thing"]  # the game's referent now ("bee 0")
         elif name.startswith(("put", "move")) and kind is Kind.MOVED and item:
             holder = self.items.get(args[-2])
             if holder is not None:
                 self.items.move(item.const, holder.room, holder.const)
         elif name == "open" and kind in (Kind.OPENED, Kind.ALREADY) and item:
             item.is_open = True
-        elif name in ("activate", "deactivate") and item:
+        elif name in ("activate", "deactivate") and item and kind in (
+                Kind.ACTIVATED, Kind.DEACTIVATED, Kind.ALREADY):
             item.active = name == "activate"
         elif name.startswith("focus") and kind is Kind.FOCUS and item:
             self.focused.add(item.const)
