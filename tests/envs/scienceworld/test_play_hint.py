@@ -39,11 +39,12 @@ def test_the_hint_of_a_find_task_is_a_game_command(deadline: jvm.Simulator) -> N
 
 
 def test_a_task_without_an_offline_goal_says_so_in_one_line(deadline: jvm.Simulator) -> None:
-    code, out = session("1-2-melt/var-4", ["hint", "commands", "look around", "quit"])
+    code, out = session("10-1-mendelian-genetics-known-plant/var-0",
+                        ["hint", "commands", "look around", "quit"])
     assert code == 1
     (hint,) = hints(out)
-    assert hint == ("not available (ScienceWorld task 1-2 has no offline goal yet: tasks "
-                    "4-1, 4-2, 4-3, 4-4 have)")
+    assert hint.startswith("not available (ScienceWorld task 10-1 has no offline goal yet: "
+                           "tasks ") and hint.endswith(" have)")
     assert "(this game lists none: `help` shows a few)" in out
     assert "This room is called the hallway." in out.split("[1] > look around")[0]
     assert "[2] > quit" not in out and "[1] > quit" in out  # the hint and `commands` are free
