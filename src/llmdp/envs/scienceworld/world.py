@@ -56,6 +56,9 @@ class ScienceWorldModel(LookRules):
         self.state = {family.name: family.start_state() for family in FAMILIES}  # theirs
         self.unmovable: set[str] = set()  # names the game refused to move
         self._kinds: dict[str, frozenset[str]] = {}  # const -> kinds known under any name
+        #: the step (and command) the pending ambiguity prompt asks about: its number answers
+        #: that step, whatever step a replan put first
+        self.asked: tuple[Action, str] | None = None
         self.stale = False  # the last command was not understood: look before the next
         self.looked_instead = False  # that look was sent instead of a plan step: replan
         self._last = ""
@@ -88,9 +91,14 @@ class ScienceWorldModel(LookRules):
         """Take in a step; True only for news (a room or inventory shown that differs from
         W, a refusal): a step that did what its plan expected keeps the plan, so a walk
         towards a sampled place is not re-sampled at every door."""
+        planned, asked = action, self.asked
+        if asked is not None and command.strip().isdigit():
+            action = asked[0]  # the number answered the step that asked
         self._last = observation.strip()
         kind, news = self._take(command, self._last)
         news, self.looked_instead = news or self.looked_instead, False
+        self.asked = (action, command) if kind is Kind.AMBIGUOUS else None
+        news = news or action != planned  # the plan expected another step: replan
         if kind not in (Kind.UNKNOWN, Kind.REFUSED, Kind.AMBIGUOUS):
             self._effects(action, kind)
         # a command the game did not understand names something W has wrong (a hatched egg,

@@ -6,6 +6,7 @@ from __future__ import annotations
 from llmdp.envs.scienceworld.families.base import Family
 from llmdp.envs.scienceworld.families.circuit import FAMILY as CIRCUIT
 from llmdp.envs.scienceworld.families.find import FAMILY as FIND
+from llmdp.envs.scienceworld.families.heat import FAMILY as HEAT
 from llmdp.envs.scienceworld.families.thermo import FAMILY as THERMO
 
-FAMILIES: tuple[Family, ...] = (FIND, THERMO, CIRCUIT)
+FAMILIES: tuple[Family, ...] = (FIND, HEAT, THERMO, CIRCUIT)
