@@ -62,13 +62,16 @@ def to_command(world: ScienceWorldModel, action: Action) -> str:
 def choose_option(world: ScienceWorldModel, action: Action, command: str,
                   options: dict[int, str]) -> int:
     """The option of the ambiguity prompt that names the plan's things where W has them."""
-    def score(text: str) -> tuple[int, int]:
+    def score(text: str) -> tuple[int, int, int]:
         places = _PLACE.findall(text)
-        hits = 0
+        hits = extra = 0
         for const, place in zip(action.args, places, strict=False):
             where = _where(world, const)
             hits += sum(1 for w in where if w in place)
-        return (int(text.startswith(command.split(" ", 1)[0])), hits)
+            if where:  # places the option names that W does not have the thing in
+                extra += sum(1 for part in place.split(", ")
+                             if not any(w in part for w in where))
+        return (int(text.startswith(command.split(" ", 1)[0])), hits, -extra)
 
     return max(sorted(options), key=lambda n: score(options[n]))
 

@@ -5,5 +5,6 @@ from __future__ import annotations
 
 from llmdp.envs.scienceworld.families.base import Family
 from llmdp.envs.scienceworld.families.find import FAMILY as FIND
+from llmdp.envs.scienceworld.families.grow import FAMILY as GROW
 
-FAMILIES: tuple[Family, ...] = (FIND,)
+FAMILIES: tuple[Family, ...] = (FIND, GROW)

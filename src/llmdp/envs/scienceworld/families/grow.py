@@ -1,0 +1,281 @@
+"""Topic 5, growing: grow a plant from seed to its reproducing stage (5-1), grow a fruit by
+cross-pollination (5-2). Schemas in `grow_domain`; W and answers in `grow_observe`; what the
+game never prints (where pots and shovels are, where one digs, how many plants) in
+``data/grow.json``, learned on train variations.
+
+Things the plan needs before they are seen are placeholders hidden where the task or knowledge
+says: the seed jar (and its seeds) in the task's seed room, the flower pots in the greenhouse
+(assumed ready: the look there tells which soil case it is), the shovel in the greenhouse or
+outside; else in every room never looked at. Soil to be dug is ``dug_soil_N`` (no placeholder:
+``dig`` is sent, and its answer puts real soil in W). 5-2's fruit is ``<plant>_fruit_h1``:
+unripe until a ``wait-fruit`` was sent, then hidden in the pots' room, so the plan looks there;
+only a fruit the look printed on a plant in a pot is focused on.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from llmdp.envs.scienceworld.families.base import Family
+from llmdp.envs.scienceworld.families.grow_domain import PART, STAGES
+from llmdp.envs.scienceworld.families.grow_observe import (
+    NAME,
+    Grow,
+    active,
+    holder,
+    is_hive,
+    is_jar_seed,
+    is_pot,
+    is_shovel,
+    is_sink,
+    is_soil,
+    is_task_fruit,
+    is_watered,
+    knowledge,
+    observe,
+    plant_in,
+    stage_of,
+    state,
+    word,
+)
+from llmdp.envs.scienceworld.items import slug
+from llmdp.pddl.model import Atom
+
+if TYPE_CHECKING:
+    from llmdp.envs.scienceworld.items import Item
+    from llmdp.envs.scienceworld.problem import Builder
+    from llmdp.envs.scienceworld.world import ScienceWorldModel
+    from llmdp.pddl.model import Action
+
+GOALS = {
+    "5-1": "(:goal (exists (?p - thing) (and (seed-focused ?p) (st-reproducing ?p))))",
+    "5-2": "(:goal (exists (?f - thing) (and (task-fruit ?f) (focused ?f))))",
+}
+
+
+def _writer(task: str):
+    def write(slots: dict[str, str]) -> str:
+        return GOALS[task]
+    return write
+
+
+def plants_needed(world: ScienceWorldModel) -> int:
+    return int(knowledge()["plants_needed"].get(world.task.task_id, 1))
+
+
+# ----- which things -----
+
+def _soil_pots(world: ScienceWorldModel) -> int:
+    return sum(1 for i in world.items if is_pot(i) and any(
+        is_soil(x) for x in world.items.descendants(i.const)))
+
+
+def _loose_soil(world: ScienceWorldModel) -> list[Item]:
+    return [i for i in world.items
+            if is_soil(i) and (holder(world, i) is None or not is_pot(holder(world, i)))]
+
+
+def soil_missing(world: ScienceWorldModel) -> int:
+    """How many more loads of soil the plants need than W has (pots with soil, loose soil)."""
+    pots = [i for i in world.items if is_pot(i)]
+    if not pots:
+        return 0  # the pots are not seen yet: assumed ready
+    have = _soil_pots(world) + len(_loose_soil(world))
+    return max(0, min(plants_needed(world), len(pots)) - have)
+
+
+def relevant(world: ScienceWorldModel, item: Item) -> bool:
+    if not active(world):
+        return False
+    if is_pot(item) or is_sink(item) or item.name == "seed jar" or is_jar_seed(world, item):
+        return True
+    if is_soil(item):
+        return True
+    if is_shovel(item):
+        return soil_missing(world) > 0
+    if world.task.task_id == "5-2":
+        return is_hive(item) or is_task_fruit(world, item)
+    parent = holder(world, item)
+    return parent is not None and is_pot(parent) and plant_in(world, parent) is item
+
+
+# ----- facts -----
+
+def _rooms_for(world: ScienceWorldModel, rooms: list[str]) -> list[str]:
+    """Rooms to hide a placeholder in: the named ones not looked at yet, else every room never
+    looked at."""
+    unlooked = world.unlooked_rooms()
+    named = [slug(r) for r in rooms if slug(r) in unlooked]
+    return named or sorted(unlooked)
+
+
+def _hide(b: Builder, const: str, rooms: list[str], *predicates: str) -> None:
+    b.objects[const] = "thing"
+    for room in rooms:
+        b.objects.setdefault(room, "room")
+        b.add("hidden-in-room", const, room)
+    for predicate in predicates:
+        b.add(predicate, const)
+
+
+def _jar_facts(b: Builder, world: ScienceWorldModel) -> None:
+    seeds = [i for i in world.items if i.const in b.objects and is_jar_seed(world, i)]
+    for item in world.items:
+        if item.const in b.objects and item.name == "seed jar":
+            b.add("seed-jar", item.const)
+    for seed in seeds:
+        b.add("task-seed", seed.const)
+    planted = sum(1 for i in world.items if is_pot(i) and plant_in(world, i) is not None)
+    if seeds or planted >= plants_needed(world):
+        return
+    jar = "seed_jar_h1"
+    _hide(b, jar, _rooms_for(world, [world.task.slots.get("room", "")]),
+          "seed-jar", "movable", "container", "is-open", "contents-known")
+    for k in range(1, plants_needed(world) + 1):
+        seed = f"{slug(word(world))}_seed_h{k}"
+        b.objects[seed] = "thing"
+        for predicate in ("task-seed", "movable", "contained"):
+            b.add(predicate, seed)
+        b.add("inside", seed, jar)
+
+
+def _pot_facts(b: Builder, world: ScienceWorldModel) -> list[str]:
+    st = state(world)
+    pots = [i for i in world.items if i.const in b.objects and is_pot(i)]
+    for pot in pots:
+        c = pot.const
+        b.add("pot", c)
+        if any(is_soil(x) for x in world.items.descendants(c)):
+            b.add("has-soil", c)
+        if is_watered(world, pot):
+            b.add("watered", c)
+        if plant_in(world, pot) is not None:
+            b.add("seeded", c)
+        stage = stage_of(world, pot)
+        if stage is not None:
+            b.add(f"st-{STAGES[stage]}", c)
+        if st.focused_pot == c:
+            b.add("seed-focused", c)
+    consts = [p.const for p in pots]
+    if not pots:
+        rooms = _rooms_for(world, knowledge()["rooms"]["flower pot"])
+        for k in range(1, plants_needed(world) + 1):
+            consts.append(f"flower_pot_h{k}")
+            _hide(b, consts[-1], rooms, "pot", "has-soil", "watered", "movable", "container",
+                  "is-open", "contents-known")
+    for a in consts:
+        for c in consts:
+            if a != c:
+                b.add("distinct", a, c)
+    if st.focused_pot is not None or world.focused:
+        b.add("focus-spent")
+    return consts
+
+
+def _soil_facts(b: Builder, world: ScienceWorldModel) -> None:
+    for item in world.items:
+        if item.const in b.objects and is_soil(item):
+            b.add("soil", item.const)
+    for room in knowledge()["dig_rooms"]:
+        if slug(room) in b.objects:
+            b.add("diggable", slug(room))
+    missing = soil_missing(world)
+    if not missing:
+        return
+    shovels = [i for i in world.items if i.const in b.objects and is_shovel(i)]
+    for shovel in shovels:
+        b.add("shovel", shovel.const)
+    if not shovels:
+        _hide(b, "shovel_h1", _rooms_for(world, knowledge()["rooms"]["shovel"]),
+              "shovel", "movable")
+    for k in range(1, missing + 1):
+        b.objects[f"dug_soil_{k}"] = "thing"
+        b.add("undug", f"dug_soil_{k}")
+        b.add("movable", f"dug_soil_{k}")
+
+
+def _fruit_facts(b: Builder, world: ScienceWorldModel, pots: list[str]) -> None:
+    """The bee hive (opened by `open-hive` only), the open doors of the pots' rooms, the
+    fruit seen or to come."""
+    for item in world.items:
+        if item.const in b.objects and is_hive(item):
+            b.add("hive", item.const)
+            b.atoms.discard(Atom("openable", (item.const,)))
+    rooms = {slug(i.room) for i in world.items if is_pot(i) and i.room}
+    for room in rooms:
+        here = world.room_name(room)
+        open_doors = sum(1 for is_open in world.house.neighbours(here).values() if is_open)
+        b.add(f"open-{0 if world.teleport else open_doors}", room)
+    fruits = [i for i in world.items if i.const in b.objects and is_task_fruit(world, i)]
+    for fruit in fruits:
+        b.add("task-fruit", fruit.const)
+    if fruits:
+        return
+    fruit = f"{slug(word(world))}_fruit_h1"
+    b.objects[fruit] = "thing"
+    b.add("task-fruit", fruit)
+    if state(world).waits > 0 and rooms:
+        for room in rooms:
+            b.add("hidden-in-room", fruit, room)
+    else:
+        b.add("unripe", fruit)
+
+
+def facts(b: Builder, world: ScienceWorldModel) -> None:
+    if not active(world):
+        return
+    for item in world.items:
+        if item.const in b.objects and is_sink(item):
+            b.add("sink", item.const)
+    _jar_facts(b, world)
+    pots = _pot_facts(b, world)
+    _soil_facts(b, world)
+    if world.task.task_id == "5-2":
+        _fruit_facts(b, world, pots)
+
+
+# ----- commands -----
+
+def _name(world: ScienceWorldModel, const: str) -> str:
+    from llmdp.envs.scienceworld.commands import spell
+
+    return spell(world, const)
+
+
+def _wait(world: ScienceWorldModel, action: Action) -> str:
+    """``wait`` while the waits sent since the last look are those the plan counts before this
+    one; more than that (the plan was made again from an old look): look first."""
+    if action.name == "wait-fruit":
+        return "wait"
+    pot = world.items.get(action.args[0])
+    seen = stage_of(world, pot) if pot is not None else 0
+    ahead = STAGES.index(action.name.removeprefix("wait-")) - 1 - (seen or 0)
+    return "wait" if state(world).waits <= ahead else "look around"
+
+
+def _two(template: str):
+    def spell(world: ScienceWorldModel, action: Action) -> str:
+        return template.format(*(_name(world, a) for a in action.args[:2]))
+    return spell
+
+
+def _dig(world: ScienceWorldModel, action: Action) -> str:
+    return f"use {_name(world, action.args[0])} in inventory on ground"
+
+
+def _close(world: ScienceWorldModel, action: Action) -> str:
+    return f"close door to {_name(world, action.args[1])}"
+
+
+SPELLINGS = {
+    **{f"wait-{s}": _wait for s in (*STAGES[1:], "fruit")},
+    "plant-held": _two("move {0} to {1}"), "plant-here": _two("move {0} to {1}"),
+    "add-soil-here": _two("move {0} to {1}"), "add-soil-held": _two("move {0} to {1}"),
+    "focus-seed": _two("focus on {0} in {1}"), "move-pot-wet": _two("move {0} to {1}"),
+    "activate-sink-1": _two("activate {0}"), "activate-sink-2": _two("activate {0}"),
+    "open-hive": _two("open {0}"), "dig": _dig,
+    **{f"close-door-{k}": _close for k in range(1, 5)},
+}
+
+FAMILY = Family(NAME, part=PART, goals={task: _writer(task) for task in GOALS}, facts=facts,
+                relevant=relevant, observe=observe, spellings=SPELLINGS, start_state=Grow)

@@ -1,0 +1,117 @@
+"""The grow family's share of the domain (5-1 grow a plant, 5-2 grow a fruit).
+
+A plant is told by the flower pot it grows in (``pot``): its printed name changes with its life
+stage (``apple seed``, ``apple tree in the seedling stage``), the pot's does not. A pot needs
+soil (``has-soil``: printed in it, or moved in: loose soil, or soil dug outside with a shovel,
+``dig``), a seed from the seed jar (``plant-held`` / ``plant-here``: ``seeded``, ``st-seed``)
+and water (``watered``: printed in it, or the pot stands in a running sink). The life stages are
+time effects (``wait-seedling``, ``wait-adult``, ``wait-reproducing``), sent as ``wait``; what
+really happened is read from the next look. 5-1 focuses on the planted seed first
+(``focus-seed``). 5-2's fruit needs a reproducing plant and a second growing one, the bee hive
+open (``open-hive``) with the room's doors closed (``open-0``; ``close-door-k`` counts them
+down): ``wait-fruit`` puts the fruit, never seen yet, in the room to be found by a look.
+"""
+
+from __future__ import annotations
+
+from llmdp.envs.scienceworld.domain_core import DomainPart
+from llmdp.pddl.strips import Schema, lits
+
+T, R = "thing", "room"
+STAGES = ("seed", "seedling", "adult", "reproducing")
+MAX_DOORS = 4
+
+SIGNATURES: dict[str, tuple[str, ...]] = {
+    "pot": (T,), "has-soil": (T,), "soil": (T,), "undug": (T,), "shovel": (T,),
+    "diggable": (R,), "seed-jar": (T,), "task-seed": (T,), "seeded": (T,), "watered": (T,),
+    "sink": (T,), "seed-focused": (T,), "focus-spent": (), "hive": (T,), "distinct": (T, T),
+    "task-fruit": (T,), "unripe": (T,),
+    **{f"st-{s}": (T,) for s in STAGES}, **{f"open-{k}": (R,) for k in range(MAX_DOORS + 1)},
+}
+GOAL_PREDICATES = ("seed-focused", "st-reproducing", "task-fruit", "focused")
+
+P, Q, S, J, K, O, H, F, X, HERE = (("?p", T), ("?q", T), ("?s", T), ("?j", T), ("?k", T),
+                                   ("?o", T), ("?h", T), ("?f", T), ("?x", T), ("?r", R))
+
+
+def _soil() -> tuple[Schema, ...]:
+    pot_here = ("at ?r", "pot ?p", "in-room ?p ?r", "not has-soil ?p")
+    into = dict(add=lits("has-soil ?p", "inside ?o ?p", "contained ?o", "in-room ?o ?r"))
+    return (
+        Schema("add-soil-here", (O, P, HERE),
+               lits(*pot_here, "soil ?o", "in-room ?o ?r", "not contained ?o"), **into),
+        Schema("add-soil-held", (O, P, HERE), lits(*pot_here, "soil ?o", "held ?o"),
+               add=into["add"], delete=lits("held ?o")),
+        Schema("dig", (X, O, HERE),
+               lits("at ?r", "diggable ?r", "shovel ?x", "held ?x", "undug ?o"),
+               add=lits("in-room ?o ?r", "soil ?o"), delete=lits("undug ?o")),
+    )
+
+
+def _planting() -> tuple[Schema, ...]:
+    pot = ("at ?r", "pot ?p", "in-room ?p ?r", "has-soil ?p", "not seeded ?p",
+           "task-seed ?s", "seed-jar ?j", "inside ?s ?j")
+    add = lits("inside ?s ?p", "in-room ?s ?r", "seeded ?p", "st-seed ?p")
+    return (
+        Schema("plant-held", (S, P, J, HERE), lits(*pot, "held ?j"), add=add,
+               delete=lits("inside ?s ?j", "held ?s")),
+        Schema("plant-here", (S, P, J, HERE), lits(*pot, "in-room ?j ?r"), add=add,
+               delete=lits("inside ?s ?j")),
+        Schema("focus-seed", (S, P, HERE),
+               lits("at ?r", "in-room ?p ?r", "pot ?p", "inside ?s ?p", "task-seed ?s",
+                    "st-seed ?p", "not focus-spent"),
+               add=lits("focused ?s", "seed-focused ?p", "focus-spent")),
+    )
+
+
+def _water() -> tuple[Schema, ...]:
+    """A pot moved into a running sink is watered for good; a sink turned on waters the pots
+    standing in it."""
+    sink = ("at ?r", "sink ?k", "in-room ?k ?r")
+    return (
+        Schema("move-pot-wet", (P, K, HERE),
+               lits(*sink, "active ?k", "pot ?p", "in-room ?p ?r", "not contained ?p"),
+               add=lits("inside ?p ?k", "contained ?p", "watered ?p")),
+        Schema("activate-sink-1", (K, P, HERE),
+               lits(*sink, "not active ?k", "pot ?p", "inside ?p ?k"),
+               add=lits("active ?k", "watered ?p")),
+        Schema("activate-sink-2", (K, P, Q, HERE),
+               lits(*sink, "not active ?k", "pot ?p", "inside ?p ?k", "pot ?q", "inside ?q ?k",
+                    "distinct ?p ?q"),
+               add=lits("active ?k", "watered ?p", "watered ?q")),
+    )
+
+
+def _stages() -> tuple[Schema, ...]:
+    out = []
+    for before, after in zip(STAGES, STAGES[1:], strict=False):
+        out.append(Schema(f"wait-{after}", (P,),
+                          lits(f"st-{before} ?p", "has-soil ?p", "watered ?p"),
+                          add=lits(f"st-{after} ?p"), delete=lits(f"st-{before} ?p")))
+    return tuple(out)
+
+
+def _fruit() -> tuple[Schema, ...]:
+    closes = tuple(
+        Schema(f"close-door-{k}", (("?a", R), ("?b", R)),
+               lits("at ?a", "door ?a ?b", "door-open ?a ?b", f"open-{k} ?a"),
+               add=lits(f"open-{k - 1} ?a"),
+               delete=lits("door-open ?a ?b", "door-open ?b ?a", f"open-{k} ?a"))
+        for k in range(1, MAX_DOORS + 1))
+    grown = ("pot ?p", "in-room ?p ?r", "st-reproducing ?p", "watered ?p", "has-soil ?p",
+             "pot ?q", "in-room ?q ?r", "seeded ?q", "watered ?q", "has-soil ?q",
+             "distinct ?p ?q")
+    return (
+        *closes,
+        Schema("open-hive", (H, HERE),
+               lits("at ?r", "hive ?h", "in-room ?h ?r", "not is-open ?h", "open-0 ?r"),
+               add=lits("is-open ?h")),
+        Schema("wait-fruit", (F, P, Q, H, HERE),
+               lits("task-fruit ?f", "unripe ?f", *grown, "hive ?h", "in-room ?h ?r",
+                    "is-open ?h", "open-0 ?r"),
+               add=lits("hidden-in-room ?f ?r"), delete=lits("unripe ?f")),
+    )
+
+
+PART = DomainPart(SIGNATURES, (*_soil(), *_planting(), *_water(), *_stages(), *_fruit()),
+                  GOAL_PREDICATES)
