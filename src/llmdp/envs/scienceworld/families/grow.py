@@ -102,11 +102,16 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
 # ----- facts -----
 
 def _rooms_for(world: ScienceWorldModel, rooms: list[str]) -> list[str]:
-    """Rooms to hide a placeholder in: the named ones not looked at yet, else every room never
-    looked at."""
+    """Rooms to hide a placeholder in: the named ones not looked at yet; when none of them is
+    known yet, the rooms knowledge says lead to them (``via``) not looked at yet; else every
+    room never looked at."""
     unlooked = world.unlooked_rooms()
     named = [slug(r) for r in rooms if slug(r) in unlooked]
-    return named or sorted(unlooked)
+    known = {slug(r) for r in world.known_rooms()}
+    if not named and not known & {slug(r) for r in rooms}:
+        via = knowledge().get("via", {})
+        named = [slug(v) for r in rooms for v in via.get(r, ()) if slug(v) in unlooked]
+    return sorted(set(named)) or sorted(unlooked)
 
 
 def _hide(b: Builder, const: str, rooms: list[str], *predicates: str) -> None:

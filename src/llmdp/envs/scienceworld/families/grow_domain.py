@@ -70,14 +70,15 @@ def _water() -> tuple[Schema, ...]:
     sink = ("at ?r", "sink ?k", "in-room ?k ?r")
     return (
         Schema("move-pot-wet", (P, K, HERE),
-               lits(*sink, "active ?k", "pot ?p", "in-room ?p ?r", "not contained ?p"),
+               lits(*sink, "active ?k", "pot ?p", "seeded ?p", "in-room ?p ?r",
+                    "not contained ?p"),
                add=lits("inside ?p ?k", "contained ?p", "watered ?p")),
         Schema("activate-sink-1", (K, P, HERE),
-               lits(*sink, "not active ?k", "pot ?p", "inside ?p ?k"),
+               lits(*sink, "not active ?k", "pot ?p", "seeded ?p", "inside ?p ?k"),
                add=lits("active ?k", "watered ?p")),
         Schema("activate-sink-2", (K, P, Q, HERE),
-               lits(*sink, "not active ?k", "pot ?p", "inside ?p ?k", "pot ?q", "inside ?q ?k",
-                    "distinct ?p ?q"),
+               lits(*sink, "not active ?k", "pot ?p", "seeded ?p", "inside ?p ?k", "pot ?q",
+                    "seeded ?q", "inside ?q ?k", "distinct ?p ?q"),
                add=lits("active ?k", "watered ?p", "watered ?q")),
     )
 

@@ -166,4 +166,8 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         hive = world.items.get(action.args[0])
         if hive is not None:
             hive.is_open = True
+    elif kind in (Kind.ACTIVATED, Kind.ALREADY) and name.startswith("activate-sink"):
+        sink = world.items.get(action.args[0])
+        if sink is not None:
+            sink.active = True
     return False
