@@ -175,7 +175,27 @@ def split_top(text: str, sep: str) -> list[str]:
 
 
 def _opens_list(item: str) -> bool:
-    return bool(re.search(r"(?:is|you see): ", item))
+    """The item ends in an open ``X is: LIST`` at its top level (a list inside its brackets,
+    ``flower pot 1 (containing a tree. On the tree you see: a flower. , soil)``, is closed)."""
+    top = "".join(split_top_text(item))
+    return bool(re.search(r"(?:is|you see): ", top))
+
+
+def split_top_text(text: str) -> list[str]:
+    """The parts of ``text`` outside brackets."""
+    parts, depth, start = [], 0, 0
+    for at, char in enumerate(text):
+        if char == "(":
+            if depth == 0:
+                parts.append(text[start:at])
+            depth += 1
+        elif char == ")" and depth:
+            depth -= 1
+            if depth == 0:
+                start = at + 1
+    if depth == 0:
+        parts.append(text[start:])
+    return parts
 
 
 def split_items(text: str) -> list[str]:

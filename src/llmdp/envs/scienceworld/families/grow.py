@@ -17,7 +17,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from llmdp.envs.scienceworld.families.base import Family
-from llmdp.envs.scienceworld.families.grow_domain import PART, STAGES
+from llmdp.envs.scienceworld.families.grow_domain import MAX_DOORS, PART, STAGES
 from llmdp.envs.scienceworld.families.grow_observe import (
     NAME,
     Grow,
@@ -84,11 +84,24 @@ def soil_missing(world: ScienceWorldModel) -> int:
     return max(0, min(plants_needed(world), len(pots)) - have)
 
 
+def _seeds_to_plant(world: ScienceWorldModel) -> list[str]:
+    """As many jar seeds as plants are still to be planted (the others only widen the
+    search)."""
+    planted = sum(1 for i in world.items if is_pot(i) and plant_in(world, i) is not None)
+    seeds = sorted(i.const for i in world.items if is_jar_seed(world, i))
+    return seeds[:max(0, plants_needed(world) - planted)]
+
+
 def relevant(world: ScienceWorldModel, item: Item) -> bool:
     if not active(world):
         return False
-    if is_pot(item) or is_sink(item) or item.name == "seed jar" or is_jar_seed(world, item):
+    if is_pot(item) or item.name == "seed jar":
         return True
+    if is_jar_seed(world, item):
+        return item.const in _seeds_to_plant(world)
+    if is_sink(item):  # a sink where the pots are (any while none is seen)
+        rooms = {i.room for i in world.items if is_pot(i)}
+        return not rooms or item.room in rooms or item.room is None
     if is_soil(item):
         return True
     if is_shovel(item):
@@ -130,6 +143,7 @@ def _jar_facts(b: Builder, world: ScienceWorldModel) -> None:
             b.add("seed-jar", item.const)
     for seed in seeds:
         b.add("task-seed", seed.const)
+        b.atoms.discard(Atom("movable", (seed.const,)))  # planted by plant-*, not moved
     planted = sum(1 for i in world.items if is_pot(i) and plant_in(world, i) is not None)
     if seeds or planted >= plants_needed(world):
         return
@@ -150,6 +164,8 @@ def _pot_facts(b: Builder, world: ScienceWorldModel) -> list[str]:
     for pot in pots:
         c = pot.const
         b.add("pot", c)
+        for x in world.items.descendants(c):  # soil and plants stay in their pot
+            b.atoms.discard(Atom("movable", (x.const,)))
         if any(is_soil(x) for x in world.items.descendants(c)):
             b.add("has-soil", c)
         if is_watered(world, pot):
@@ -202,15 +218,20 @@ def _soil_facts(b: Builder, world: ScienceWorldModel) -> None:
 def _fruit_facts(b: Builder, world: ScienceWorldModel, pots: list[str]) -> None:
     """The bee hive (opened by `open-hive` only), the open doors of the pots' rooms, the
     fruit seen or to come."""
-    for item in world.items:
-        if item.const in b.objects and is_hive(item):
-            b.add("hive", item.const)
-            b.atoms.discard(Atom("openable", (item.const,)))
+    hives = [i for i in world.items if i.const in b.objects and is_hive(i)]
+    for item in hives:
+        b.add("hive", item.const)
+        b.atoms.discard(Atom("openable", (item.const,)))
     rooms = {slug(i.room) for i in world.items if is_pot(i) and i.room}
-    for room in rooms:
-        here = world.room_name(room)
-        open_doors = sum(1 for is_open in world.house.neighbours(here).values() if is_open)
-        b.add(f"open-{0 if world.teleport else open_doors}", room)
+    if not hives:
+        _hide(b, "bee_hive_h1", sorted(rooms) or
+              _rooms_for(world, knowledge()["rooms"]["flower pot"]), "hive", "container")
+    for room in [r for r, t in b.objects.items() if t == "room"]:
+        doors = sorted(slug(d) for d in world.house.neighbours(world.room_name(room)))
+        if world.teleport or room not in {slug(r) for r in world.looked}:
+            doors = []  # easy: the bees stayed in with the doors open; unlooked: no doors known
+        if len(doors) <= MAX_DOORS:
+            b.add(f"exits-{len(doors)}", room, *doors)
     fruits = [i for i in world.items if i.const in b.objects and is_task_fruit(world, i)]
     for fruit in fruits:
         b.add("task-fruit", fruit.const)
@@ -219,11 +240,10 @@ def _fruit_facts(b: Builder, world: ScienceWorldModel, pots: list[str]) -> None:
     fruit = f"{slug(word(world))}_fruit_h1"
     b.objects[fruit] = "thing"
     b.add("task-fruit", fruit)
-    if state(world).waits > 0 and rooms:
+    b.add("unripe", fruit)
+    if state(world).waits > 0:
         for room in rooms:
-            b.add("hidden-in-room", fruit, room)
-    else:
-        b.add("unripe", fruit)
+            b.add("fruit-time", room)
 
 
 def facts(b: Builder, world: ScienceWorldModel) -> None:
@@ -250,7 +270,7 @@ def _name(world: ScienceWorldModel, const: str) -> str:
 def _wait(world: ScienceWorldModel, action: Action) -> str:
     """``wait`` while the waits sent since the last look are those the plan counts before this
     one; more than that (the plan was made again from an old look): look first."""
-    if action.name == "wait-fruit":
+    if action.name.startswith("wait-fruit"):
         return "wait"
     pot = world.items.get(action.args[0])
     seen = stage_of(world, pot) if pot is not None else 0
@@ -273,13 +293,14 @@ def _close(world: ScienceWorldModel, action: Action) -> str:
 
 
 SPELLINGS = {
-    **{f"wait-{s}": _wait for s in (*STAGES[1:], "fruit")},
+    **{f"wait-{s}": _wait for s in STAGES[1:]},
+    **{f"wait-fruit-{n}": _wait for n in range(MAX_DOORS + 1)},
+    **{f"open-hive-{n}": _two("open {0}") for n in range(MAX_DOORS + 1)},
     "plant-held": _two("move {0} to {1}"), "plant-here": _two("move {0} to {1}"),
     "add-soil-here": _two("move {0} to {1}"), "add-soil-held": _two("move {0} to {1}"),
     "focus-seed": _two("focus on {0} in {1}"), "move-pot-wet": _two("move {0} to {1}"),
     "activate-sink-1": _two("activate {0}"), "activate-sink-2": _two("activate {0}"),
-    "open-hive": _two("open {0}"), "dig": _dig,
-    **{f"close-door-{k}": _close for k in range(1, 5)},
+    "dig": _dig, "shut-door": _close,
 }
 
 FAMILY = Family(NAME, part=PART, goals={task: _writer(task) for task in GOALS}, facts=facts,

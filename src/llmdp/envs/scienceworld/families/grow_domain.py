@@ -8,8 +8,7 @@ and water (``watered``: printed in it, or the pot stands in a running sink). The
 time effects (``wait-seedling``, ``wait-adult``, ``wait-reproducing``), sent as ``wait``; what
 really happened is read from the next look. 5-1 focuses on the planted seed first
 (``focus-seed``). 5-2's fruit needs a reproducing plant and a second growing one, the bee hive
-open (``open-hive``) with the room's doors closed (``open-0``; ``close-door-k`` counts them
-down): ``wait-fruit`` puts the fruit, never seen yet, in the room to be found by a look.
+open (``open-hive-n``) with the room's ``n`` known doors closed (``exits-n``, ``shut-door``): after ``wait-fruit`` the fruit, never seen yet, may be in the room: ``find-fruit`` is a look.
 """
 
 from __future__ import annotations
@@ -19,14 +18,15 @@ from llmdp.pddl.strips import Schema, lits
 
 T, R = "thing", "room"
 STAGES = ("seed", "seedling", "adult", "reproducing")
-MAX_DOORS = 4
+MAX_DOORS = 3
 
 SIGNATURES: dict[str, tuple[str, ...]] = {
     "pot": (T,), "has-soil": (T,), "soil": (T,), "undug": (T,), "shovel": (T,),
     "diggable": (R,), "seed-jar": (T,), "task-seed": (T,), "seeded": (T,), "watered": (T,),
     "sink": (T,), "seed-focused": (T,), "focus-spent": (), "hive": (T,), "distinct": (T, T),
-    "task-fruit": (T,), "unripe": (T,),
-    **{f"st-{s}": (T,) for s in STAGES}, **{f"open-{k}": (R,) for k in range(MAX_DOORS + 1)},
+    "task-fruit": (T,), "unripe": (T,), "fruit-time": (R,),
+    **{f"st-{s}": (T,) for s in STAGES},
+    **{f"exits-{n}": (R,) * (n + 1) for n in range(MAX_DOORS + 1)},
 }
 GOAL_PREDICATES = ("seed-focused", "st-reproducing", "task-fruit", "focused")
 
@@ -36,12 +36,13 @@ P, Q, S, J, K, O, H, F, X, HERE = (("?p", T), ("?q", T), ("?s", T), ("?j", T), (
 
 def _soil() -> tuple[Schema, ...]:
     pot_here = ("at ?r", "pot ?p", "in-room ?p ?r", "not has-soil ?p")
-    into = dict(add=lits("has-soil ?p", "inside ?o ?p", "contained ?o", "in-room ?o ?r"))
+    into = dict(add=lits("has-soil ?p", "inside ?o ?p", "contained ?o", "in-room ?o ?r"),
+                delete=lits("movable ?o"))
     return (
         Schema("add-soil-here", (O, P, HERE),
                lits(*pot_here, "soil ?o", "in-room ?o ?r", "not contained ?o"), **into),
         Schema("add-soil-held", (O, P, HERE), lits(*pot_here, "soil ?o", "held ?o"),
-               add=into["add"], delete=lits("held ?o")),
+               add=into["add"], delete=lits("held ?o", "movable ?o")),
         Schema("dig", (X, O, HERE),
                lits("at ?r", "diggable ?r", "shovel ?x", "held ?x", "undug ?o"),
                add=lits("in-room ?o ?r", "soil ?o"), delete=lits("undug ?o")),
@@ -92,26 +93,37 @@ def _stages() -> tuple[Schema, ...]:
     return tuple(out)
 
 
+def _sealed(n: int) -> tuple[tuple[tuple[str, str], ...], tuple[str, ...]]:
+    """A room's ``n`` known doors (``exits-n``), each closed."""
+    doors = tuple((f"?d{i}", R) for i in range(n))
+    names = " ".join(d for d, _ in doors)
+    return doors, (f"exits-{n} ?r {names}".strip(),
+                   *(f"not door-open ?r {d}" for d, _ in doors))
+
+
 def _fruit() -> tuple[Schema, ...]:
-    closes = tuple(
-        Schema(f"close-door-{k}", (("?a", R), ("?b", R)),
-               lits("at ?a", "door ?a ?b", "door-open ?a ?b", f"open-{k} ?a"),
-               add=lits(f"open-{k - 1} ?a"),
-               delete=lits("door-open ?a ?b", "door-open ?b ?a", f"open-{k} ?a"))
-        for k in range(1, MAX_DOORS + 1))
+    """The hive is opened, and the fruit waited for, with every door of the room closed (the
+    bees stay in): one schema per number of doors the room has."""
     grown = ("pot ?p", "in-room ?p ?r", "st-reproducing ?p", "watered ?p", "has-soil ?p",
              "pot ?q", "in-room ?q ?r", "seeded ?q", "watered ?q", "has-soil ?q",
              "distinct ?p ?q")
-    return (
-        *closes,
-        Schema("open-hive", (H, HERE),
-               lits("at ?r", "hive ?h", "in-room ?h ?r", "not is-open ?h", "open-0 ?r"),
-               add=lits("is-open ?h")),
-        Schema("wait-fruit", (F, P, Q, H, HERE),
-               lits("task-fruit ?f", "unripe ?f", *grown, "hive ?h", "in-room ?h ?r",
-                    "is-open ?h", "open-0 ?r"),
-               add=lits("hidden-in-room ?f ?r"), delete=lits("unripe ?f")),
-    )
+    out = [Schema("shut-door", (("?a", R), ("?b", R)),
+                  lits("at ?a", "door ?a ?b", "door-open ?a ?b"),
+                  delete=lits("door-open ?a ?b", "door-open ?b ?a"))]
+    for n in range(MAX_DOORS + 1):
+        doors, sealed = _sealed(n)
+        out.append(Schema(f"open-hive-{n}", (H, HERE, *doors),
+                          lits("at ?r", "hive ?h", "in-room ?h ?r", "not is-open ?h", *sealed),
+                          add=lits("is-open ?h")))
+        out.append(Schema(f"wait-fruit-{n}", (P, Q, H, HERE, *doors),
+                          lits("not fruit-time ?r", *grown, "hive ?h", "in-room ?h ?r",
+                               "is-open ?h", *sealed),
+                          add=lits("fruit-time ?r")))
+    # the fruit, never seen yet, may be there: a look tells (a step on a placeholder is a look)
+    out.append(Schema("find-fruit", (F, HERE),
+                      lits("at ?r", "fruit-time ?r", "task-fruit ?f", "unripe ?f"),
+                      add=lits("in-room ?f ?r"), delete=lits("unripe ?f")))
+    return tuple(out)
 
 
 PART = DomainPart(SIGNATURES, (*_soil(), *_planting(), *_water(), *_stages(), *_fruit()),

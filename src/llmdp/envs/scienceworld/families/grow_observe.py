@@ -162,7 +162,7 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     elif text.strip().startswith(DUG):
         _new_item(world, "soil", world.house.here)
         return True
-    elif kind in (Kind.OPENED, Kind.ALREADY) and name == "open-hive":
+    elif kind in (Kind.OPENED, Kind.ALREADY) and name.startswith("open-hive"):
         hive = world.items.get(action.args[0])
         if hive is not None:
             hive.is_open = True
