@@ -45,18 +45,22 @@ def spell(world: ScienceWorldModel, const: str) -> str:
 
 
 def to_command(world: ScienceWorldModel, action: Action) -> str:
-    """The command for one plan step (a number when the game waits for one)."""
-    if action.name in SPELLINGS:
-        command = SPELLINGS[action.name](world, action)
-    else:
-        template = _TEMPLATES.get(action.name)
-        if template is None:
-            raise ValueError(f"no ScienceWorld command for plan step {action}")
-        command = template.format(*(spell(world, a) for a in action.args))
+    """The command for one plan step (a number when the game waits for one: the option for
+    the step the prompt asked about, whatever the plan made meanwhile starts with)."""
     options = world.house.pending
     if options:
-        return str(choose_option(world, action, command, options))
-    return command
+        asked = getattr(world, "asked", None) or action
+        return str(choose_option(world, asked, _spelled(world, asked), options))
+    return _spelled(world, action)
+
+
+def _spelled(world: ScienceWorldModel, action: Action) -> str:
+    if action.name in SPELLINGS:
+        return SPELLINGS[action.name](world, action)
+    template = _TEMPLATES.get(action.name)
+    if template is None:
+        raise ValueError(f"no ScienceWorld command for plan step {action}")
+    return template.format(*(spell(world, a) for a in action.args))
 
 
 def choose_option(world: ScienceWorldModel, action: Action, command: str,

@@ -48,6 +48,7 @@ class ScienceWorldModel(LookRules):
         self.focused: set[str] = set()  # constants focused on
         self.state = {family.name: family.start_state() for family in FAMILIES}  # theirs
         self.unmovable: set[str] = set()  # names the game refused to move
+        self.asked: Action | None = None  # the plan step the pending ambiguity prompt is about
         self.set_goal(goal)
 
     # ----- W -----
@@ -77,7 +78,12 @@ class ScienceWorldModel(LookRules):
         """Take in a step; True only for news (a room or inventory shown that differs from
         W, a refusal): a step that did what its plan expected keeps the plan, so a walk
         towards a sampled place is not re-sampled at every door."""
+        answered = self.asked if command.strip().isdigit() else None
+        if answered is not None:  # the number answers the step the prompt asked about
+            action = answered
         kind, news = self._take(command, observation.strip())
+        self.asked = action if kind is Kind.AMBIGUOUS else None
+        news = news or answered is not None  # the plan made while it waited is stale
         if kind not in (Kind.UNKNOWN, Kind.REFUSED, Kind.AMBIGUOUS):
             self._effects(action, kind)
         if kind is Kind.REFUSED and "not moveable" in observation and action.args:
