@@ -153,7 +153,7 @@ def _jar_facts(b: Builder, world: ScienceWorldModel) -> None:
     for k in range(1, plants_needed(world) + 1):
         seed = f"{slug(word(world))}_seed_h{k}"
         b.objects[seed] = "thing"
-        for predicate in ("task-seed", "movable", "contained"):
+        for predicate in ("task-seed", "contained"):
             b.add(predicate, seed)
         b.add("inside", seed, jar)
 
@@ -182,8 +182,8 @@ def _pot_facts(b: Builder, world: ScienceWorldModel) -> list[str]:
         rooms = _rooms_for(world, knowledge()["rooms"]["flower pot"])
         for k in range(1, plants_needed(world) + 1):
             consts.append(f"flower_pot_h{k}")
-            _hide(b, consts[-1], rooms, "pot", "has-soil", "watered", "movable", "container",
-                  "is-open", "contents-known")
+            _hide(b, consts[-1], rooms, "pot", "has-soil", "watered", "movable",
+                  "contents-known")
     for a in consts:
         for c in consts:
             if a != c:
@@ -225,7 +225,7 @@ def _fruit_facts(b: Builder, world: ScienceWorldModel, pots: list[str]) -> None:
     rooms = {slug(i.room) for i in world.items if is_pot(i) and i.room}
     if not hives:
         _hide(b, "bee_hive_h1", sorted(rooms) or
-              _rooms_for(world, knowledge()["rooms"]["flower pot"]), "hive", "container")
+              _rooms_for(world, knowledge()["rooms"]["flower pot"]), "hive")
     for room in [r for r, t in b.objects.items() if t == "room"]:
         doors = sorted(slug(d) for d in world.house.neighbours(world.room_name(room)))
         if world.teleport or room not in {slug(r) for r in world.looked}:
@@ -252,11 +252,26 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
     for item in world.items:
         if item.const in b.objects and is_sink(item):
             b.add("sink", item.const)
+        if item.const in b.objects and (is_sink(item) or is_pot(item) or is_hive(item)):
+            # filled by this family's schemas only: the core's put/move would only widen
+            # the search (a shovel in the sink, a pot in a pot)
+            b.atoms.discard(Atom("container", (item.const,)))
     _jar_facts(b, world)
     pots = _pot_facts(b, world)
     _soil_facts(b, world)
     if world.task.task_id == "5-2":
         _fruit_facts(b, world, pots)
+    _guard_focus(b)
+
+
+def _guard_focus(b: Builder) -> None:
+    """The focus rule: the core's ``focus`` takes any thing not focused yet, and a plan may
+    carry a stray one (a focus on a pot ends the game). Every thing but the task's fruit is
+    asserted focused, so no plan focuses on it (5-1 focuses with ``focus-seed`` only)."""
+    fruits = {a.args[0] for a in b.atoms if a.predicate == "task-fruit"}
+    for const, kind in list(b.objects.items()):
+        if kind == "thing" and const not in fruits:
+            b.add("focused", const)
 
 
 # ----- commands -----

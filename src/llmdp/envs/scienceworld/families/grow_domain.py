@@ -104,16 +104,18 @@ def _sealed(n: int) -> tuple[tuple[tuple[str, str], ...], tuple[str, ...]]:
 def _fruit() -> tuple[Schema, ...]:
     """The hive is opened, and the fruit waited for, with every door of the room closed (the
     bees stay in): one schema per number of doors the room has."""
-    grown = ("pot ?p", "in-room ?p ?r", "st-reproducing ?p", "watered ?p", "has-soil ?p",
-             "pot ?q", "in-room ?q ?r", "seeded ?q", "watered ?q", "has-soil ?q",
-             "distinct ?p ?q")
+    planted = ("pot ?p", "in-room ?p ?r", "seeded ?p", "watered ?p", "has-soil ?p",
+               "pot ?q", "in-room ?q ?r", "seeded ?q", "watered ?q", "has-soil ?q",
+               "distinct ?p ?q")  # the hive is opened last: the plants are set
+    grown = (*planted, "st-reproducing ?p")
     out = [Schema("shut-door", (("?a", R), ("?b", R)),
                   lits("at ?a", "door ?a ?b", "door-open ?a ?b"),
                   delete=lits("door-open ?a ?b", "door-open ?b ?a"))]
     for n in range(MAX_DOORS + 1):
         doors, sealed = _sealed(n)
-        out.append(Schema(f"open-hive-{n}", (H, HERE, *doors),
-                          lits("at ?r", "hive ?h", "in-room ?h ?r", "not is-open ?h", *sealed),
+        out.append(Schema(f"open-hive-{n}", (H, P, Q, HERE, *doors),
+                          lits("at ?r", "hive ?h", "in-room ?h ?r", "not is-open ?h", *planted,
+                               *sealed),
                           add=lits("is-open ?h")))
         out.append(Schema(f"wait-fruit-{n}", (P, Q, H, HERE, *doors),
                           lits("not fruit-time ?r", *grown, "hive ?h", "in-room ?h ?r",
