@@ -188,8 +188,8 @@ def _pot_facts(b: Builder, world: ScienceWorldModel) -> list[str]:
         for c in consts:
             if a != c:
                 b.add("distinct", a, c)
-    if st.focused_pot is not None or world.focused:
-        b.add("focus-spent")
+    if st.focused_pot is not None or world.focused or world.task.task_id != "5-1":
+        b.add("focus-spent")  # one focus on a seed, in 5-1 only (5-2 focuses on the fruit)
     return consts
 
 
