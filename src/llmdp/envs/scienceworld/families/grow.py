@@ -163,7 +163,7 @@ def _pot_facts(b: Builder, world: ScienceWorldModel) -> list[str]:
     pots = [i for i in world.items if i.const in b.objects and is_pot(i)]
     for pot in pots:
         c = pot.const
-        b.add("pot", c)
+        b.add("flowerpot", c)
         for x in world.items.descendants(c):  # soil and plants stay in their pot
             b.atoms.discard(Atom("movable", (x.const,)))
         if any(is_soil(x) for x in world.items.descendants(c)):
@@ -182,7 +182,7 @@ def _pot_facts(b: Builder, world: ScienceWorldModel) -> list[str]:
         rooms = _rooms_for(world, knowledge()["rooms"]["flower pot"])
         for k in range(1, plants_needed(world) + 1):
             consts.append(f"flower_pot_h{k}")
-            _hide(b, consts[-1], rooms, "pot", "has-soil", "watered", "movable",
+            _hide(b, consts[-1], rooms, "flowerpot", "has-soil", "watered", "movable",
                   "contents-known")
     for a in consts:
         for c in consts:
@@ -196,7 +196,7 @@ def _pot_facts(b: Builder, world: ScienceWorldModel) -> list[str]:
 def _soil_facts(b: Builder, world: ScienceWorldModel) -> None:
     for item in world.items:
         if item.const in b.objects and is_soil(item):
-            b.add("soil", item.const)
+            b.add("soil-load", item.const)
     for room in knowledge()["dig_rooms"]:
         if slug(room) in b.objects:
             b.add("diggable", slug(room))
@@ -205,10 +205,10 @@ def _soil_facts(b: Builder, world: ScienceWorldModel) -> None:
         return
     shovels = [i for i in world.items if i.const in b.objects and is_shovel(i)]
     for shovel in shovels:
-        b.add("shovel", shovel.const)
+        b.add("digging-tool", shovel.const)
     if not shovels:
         _hide(b, "shovel_h1", _rooms_for(world, knowledge()["rooms"]["shovel"]),
-              "shovel", "movable")
+              "digging-tool", "movable")
     for k in range(1, missing + 1):
         b.objects[f"dug_soil_{k}"] = "thing"
         b.add("undug", f"dug_soil_{k}")
@@ -220,12 +220,12 @@ def _fruit_facts(b: Builder, world: ScienceWorldModel, pots: list[str]) -> None:
     fruit seen or to come."""
     hives = [i for i in world.items if i.const in b.objects and is_hive(i)]
     for item in hives:
-        b.add("hive", item.const)
+        b.add("beehive", item.const)
         b.atoms.discard(Atom("openable", (item.const,)))
     rooms = {slug(i.room) for i in world.items if is_pot(i) and i.room}
     if not hives:
         _hide(b, "bee_hive_h1", sorted(rooms) or
-              _rooms_for(world, knowledge()["rooms"]["flower pot"]), "hive")
+              _rooms_for(world, knowledge()["rooms"]["flower pot"]), "beehive")
     for room in [r for r, t in b.objects.items() if t == "room"]:
         doors = sorted(slug(d) for d in world.house.neighbours(world.room_name(room)))
         if world.teleport or room not in {slug(r) for r in world.looked}:
@@ -251,7 +251,7 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
         return
     for item in world.items:
         if item.const in b.objects and is_sink(item):
-            b.add("sink", item.const)
+            b.add("water-tap", item.const)
         if item.const in b.objects and (is_sink(item) or is_pot(item) or is_hive(item)):
             # filled by this family's schemas only: the core's put/move would only widen
             # the search (a shovel in the sink, a pot in a pot)
