@@ -115,23 +115,37 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
 # ----- facts -----
 
 def _rooms_for(world: ScienceWorldModel, rooms: list[str]) -> list[str]:
-    """Rooms to hide a placeholder in: the named ones not looked at yet; when none of them is
-    known yet, the rooms knowledge says lead to them (``via``) not looked at yet; else every
-    room never looked at."""
+    """Rooms to hide a placeholder in: the named ones not looked at yet (with teleport, also
+    those not known yet: `teleport_to` reaches them); when none of them is known yet, the
+    rooms knowledge says lead to them (``via``) not looked at yet; else every room never
+    looked at."""
     unlooked = world.unlooked_rooms()
-    named = [slug(r) for r in rooms if slug(r) in unlooked]
     known = {slug(r) for r in world.known_rooms()}
+    if world.teleport:
+        unlooked |= {slug(r) for r in rooms if slug(r) not in known}
+        known |= {slug(r) for r in rooms}
+    named = [slug(r) for r in rooms if slug(r) in unlooked]
     if not named and not known & {slug(r) for r in rooms}:
         via = knowledge().get("via", {})
         named = [slug(v) for r in rooms for v in via.get(r, ()) if slug(v) in unlooked]
     return sorted(set(named)) or sorted(unlooked)
 
 
-def _hide(b: Builder, const: str, rooms: list[str], *predicates: str) -> None:
+def teleport_to(b: Builder, world: ScienceWorldModel, room: str) -> None:
+    """With teleport, a room the house always has (knowledge) is one step away, known or not."""
+    if world.teleport and world.location and room != world.location:
+        b.objects.setdefault(room, "room")
+        b.add("door", world.location, room)
+
+
+def _hide(b: Builder, const: str, rooms: list[str], *predicates: str,
+          world: ScienceWorldModel | None = None) -> None:
     b.objects[const] = "thing"
     for room in rooms:
         b.objects.setdefault(room, "room")
         b.add("hidden-in-room", const, room)
+        if world is not None:
+            teleport_to(b, world, room)
     for predicate in predicates:
         b.add(predicate, const)
 
@@ -183,7 +197,7 @@ def _pot_facts(b: Builder, world: ScienceWorldModel) -> list[str]:
         for k in range(1, plants_needed(world) + 1):
             consts.append(f"flower_pot_h{k}")
             _hide(b, consts[-1], rooms, "flowerpot", "has-soil", "watered", "movable",
-                  "contents-known")
+                  "contents-known", world=world)
     for a in consts:
         for c in consts:
             if a != c:
@@ -198,6 +212,8 @@ def _soil_facts(b: Builder, world: ScienceWorldModel) -> None:
         if item.const in b.objects and is_soil(item):
             b.add("soil-load", item.const)
     for room in knowledge()["dig_rooms"]:
+        if world.teleport:
+            teleport_to(b, world, slug(room))
         if slug(room) in b.objects:
             b.add("diggable", slug(room))
     missing = soil_missing(world)
@@ -208,7 +224,7 @@ def _soil_facts(b: Builder, world: ScienceWorldModel) -> None:
         b.add("digging-tool", shovel.const)
     if not shovels:
         _hide(b, "shovel_h1", _rooms_for(world, knowledge()["rooms"]["shovel"]),
-              "digging-tool", "movable")
+              "digging-tool", "movable", world=world)
     for k in range(1, missing + 1):
         b.objects[f"dug_soil_{k}"] = "thing"
         b.add("undug", f"dug_soil_{k}")
