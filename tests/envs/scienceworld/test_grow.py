@@ -164,8 +164,9 @@ def test_commands_and_the_seed_prompt_take_the_jar_seed() -> None:
               "(in greenhouse)\n1:\tmove apple seed (in seed jar, in inventory, in agent, in "
               "greenhouse) to flower pot 2 (in greenhouse)")
     w.update(plant, "move apple seed to flower pot 2", prompt)
-    assert to_command(w, Action("shut-door", ("greenhouse", "hallway"))) == "1"  # asked: plant
-    w.update(Action("shut-door", ("greenhouse", "hallway")), "1",
+    shut = Action("shut-door", ("flower_pot_1", "flower_pot_2", "greenhouse", "hallway"))
+    assert to_command(w, shut) == "1"  # the prompt asked about the planting
+    w.update(shut, "1",
              "You move the apple seed to the flower pot 2.")
     seed = w.items.get("apple_seed")
     assert seed is not None and seed.parent == "flower_pot_2"  # W moved what the game moved

@@ -34,6 +34,7 @@ from llmdp.envs.scienceworld.families.grow_observe import (
     knowledge,
     observe,
     plant_in,
+    seed_name,
     stage_of,
     state,
     word,
@@ -158,6 +159,11 @@ def _jar_facts(b: Builder, world: ScienceWorldModel) -> None:
     for seed in seeds:
         b.add("task-seed", seed.const)
         b.atoms.discard(Atom("movable", (seed.const,)))  # planted by plant-*, not moved
+    for item in world.items:  # a seed planted (5-1 focuses on it there)
+        parent = holder(world, item)
+        if item.const in b.objects and item.name == seed_name(world) and parent is not None \
+                and is_pot(parent):
+            b.add("task-seed", item.const)
     planted = sum(1 for i in world.items if is_pot(i) and plant_in(world, i) is not None)
     if seeds or planted >= plants_needed(world):
         return
@@ -268,6 +274,7 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
     for item in world.items:
         if item.const in b.objects and is_sink(item):
             b.add("water-tap", item.const)
+            b.atoms.discard(Atom("switch", (item.const,)))  # turned on by activate-sink-n
         if item.const in b.objects and (is_sink(item) or is_pot(item) or is_hive(item)):
             # filled by this family's schemas only: the core's put/move would only widen
             # the search (a shovel in the sink, a pot in a pot)
@@ -320,7 +327,7 @@ def _dig(world: ScienceWorldModel, action: Action) -> str:
 
 
 def _close(world: ScienceWorldModel, action: Action) -> str:
-    return f"close door to {_name(world, action.args[1])}"
+    return f"close door to {_name(world, action.args[-1])}"
 
 
 SPELLINGS = {
@@ -330,7 +337,7 @@ SPELLINGS = {
     "plant-held": _two("move {0} to {1}"), "plant-here": _two("move {0} to {1}"),
     "add-soil-here": _two("move {0} to {1}"), "add-soil-held": _two("move {0} to {1}"),
     "focus-seed": _two("focus on {0} in {1}"), "move-pot-wet": _two("move {0} to {1}"),
-    "activate-sink-1": _two("activate {0}"), "activate-sink-2": _two("activate {0}"),
+    **{f"activate-sink-{n}": _two("activate {0}") for n in range(3)},
     "dig": _dig, "shut-door": _close,
 }
 

@@ -70,13 +70,17 @@ def _planting() -> tuple[Schema, ...]:
 
 def _water() -> tuple[Schema, ...]:
     """A pot moved into a running sink is watered for good; a sink turned on waters the pots
-    standing in it."""
+    standing in it. A sink is turned on (these schemas only: W withdraws its ``switch``) once a
+    pot is planted."""
     sink = ("at ?r", "water-tap ?k", "in-room ?k ?r")
     return (
         Schema("move-pot-wet", (P, K, HERE),
                lits(*sink, "active ?k", "flowerpot ?p", "seeded ?p", "in-room ?p ?r",
                     "not contained ?p"),
                add=lits("inside ?p ?k", "contained ?p", "watered ?p")),
+        Schema("activate-sink-0", (K, P, HERE),
+               lits(*sink, "not active ?k", "flowerpot ?p", "seeded ?p", "in-room ?p ?r"),
+               add=lits("active ?k")),
         Schema("activate-sink-1", (K, P, HERE),
                lits(*sink, "not active ?k", "flowerpot ?p", "seeded ?p", "inside ?p ?k"),
                add=lits("active ?k", "watered ?p")),
@@ -111,8 +115,11 @@ def _fruit() -> tuple[Schema, ...]:
                "flowerpot ?q", "in-room ?q ?r", "seeded ?q", "watered ?q", "has-soil ?q",
                "distinct ?p ?q")  # the hive is opened last: the plants are set
     grown = (*planted, "st-reproducing ?p")
-    out = [Schema("shut-door", (("?a", R), ("?b", R)),
-                  lits("at ?a", "door ?a ?b", "door-open ?a ?b"),
+    # a door of the pots' room is shut once the plants are set (not to and fro while
+    # travelling)
+    ready = tuple(c.replace("?r", "?a") for c in planted)
+    out = [Schema("shut-door", (P, Q, ("?a", R), ("?b", R)),
+                  lits("at ?a", "door ?a ?b", "door-open ?a ?b", *ready),
                   delete=lits("door-open ?a ?b", "door-open ?b ?a"))]
     for n in range(MAX_DOORS + 1):
         doors, sealed = _sealed(n)
