@@ -24,7 +24,7 @@ from llmdp.envs.scienceworld.observe import (
     parse_room,
 )
 
-_MOVED_TO = re.compile(r"You move to the (?P<room>.+?)\.$")
+_MOVED_TO = re.compile(r"You (?:move|teleport) to the (?P<room>.+?)\.$")
 _OPEN_DOOR = re.compile(r"(?P<verb>open|close) door to (?P<room>.+)$")
 _FOCUS = re.compile(r"You focus on the (?P<thing>.+?)\.$")
 

@@ -120,7 +120,7 @@ _KINDS: tuple[tuple[Kind, re.Pattern[str]], ...] = tuple(
     (Kind.TASK, r"Task description:"),
     (Kind.AMBIGUOUS, re.escape(AMBIGUOUS)),
     (Kind.UNKNOWN, r"No known action matches that input\.|Unknown action\."),
-    (Kind.MOVED_TO, r"You move to the .+\.$"),
+    (Kind.MOVED_TO, r"You (?:move|teleport) to the .+\.$"),
     (Kind.MOVED, r"(?:\(disconnecting .+?\))?You move the .+ to the .+\.$"),
     (Kind.ALREADY, r"The .+ is already (?:open|closed|activated|deactivated)\.$"),
     (Kind.OPENED, r"The .+ is now open\.$"),

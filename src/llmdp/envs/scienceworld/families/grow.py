@@ -285,6 +285,12 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
     if world.task.task_id == "5-2":
         _fruit_facts(b, world, pots)
     _guard_focus(b)
+    if world.teleport:  # a teleport reaches every room from every room, not only from here
+        rooms = [r for r, kind in b.objects.items() if kind == "room"]
+        for a in rooms:
+            for c in rooms:
+                if a != c:
+                    b.add("door", a, c)
 
 
 def _guard_focus(b: Builder) -> None:
