@@ -209,3 +209,31 @@ def test_one_real_variation_end_to_end(deadline) -> None:
                            solve_all=pool.solve_all, n=1)
         episode = agent.run(env.make(env.find_game("5-1-grow-plant/var-0")), random.Random(1))
     assert episode.success and episode.steps < 25, (episode.error, episode.steps)
+
+
+def test_a_teleport_moves_w_and_every_room_reaches_every_other() -> None:
+    w = world(PLANT, teleport=True)
+    w.update(Action("teleport", ("kitchen", "greenhouse")), "teleport to greenhouse",
+             "You teleport to the greenhouse.")
+    assert w.location == "greenhouse"
+    w.observe(greenhouse(0).replace("that is closed", "that is open"))
+    init = {(a.predicate, a.args) for a in w.to_problem(w.needs, {}).init}
+    assert ("door", ("outside", "kitchen")) in init and ("door", ("hallway", "outside")) in init
+    assert ("watered", ("flower_pot_1",)) not in init  # no water printed in this pot
+
+
+def test_the_planted_seed_is_the_one_5_1_focuses_on() -> None:
+    w = world(PLANT, greenhouse(0))
+    w.update(Action("pick-up", ("seed_jar", "greenhouse")), "pick up seed jar",
+             "You move the seed jar to the inventory.")
+    plant = Action("plant-held", ("apple_seed_2", "flower_pot_1", "seed_jar", "greenhouse"))
+    w.update(plant, "move apple seed to flower pot 1",
+             "You move the apple seed to the flower pot 1.")
+    init = {(a.predicate, a.args) for a in w.to_problem(w.needs, {}).init}
+    assert {("task-seed", ("apple_seed_2",)), ("inside", ("apple_seed_2", "flower_pot_1")),
+            ("seeded", ("flower_pot_1",)), ("st-seed", ("flower_pot_1",))} <= init
+    focus = Action("focus-seed", ("apple_seed_2", "flower_pot_1", "greenhouse"))
+    assert to_command(w, focus) == "focus on apple seed in flower pot 1"
+    w.update(focus, "focus on apple seed in flower pot 1", "You focus on the apple seed.")
+    init = {(a.predicate, a.args) for a in w.to_problem(w.needs, {}).init}
+    assert ("seed-focused", ("flower_pot_1",)) in init and ("focus-spent", ()) in init
