@@ -172,7 +172,8 @@ def test_2_1_boxes_the_thing_after_its_reading(planners) -> None:
     room = KITCHEN.replace("a plastic cup (containing a substance called solid unknown "
                            "substance C)", "a unknown substance B").replace(
         "orange box", "red box").replace("yellow box", "green box")
-    w = world(T21, room)
+    # the sentence puts the thing and the boxes in the one room this test prints
+    w = world(T21.replace("living room", "kitchen").replace("bathroom", "kitchen"), room)
     names = _plans(planners, w)[0]
     assert names.index("focus-second") < names.index("measure-at-box") < names.index("put-right")
     assert names[-2:] == ["measure-at-box", "put-right"]  # read right before boxing
@@ -222,9 +223,10 @@ def test_2_1_a_thing_the_game_does_not_know_by_name_is_a_decoy() -> None:
     room = KITCHEN.replace("solid unknown substance C", "sodium chloride")
     task = T21.replace("unknown substance B", "sodium chloride")
     w = world(task, room)
-    assert "sodium_chloride_h1" not in w.placeholders()
-    news = FAMILY.observe(w, Action("focus-second", ("sodium_chloride", "thermometer", "kitchen")),
-                          "focus on sodium chloride", "No known action matches that input.")
-    assert news and w.placeholders()["sodium_chloride_h1"] == "sodium_chloride"
+    # the sentence says the living room: the kitchen's jar is not the task's, from the start
+    assert w.placeholders()["sodium_chloride_h1"] == "sodium_chloride"
+    FAMILY.observe(w, Action("focus-second", ("sodium_chloride", "thermometer", "kitchen")),
+                   "focus on sodium chloride", "No known action matches that input.")
+    assert w.placeholders()["sodium_chloride_h1"] == "sodium_chloride"
     w.observe(room)  # looked at again, the jar's sodium chloride stays the decoy
     assert "sodium_chloride_h1" in w.placeholders()

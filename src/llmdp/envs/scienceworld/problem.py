@@ -150,6 +150,6 @@ def problem_for(world: ScienceWorldModel, sample: Mapping[str, str],
         family.facts(b, world)
     formula = world.needs.formula
     assert formula is not None, "a problem needs a goal"
-    names = {const: ph for ph, const in world.placeholders().items()}
+    names = {const: world.goal_name(const) for const in world.needs.constants}
     return Problem(name, tuple(sorted(b.objects.items())), frozenset(b.atoms),
                    rename(formula, names))

@@ -56,6 +56,7 @@ class ScienceWorldModel(LookRules):
         self.state = {family.name: family.start_state() for family in FAMILIES}  # theirs
         self.unmovable: set[str] = set()  # names the game refused to move
         self._kinds: dict[str, frozenset[str]] = {}  # const -> kinds known under any name
+        self.aliases: dict[str, str] = {}  # goal constant -> the seen thing it names
         #: the step (and command) the pending ambiguity prompt asks about: its number answers
         #: that step, whatever step a replan put first
         self.asked: tuple[Action, str] | None = None
@@ -200,6 +201,14 @@ class ScienceWorldModel(LookRules):
             return place
         return slug(item.room) if item.room else self.location
 
+    def goal_name(self, const: str) -> str:
+        """What a goal constant is in this episode's problems: the seen thing it names, else
+        its placeholder."""
+        alias = self.needs.alias(self, const)
+        if alias is not None:
+            return alias
+        return next((ph for ph, c in self.placeholders().items() if c == const), const)
+
     def beliefs(self) -> dict[str, frozenset[str]]:
         return {p: self.candidates(p) for p in self.placeholders()}
 
@@ -253,7 +262,7 @@ class ScienceWorldModel(LookRules):
         """The things a problem includes: what the goal names or may bind (by kind), what
         each family asks for (`RELEVANT`), and what holds them; the rest of the house would
         only multiply the ground actions."""
-        wanted = set(self.needs.constants)
+        wanted = {self.goal_name(c) for c in self.needs.constants}
         keep = set()
         for item in self.items:
             if item.const in wanted or self._may_bind(item) \

@@ -64,10 +64,37 @@ class GoalNeeds:
         return cls(formula, tuple(constants), tuple(tuple(sorted(k)) for k in wanted.values()),
                    focuses)
 
+    def alias(self, world: ScienceWorldModel, const: str) -> str | None:
+        """The seen thing a goal constant names, or None while it is unseen. Where the task
+        sentence says which room the thing is around, only a thing of that name seen there
+        is it (a shovel outside is a decoy when the task's is in the workshop); once chosen,
+        it stays chosen wherever it is carried."""
+        chosen = world.aliases.get(const)
+        if chosen is not None and world.items.get(chosen) is not None:
+            return chosen
+        room = self.sentence_room(const, world)
+        if room is None:
+            return const if world.items.get(const) is not None else None
+        named = [i for i in world.items if slug(i.name) == const or i.const == const]
+        here = [i for i in named if i.room is not None and slug(i.room) == room]
+        if not here:
+            return None
+        world.aliases[const] = here[0].const
+        return here[0].const
+
+    def sentence_room(self, const: str, world: ScienceWorldModel) -> str | None:
+        """The room the task sentence puts a goal constant's thing around, if it says."""
+        slots = world.task.slots
+        for slot, room_slot in ROOM_SLOTS.items():
+            value = slots.get(slot)
+            if value and room_slot in slots and const in (slug(value), slug(f"{value} box")):
+                return slug(slots[room_slot])
+        return None
+
     def placeholders(self, world: ScienceWorldModel) -> dict[str, str]:
         out: dict[str, str] = {}
         for const in self.constants:
-            if world.items.get(const) is None:
+            if self.alias(world, const) is None:
                 out[f"{const}_h1"] = const
         for kinds in self.kinds:
             if not any(set(kinds) <= world.kinds(i) and i.movable

@@ -94,8 +94,7 @@ def _state(world: ScienceWorldModel) -> Circuit:
 
 
 def _names(world: ScienceWorldModel):
-    placeholder = {const: ph for ph, const in world.placeholders().items()}
-    return lambda const: placeholder.get(const, const)
+    return world.goal_name
 
 
 def _is_source(world: ScienceWorldModel, item: Item) -> bool:

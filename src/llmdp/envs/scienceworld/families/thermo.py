@@ -145,14 +145,14 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
 
 
 def names_of(world: ScienceWorldModel, const: str) -> str:
-    """A goal constant's name in the problem: its placeholder while it is unseen."""
-    return next((ph for ph, c in world.placeholders().items() if c == const), const)
+    """A goal constant's name in the problem: the seen thing it names, else its placeholder."""
+    return world.goal_name(const)
 
 
 def _experiment_facts(b: Builder, world: ScienceWorldModel, w: Thermo) -> None:
     x = names_of(world, w.subject)
     b.add("answer-by-box" if w.task == "2-1" else "answer-by-focus", x)
-    if w.subject in world.focused:
+    if x in world.focused or w.subject in world.focused:
         b.add("noted", x)
     if w.decision is not None:
         if w.task == "2-1":
@@ -176,7 +176,8 @@ def _experiment_facts(b: Builder, world: ScienceWorldModel, w: Thermo) -> None:
             b.add("heater", item.const)
         elif item.name == "freezer":
             b.add("cooler", item.const)
-        if item.substance and item.const == w.subject and w.state_now == "liquid":
+        if item.substance and item.const == names_of(world, w.subject) \
+                and w.state_now == "liquid":
             b.atoms.discard(Atom("movable", (item.const,)))  # a liquid goes in its holder
 
 
@@ -234,14 +235,16 @@ def _decoy(world: ScienceWorldModel, const: str) -> bool:
 def _measure(world: ScienceWorldModel, action: Action) -> str:
     w = state_of(world)
     thing = action.args[1]
-    name = w.measure_name() if _class(thing) == w.subject else spell(world, thing)
+    subject = _class(thing) == w.subject or thing == names_of(world, w.subject)
+    name = w.measure_name() if subject else spell(world, thing)
     return f"use thermometer on {name}"
 
 
 def _focus_second(world: ScienceWorldModel, action: Action) -> str:
     w = state_of(world)
     thing = action.args[0]
-    name = w.name_in(w.state_now) if thing == w.subject else spell(world, thing)
+    subject = thing in (w.subject, names_of(world, w.subject))
+    name = w.name_in(w.state_now) if subject else spell(world, thing)
     return f"focus on {name}"
 
 
