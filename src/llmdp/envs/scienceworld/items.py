@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from llmdp.envs.scienceworld.observe import Room, Thing
 
 INVENTORY = "inventory"
-FIXED = frozenset({"agent", "air", "ground", "wood"})  # printed in rooms, never carried
+FIXED = frozenset({"agent", "air", "ground"})  # printed in rooms, never carried
 _SLUG = re.compile(r"[^a-z0-9]+")
 _HOLDS_SENTENCE = re.compile(r"\. (?:On|In) the .+? is:")
 

@@ -55,6 +55,7 @@ class ScienceWorldModel(LookRules):
         self.focused: set[str] = set()  # constants focused on
         self.state = {family.name: family.start_state() for family in FAMILIES}  # theirs
         self.unmovable: set[str] = set()  # names the game refused to move
+        self.liquids: set[str] = set()  # names the game refused to pick up as a liquid
         self._kinds: dict[str, frozenset[str]] = {}  # const -> kinds known under any name
         self.aliases: dict[str, str] = {}  # goal constant -> the seen thing it names
         #: the step (and command) the pending ambiguity prompt asks about: its number answers
@@ -110,6 +111,8 @@ class ScienceWorldModel(LookRules):
             item = self.items.get(action.args[0])
             if item is not None:
                 self.unmovable.add(item.name)
+                if "liquid" in observation:  # found out by trying: it is poured, not carried
+                    self.liquids.add(item.name)
                 news = True
         for family in FAMILIES:  # each reads its own W from the answer (all of them run)
             news = family.observe(self, action, command, observation) or news

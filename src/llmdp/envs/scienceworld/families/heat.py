@@ -117,7 +117,7 @@ def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str
     for item in items:
         c = item.const
         consts.append(c)
-        form = kn.state_of(s, item.name)
+        form = "liquid" if item.name in world.liquids else kn.state_of(s, item.name)
         b.add("task-substance", c)
         b.add(form, c)
         if form != "solid":
