@@ -37,7 +37,8 @@ def test_the_data_tools_each_environment_provides() -> None:
                    if provides(ENVIRONMENTS.get(name), tool)} for name in ENVIRONMENTS.names()}
     assert have["alfworld"] == have["tw-cooking"] == {"describe_data", "fit_prior", "rebuild"}
     assert have["scienceworld"] == {"describe_data", "fit_prior", "rebuild"}
-    assert ENVIRONMENTS.get("scienceworld").rebuilds == ("knowledge", "react-examples")
+    assert ENVIRONMENTS.get("scienceworld").rebuilds == ("knowledge", "react-examples",
+                                                         "house-map")
     assert ENVIRONMENTS.get("alfworld").rebuilds == ("react-examples", "vocabulary",
                                                      "planner-problems")
     assert ENVIRONMENTS.get("tw-cooking").rebuilds == ("react-examples",)

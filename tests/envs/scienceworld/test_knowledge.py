@@ -117,7 +117,7 @@ def test_the_shipped_file_reads_and_knows_the_usual_things() -> None:
 
 
 def test_the_environment_rebuilds_knowledge_and_refuses_other_names() -> None:
-    assert ENVIRONMENT.rebuilds == ("knowledge", "react-examples")
+    assert ENVIRONMENT.rebuilds == ("knowledge", "react-examples", "house-map")
     with pytest.raises(ConfigError, match="choose one of knowledge, react-examples"):
         ENVIRONMENT.rebuild("priors")
 

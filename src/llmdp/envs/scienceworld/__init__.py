@@ -176,7 +176,7 @@ class ScienceWorld(Environment):
 
         return show_prior(item, scene, top, file)
 
-    rebuilds = ("knowledge", "react-examples")
+    rebuilds = ("knowledge", "react-examples", "house-map")
 
     def rebuild(self, name: str, data: str | None = None, out: Path | None = None,
                 seed: int | None = None) -> list[str]:

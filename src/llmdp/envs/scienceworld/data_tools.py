@@ -11,7 +11,7 @@ from pathlib import Path
 from llmdp.errors import ConfigError
 from llmdp.files import write_text_atomically
 
-REBUILDS = ("knowledge", "react-examples")
+REBUILDS = ("knowledge", "react-examples", "house-map")
 REPEATS = 2  # each (find task, name) is asked in this many variations
 LOG = logging.getLogger(__name__)
 
@@ -24,7 +24,24 @@ def rebuild(name: str, data: str | None, out: Path | None, seed: int | None) -> 
                           f"{', '.join(REBUILDS)}")
     if name == "react-examples":
         return _react_examples(out, seed)
+    if name == "house-map":
+        return _house_map(out)
     return _knowledge(out, 0 if seed is None else seed)
+
+
+def _house_map(out: Path | None) -> list[str]:
+    """The doors of two train variations of each task (the first, and the one a quarter in)."""
+    import json
+
+    from llmdp.envs.scienceworld.games import TASKS
+    from llmdp.envs.scienceworld.house_map import default_path, learn
+
+    payload = learn((task.name, index) for task in TASKS
+                    for index in (0, task.variations // 4))
+    out = out or default_path()
+    write_text_atomically(out, json.dumps(payload, indent=1, sort_keys=True) + "\n")
+    return [f"wrote {out}: {len(payload['doors'])} doors, from "
+            f"{len(payload['source']['variations'])} train variations"]
 
 
 def _knowledge(out: Path | None, offset: int) -> list[str]:
