@@ -8,6 +8,7 @@ class (``cabinet``) is a subtype of ``receptacle`` and every movable or light cl
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 
@@ -75,3 +76,20 @@ class Problem:
     objects: tuple[tuple[str, str], ...]
     init: frozenset[Atom]
     goal: Formula
+
+
+def rename(formula: Formula, names: Mapping[str, str]) -> Formula:
+    """The formula with constants renamed (a goal's thing not seen yet becomes its
+    placeholder); variables and unnamed constants are kept."""
+    if isinstance(formula, Atom):
+        return Atom(formula.predicate, tuple(names.get(a, a) for a in formula.args))
+    if isinstance(formula, Equals):
+        return Equals(names.get(formula.left, formula.left),
+                      names.get(formula.right, formula.right))
+    if isinstance(formula, Not):
+        return Not(rename(formula.arg, names))
+    if isinstance(formula, And):
+        return And(tuple(rename(p, names) for p in formula.parts))
+    if isinstance(formula, Exists):
+        return Exists(formula.variables, rename(formula.body, names))
+    raise TypeError(f"not a formula: {formula!r}")

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 from llmdp.envs.scienceworld.families import FAMILIES
 from llmdp.envs.scienceworld.items import slug
 from llmdp.envs.scienceworld.world_goal import KINDS
-from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not, Problem
+from llmdp.pddl.model import Atom, Problem, rename
 
 if TYPE_CHECKING:
     from llmdp.envs.scienceworld.world import ScienceWorldModel
@@ -121,22 +121,6 @@ def _placeholders(b: Builder, world: ScienceWorldModel, sample: Mapping[str, str
         else:
             b.objects.setdefault(place, "room")
             b.add("hidden-in-room", placeholder, place)
-
-
-def rename(formula: Formula, names: Mapping[str, str]) -> Formula:
-    """The formula with constants renamed (a thing not seen yet is its placeholder)."""
-    if isinstance(formula, Atom):
-        return Atom(formula.predicate, tuple(names.get(a, a) for a in formula.args))
-    if isinstance(formula, Equals):
-        return Equals(names.get(formula.left, formula.left),
-                      names.get(formula.right, formula.right))
-    if isinstance(formula, Not):
-        return Not(rename(formula.arg, names))
-    if isinstance(formula, And):
-        return And(tuple(rename(p, names) for p in formula.parts))
-    if isinstance(formula, Exists):
-        return Exists(formula.variables, rename(formula.body, names))
-    raise TypeError(f"not a formula: {formula!r}")
 
 
 def problem_for(world: ScienceWorldModel, sample: Mapping[str, str],

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 from llmdp.envs.tw_cooking.domain import COOKS, CUTS, MAX_COUNT, RAW, UNCUT
 from llmdp.envs.tw_cooking.house_map import DIRECTIONS, OPPOSITE, frontier_name, is_frontier
-from llmdp.pddl.model import And, Atom, Equals, Exists, Formula, Not, Problem
+from llmdp.pddl.model import Atom, Problem, rename
 
 if TYPE_CHECKING:
     from llmdp.envs.tw_cooking.world import KitchenWorld
@@ -151,22 +151,6 @@ class _Builder:
             self.add("recipe-item", name, f"p{j}")
             self.add("wants-cut", name, cut)
             self.add("wants-cooked", name, cooked)
-
-
-def rename(formula: Formula, names: Mapping[str, str]) -> Formula:
-    """The formula with constants renamed (a food not seen yet is its placeholder)."""
-    if isinstance(formula, Atom):
-        return Atom(formula.predicate, tuple(names.get(a, a) for a in formula.args))
-    if isinstance(formula, Equals):
-        return Equals(names.get(formula.left, formula.left), names.get(formula.right,
-                                                                       formula.right))
-    if isinstance(formula, Not):
-        return Not(rename(formula.arg, names))
-    if isinstance(formula, And):
-        return And(tuple(rename(p, names) for p in formula.parts))
-    if isinstance(formula, Exists):
-        return Exists(formula.variables, rename(formula.body, names))
-    raise TypeError(f"not a formula: {formula!r}")
 
 
 def problem_for(world: KitchenWorld, sample: Mapping[str, str],
