@@ -15,7 +15,7 @@ from functools import cache
 from importlib import resources
 from pathlib import Path
 
-from llmdp.baselines.react_format import THINK_PREFIX, THINK_REPLY
+from llmdp.baselines.react_format import example_messages
 from llmdp.errors import DataError
 
 FILE_NAME = "react_examples.json"
@@ -35,15 +35,7 @@ class Example:
     turns: tuple[tuple[str, str, str], ...]  # (kind, text, observation): "think" or "act"
 
     def messages(self) -> list[dict[str, str]]:
-        out = [{"role": "user", "content": self.opening}]
-        for kind, text, observation in self.turns:
-            if kind == "think":
-                out += [{"role": "assistant", "content": f"> {THINK_PREFIX}{text}"},
-                        {"role": "user", "content": THINK_REPLY}]
-            else:
-                out += [{"role": "assistant", "content": f"> {text}"},
-                        {"role": "user", "content": observation}]
-        return out
+        return example_messages(self.opening, self.turns)
 
 
 def examples_path() -> Path:
