@@ -19,3 +19,20 @@ def test_bench_eval_prints_its_table_and_the_summary_line(tmp_path: Path) -> Non
     last = out.strip().splitlines()[-1]
     assert re.fullmatch(r"eval overhead=\d+\.\d{3} speedup=\d+\.\d{3} peak_rss_mb=\d+", last)
     assert not list(tmp_path.iterdir())  # its runs live in a temporary folder, not here
+
+
+def test_a_replay_that_does_not_win_every_game_is_timed_not_a_failure(tmp_path) -> None:
+    import subprocess
+    import sys
+
+    import pytest
+
+    from llmdp.bench.eval import _run
+
+    not_won = [sys.executable, "-c", "import sys; sys.exit(1)", "replay"]
+    wall, _ = _run(not_won, tmp_path)  # a gold path past the step limit: exit 1, a result
+    assert wall >= 0
+    with pytest.raises(subprocess.CalledProcessError):
+        _run([sys.executable, "-c", "import sys; sys.exit(2)", "replay"], tmp_path)
+    with pytest.raises(subprocess.CalledProcessError):
+        _run([sys.executable, "-c", "import sys; sys.exit(1)", "eval"], tmp_path)

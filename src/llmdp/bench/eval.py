@@ -39,7 +39,11 @@ def _run(cmd: list[str], translations: Path) -> tuple[float, float]:
     """
     env = {**os.environ, "LLMDP_TRANSLATIONS": str(translations)}
     start = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env)
+    done = subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL, env=env)
+    # a replay whose walkthroughs do not all win (a gold path past the step limit) exits 1:
+    # that is a result, timed like any other; anything else is a failure
+    if done.returncode not in ((0, 1) if "replay" in cmd else (0,)):
+        raise subprocess.CalledProcessError(done.returncode, cmd)
     wall = time.perf_counter() - start
     peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     return wall, peak_kb / 1024
