@@ -68,3 +68,16 @@ class Family:
     known_slots: Callable[[str, Mapping[str, str]], dict[str, str]] = _no_slots
     #: what its W starts as (`world.state[name]`)
     start_state: Callable[[], Any] = dict
+
+
+def shipped_json(file_name: str, file_format: str | None = None) -> dict:
+    """A family's shipped knowledge file (``data/<file_name>``); ValueError if it does not
+    declare ``file_format`` (when one is given)."""
+    from importlib import resources
+    from json import loads
+
+    path = resources.files("llmdp.envs.scienceworld").joinpath("data", file_name)
+    data = loads(path.read_text(encoding="utf-8"))
+    if file_format is not None and data.get("format") != file_format:
+        raise ValueError(f"{path}: not the {file_format} file")
+    return data

@@ -15,11 +15,9 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 from functools import cache
-from importlib import resources
-from json import loads
 from typing import TYPE_CHECKING
 
-from llmdp.envs.scienceworld.families.base import Family
+from llmdp.envs.scienceworld.families.base import Family, shipped_json
 from llmdp.envs.scienceworld.families.circuit_domain import PART
 from llmdp.envs.scienceworld.items import slug
 from llmdp.envs.scienceworld.observe import Kind, kind_of
@@ -40,8 +38,7 @@ _DROPPED = re.compile(r"You move the (?P<name>.+?) to the (?P<room>.+?)\.$")
 @cache
 def knowledge() -> dict:
     """The shipped knowledge of the circuit tasks (`data/circuit.json`, with its evidence)."""
-    path = resources.files("llmdp.envs.scienceworld").joinpath("data", "circuit.json")
-    return loads(path.read_text(encoding="utf-8"))
+    return shipped_json("circuit.json")
 
 
 def sources(kind: str | None) -> dict[str, dict]:

@@ -8,10 +8,9 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from functools import cache
-from importlib import resources
-from json import loads
 from typing import TYPE_CHECKING
 
+from llmdp.envs.scienceworld.families.base import shipped_json
 from llmdp.envs.scienceworld.families.grow_domain import STAGES
 from llmdp.envs.scienceworld.items import Item
 from llmdp.envs.scienceworld.observe import Kind, kind_of
@@ -29,11 +28,7 @@ NOT_FRUIT = ("flower", "pollen", "bee", "seed")
 @cache
 def knowledge() -> dict:
     """The shipped knowledge (`data/grow.json`, with its source)."""
-    path = resources.files("llmdp.envs.scienceworld").joinpath("data", "grow.json")
-    data = loads(path.read_text(encoding="utf-8"))
-    if data.get("format") != "llmdp-scienceworld-grow-knowledge":
-        raise ValueError(f"{path}: not the grow family's knowledge file")
-    return data
+    return shipped_json("grow.json", "llmdp-scienceworld-grow-knowledge")
 
 
 @dataclass

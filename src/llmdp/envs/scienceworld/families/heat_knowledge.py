@@ -7,8 +7,8 @@ offline it is this file."""
 from __future__ import annotations
 
 from functools import cache
-from importlib import resources
-from json import loads
+
+from llmdp.envs.scienceworld.families.base import shipped_json
 
 STATES = ("solid", "liquid", "gas")
 _PREFIX = {"liquid ": "liquid", "solid ": "solid", "gaseous ": "gas"}
@@ -18,11 +18,7 @@ _FIRE = " (on fire)"
 @cache
 def knowledge() -> dict:
     """The shipped knowledge (`data/heat.json`)."""
-    path = resources.files("llmdp.envs.scienceworld").joinpath("data", "heat.json")
-    data = loads(path.read_text(encoding="utf-8"))
-    if data.get("format") != "llmdp-scienceworld-heat-knowledge":
-        raise ValueError(f"{path}: not the heat family's knowledge file")
-    return data
+    return shipped_json("heat.json", "llmdp-scienceworld-heat-knowledge")
 
 
 def forms(substance: str) -> dict[str, str]:

@@ -15,12 +15,11 @@ the liquid trap). Anything else: keep experimenting (heat a solid, cool a liquid
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from functools import cache
-from importlib import resources
 from typing import TYPE_CHECKING
 
+from llmdp.envs.scienceworld.families.base import shipped_json
 from llmdp.envs.scienceworld.items import slug
 
 if TYPE_CHECKING:
@@ -33,9 +32,7 @@ MELT_TASKS = ("2-2", "2-3")
 @cache
 def knowledge() -> dict:
     """The family's knowledge (data/thermo_knowledge.json: learned from train answers)."""
-    text = resources.files("llmdp.envs.scienceworld").joinpath(
-        "data", "thermo_knowledge.json").read_text(encoding="utf-8")
-    return json.loads(text)
+    return shipped_json("thermo_knowledge.json")
 
 
 @dataclass
