@@ -29,3 +29,20 @@ def test_no_calls_leave_the_record_without_any() -> None:
     episode.add_calls(step, [])
     assert step.llm_calls is None and "llm_calls" not in step.to_dict()
     assert episode.llm_tokens == 0
+
+
+def test_an_episode_keeps_the_best_score_it_reached_beside_the_last() -> None:
+    from llmdp.envs.contract import Step
+
+    def step(n: int, info: dict) -> Step:
+        return Step("", False, False, (), n, {"max_score": 100, **info})
+
+    episode = Episode()
+    for n, info in enumerate([{"score": 40}, {"score": 75}, {"score": 20}], 1):
+        episode.record_step(step(n, info))
+    assert (episode.steps, episode.score, episode.best_score) == (3, 20.0, 75.0)
+    episode.record_step(step(4, {"score": -100, "best_score": 90}))  # the game says its best
+    assert (episode.score, episode.best_score) == (-100.0, 90.0)
+    unscored = Episode()
+    unscored.record_step(Step("", False, False, (), 1, {}))
+    assert unscored.score is None and unscored.best_score is None

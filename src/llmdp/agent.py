@@ -105,7 +105,7 @@ class LLMDPAgent:
             action = plan.pop(0)
             command = self.environment.to_command(action, world, position.admissible)
             step = env.step(command)
-            episode.steps, episode.score = step.steps, step.score
+            episode.record_step(step)
             position.admissible = step.admissible
             record.action, record.pddl_action = command, str(action)
             record.observation = step.observation

@@ -14,11 +14,14 @@ import hashlib
 import json
 from dataclasses import dataclass, field, fields
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 from llmdp.errors import LLMDPError
 from llmdp.files import read_plain_file
 from llmdp.redact import scrub
+
+if TYPE_CHECKING:
+    from llmdp.envs.contract import Step
 
 TRACE_VERSION = 2
 
@@ -198,6 +201,7 @@ class Episode:
     planner_calls: int = 0
     planner_s: float = 0.0
     score: float | None = None  # the game's score at the end (0-100), if it keeps one
+    best_score: float | None = None  # the highest it reached in the episode (TALES's measure)
     trace: list[Record] = field(default_factory=list)
     reasoning_tokens: int = 0  # part of completion_tokens
     goal_repairs: int = 0  # invalid goals sent back to the LLM with the validator's message
@@ -205,6 +209,12 @@ class Episode:
     @property
     def llm_tokens(self) -> int:
         return self.prompt_tokens + self.completion_tokens
+
+    def record_step(self, step: Step) -> None:
+        """The step's count and score, and the best score reached so far."""
+        self.steps, self.score = step.steps, step.score
+        best = [v for v in (self.best_score, step.best_score, step.score) if v is not None]
+        self.best_score = max(best) if best else None
 
     def trace_dicts(self) -> list[dict[str, Any]]:
         """The trace as the JSON objects of its file."""

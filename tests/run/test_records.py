@@ -97,6 +97,7 @@ GOOD = {"game": "g", "task_type": "put", "success": True, "steps": 3}
     {"planner_s": float("nan")}, {"steps": 10**400}, {"llm_tokens": 10**400},
     {"prompt_tokens": 10**13}, {"wall_s": 1.7e308}, {"planner_s": 1e10}, {"seed": 10**400},
     {"score": "100"}, {"score": True}, {"score": float("nan")}, {"score": 1e308},
+    {"best_score": "100"}, {"best_score": False}, {"best_score": 101},
 ], ids=lambda change: "-".join(f"{k}={v!r}" for k, v in change.items()))
 def test_a_field_of_the_wrong_type_or_range_is_no_record(change: dict) -> None:
     assert checked_result(GOOD) is not None

@@ -99,3 +99,15 @@ def test_the_mean_score_is_over_the_episodes_that_report_one() -> None:
     assert mean_scores(results, ["1-1", "4-1", "5-1"]) == {
         "1-1": 75.0, "4-1": -100.0, "5-1": None, "overall": 16.67}
     assert mean_scores([result("put", None)], ["put"]) is None
+
+
+def test_the_best_score_reached_is_averaged_beside_the_final_one() -> None:
+    from llmdp.run.records import EpisodeResult
+    from llmdp.run.summary import mean_scores
+
+    failed = EpisodeResult(game="a", task_type="1-1", success=False, steps=9, score=-100,
+                           best_score=50)
+    won = EpisodeResult(game="b", task_type="1-1", success=True, steps=9, score=100,
+                        best_score=100)
+    assert mean_scores([failed, won], ["1-1"]) == {"1-1": 0.0, "overall": 0.0}
+    assert mean_scores([failed, won], ["1-1"], "best_score") == {"1-1": 75.0, "overall": 75.0}

@@ -277,7 +277,7 @@ class _Episode:
 
     def _act(self, answer: Answer, raw: str) -> bool:
         step = self.env.step(answer.text)
-        self.episode.steps, self.episode.score = step.steps, step.score
+        self.episode.record_step(step)
         self.episode.trace.append(ReactStep(
             step=step.steps, action=answer.text, observation=step.observation,
             thought="\n".join(self.thoughts) or None, llm_calls=self.calls,

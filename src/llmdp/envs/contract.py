@@ -77,6 +77,14 @@ class Step:
         return score_percent(self.info)
 
     @property
+    def best_score(self) -> float | None:
+        """The highest score the episode reached so far (TALES reports it), as a percentage;
+        the score itself for a game that does not say (its best is then the running maximum
+        `Episode.record_step` keeps)."""
+        best = self.info.get("best_score", self.info.get("score"))
+        return score_percent({**self.info, "score": best})
+
+    @property
     def no_effect(self) -> bool:
         """The command did not apply (ALFWorld's "Nothing happens.")."""
         return bool(self.info.get("no_effect"))

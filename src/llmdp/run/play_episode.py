@@ -64,7 +64,7 @@ def play_episode(agent: Agent, environment: Environment, game: Game,
         prompt_tokens=episode.prompt_tokens, completion_tokens=episode.completion_tokens,
         reasoning_tokens=episode.reasoning_tokens, goal_repairs=episode.goal_repairs,
         planner_calls=episode.planner_calls, planner_s=round(episode.planner_s, 4),
-        wall_s=wall, error=episode.error, score=episode.score,
+        wall_s=wall, error=episode.error, score=episode.score, best_score=episode.best_score,
     )
     trace = list(episode.trace)
     if trace and isinstance(trace[0], EpisodeStart):

@@ -46,6 +46,8 @@ class EpisodeResult:
     extra: dict = field(default_factory=dict)
     #: The game's score at the end, out of 100 (null for games that keep no score).
     score: float | None = None
+    #: The highest score it reached in the episode (TALES's measure), out of 100.
+    best_score: float | None = None
 
     def __post_init__(self) -> None:
         # The reason quotes LLM answers and game text, and is shown in the run's tables.
@@ -87,9 +89,7 @@ def checked_result(data: Any) -> EpisodeResult | None:
         return None
     if type(get("seed", 1)) is not int or abs(get("seed", 1)) > MAX_COUNT:
         return None
-    score = get("score")
-    if score is not None and (isinstance(score, bool) or not isinstance(score, int | float)
-                              or not math.isfinite(score) or abs(score) > 100):
+    if not all(_is_score(get(k)) for k in ("score", "best_score")):
         return None
     for k in _SECONDS:
         value = get(k, 0.0)
@@ -99,6 +99,12 @@ def checked_result(data: Any) -> EpisodeResult | None:
             return None
     shown = {k: printable(data[k], lines=False) for k in _SHOWN if isinstance(data.get(k), str)}
     return EpisodeResult.from_dict(scrub({**data, **shown}))
+
+
+def _is_score(value: Any) -> bool:
+    """None (a game without a score) or a finite number in -100..100."""
+    return value is None or (not isinstance(value, bool) and isinstance(value, int | float)
+                             and math.isfinite(value) and abs(value) <= 100)
 
 
 @dataclass(frozen=True)

@@ -73,6 +73,7 @@ def run_summary(run: Run, task_types: Sequence[str],
         "success": figures.success,
         "steps": figures.steps,
         "score": mean_scores(results, task_types),
+        "best_score": mean_scores(results, task_types, "best_score"),
         **(by_group if groups else {}),
         "tokens": {"total": figures.tokens, **token_counts(results),
                    "per_episode": figures.tokens_per_episode},
@@ -88,15 +89,16 @@ def run_summary(run: Run, task_types: Sequence[str],
     }
 
 
-def mean_scores(results: Sequence[EpisodeResult],
-                task_types: Sequence[str]) -> dict[str, float | None] | None:
-    """The mean final game score per task type and overall, over the episodes that report
-    one; None when no episode does (an environment without a score)."""
-    scored = [r for r in results if r.score is not None]
+def mean_scores(results: Sequence[EpisodeResult], task_types: Sequence[str],
+                key: str = "score") -> dict[str, float | None] | None:
+    """The mean final game score (``key="best_score"``: the best reached) per task type and
+    overall, over the episodes that report one; None when no episode does (an environment
+    without a score)."""
+    scored = [(r.task_type, getattr(r, key)) for r in results if getattr(r, key) is not None]
     if not scored:
         return None
-    columns = {c: [r.score for r in scored if r.task_type == c] for c in task_types}
-    columns[OVERALL] = [r.score for r in scored]
+    columns = {c: [v for t, v in scored if t == c] for c in task_types}
+    columns[OVERALL] = [v for _, v in scored]
     return {c: (round(statistics.fmean(v), 2) if v else None)  # type: ignore[arg-type]
             for c, v in columns.items()}
 

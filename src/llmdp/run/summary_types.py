@@ -107,6 +107,8 @@ class Summary:
     goal_repairs: int = 0  # invalid goals sent back to the LLM once
     cost: dict[str, Any] | None = None  # at the prices given (--price-in/--price-out)
     groups: dict[str, GroupFigures] | None = None  # for an environment with column groups
+    #: the mean best score reached per task type and overall (TALES's measure), if scored
+    best_score: dict[str, float | None] | None = None
 
     @property
     def overall(self) -> TaskFigures:
@@ -136,6 +138,7 @@ class Summary:
             "success": {t: f.success for t, f in tasks},
             "steps": {t: f.steps for t, f in tasks},
             "score": {t: f.score for t, f in tasks} if self.scored else None,
+            "best_score": self.best_score,
             **({"groups": {label: g.to_dict() for label, g in self.groups.items()}}
                if self.groups is not None else {}),
             "tokens": {"total": self.tokens.total, "prompt": self.tokens.prompt,
@@ -174,7 +177,8 @@ class Summary:
                 wall_s=WallTimes(wall["run"], wall["episodes"], wall["planner"]),
                 provenance=data["provenance"], config=dict(data["config"]),
                 scored=scores is not None, goal_repairs=data.get("goal_repairs", 0),
-                cost=data.get("cost"), groups=_groups(data.get("groups")))
+                cost=data.get("cost"), groups=_groups(data.get("groups")),
+                best_score=data.get("best_score"))
         except (KeyError, TypeError) as exc:
             raise DataError(f"a summary lacks {exc} or has the wrong shape: re-run `llmdp eval` "
                             "on its run folder to write it again") from None
