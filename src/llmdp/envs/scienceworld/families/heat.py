@@ -17,11 +17,11 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from llmdp.envs.scienceworld.families import heat_knowledge as kn
+from llmdp.envs.scienceworld.families import tap
 from llmdp.envs.scienceworld.families.base import Family
 from llmdp.envs.scienceworld.families.heat_domain import PART
 from llmdp.envs.scienceworld.families.heat_observe import (
     NAME,
-    TAP,
     Heat,
     active,
     closed_here,
@@ -131,11 +131,10 @@ def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str
     if items:
         return consts
     if kn.from_tap(s):
-        b.objects[TAP] = "thing"
-        b.add("tap-water", TAP)
-        b.add("task-substance", TAP)
-        b.add("liquid", TAP)
-        return [TAP]
+        water = tap.water_facts(b)
+        b.add("task-substance", water)
+        b.add("liquid", water)
+        return [water]
     ph = f"{slug(s)}_h1"
     _hide(b, world, ph, "substance")
     form = kn.state_of(s, s) or "solid"
@@ -204,10 +203,8 @@ def _missing_devices(b: Builder, world: ScienceWorldModel, usable: set[str],
         for predicate in ("heat-safe", "vessel", "container", "is-open", "movable",
                           "contents-known"):
             b.add(predicate, "metal_pot_h1")
-    if "sink" not in usable and TAP in subs:
-        _hide(b, world, "sink_h1", "sink")
-        for predicate in ("runs-water", "container", "is-open"):
-            b.add(predicate, "sink_h1")
+    if "sink" not in usable and tap.TAP in subs:
+        tap.hide_sink(b, world)
     if "cooler" not in usable:
         _hide(b, world, "freezer_h1", "freezer")
         for predicate in ("cooler", "takes", "is-open"):
@@ -283,16 +280,12 @@ def _heat_on(world: ScienceWorldModel, action: Action) -> str:
     return f"activate {_name(world, action.args[0])}"
 
 
-def _fill(world: ScienceWorldModel, action: Action) -> str:
-    return f"activate {_name(world, action.args[2])}"
-
-
 SPELLINGS = {**{name: _wait for name in WAIT_EVENT},
              **{f"pour-{a}-{b}": _pour for a in ("in-room", "held") for b in ("in-room", "held")},
              **{f"{verb}-{kind}{tail}": _place for verb in ("put", "move")
                 for kind in ("heat", "cool") for tail in ("", "-from")
                 if not (verb == "put" and tail)},
-             "look-in": _look_in, "heat-on": _heat_on, "fill": _fill}
+             "look-in": _look_in, "heat-on": _heat_on}  # ``fill``: `tap`
 
 FAMILY = Family(NAME, part=PART, goals={task: _writer(e) for task, e in EVENTS.items()},
                 facts=facts, relevant=relevant, observe=observe, spellings=SPELLINGS,

@@ -9,8 +9,8 @@ as ``wait`` (or ``look at`` the container to see whether a non-final change happ
 `heat`), each adds the event the goal asks for (``melted``, ``boiled``, ``frozen``,
 ``changed``) once the substance was focused. A container heated in the oven or the furnace
 (``scalds``) is far hotter than what it holds and keeps heating it in the freezer (``hot``): the
-substance is poured into another vessel first. Water comes from a sink (``fill``, sent as
-``activate sink``): a pot in a working sink fills with the tap's water (``tap-water``).
+substance is poured into another vessel first. Water comes from a sink (`tap`'s ``fill``, shared:
+a pot in a working sink fills with the tap's water; ``vessel`` is `tap`'s too).
 """
 
 from __future__ import annotations
@@ -23,14 +23,12 @@ T, R = "thing", "room"
 SIGNATURES: dict[str, tuple[str, ...]] = {
     "task-substance": (T,), "solid": (T,), "liquid": (T,), "gas": (T,),
     "melted": (T,), "boiled": (T,), "frozen": (T,), "changed": (T,),
-    "heater": (T,), "scalds": (T,), "cooler": (T,), "heat-safe": (T,), "vessel": (T,),
-    "melts-in": (T, T), "boils-in": (T, T), "hot": (T,), "runs-water": (T,), "tap-water": (T,),
-    "takes": (T,),
+    "heater": (T,), "scalds": (T,), "cooler": (T,), "heat-safe": (T,),
+    "melts-in": (T, T), "boils-in": (T, T), "hot": (T,), "takes": (T,),
 }
 GOAL_PREDICATES = ("task-substance", "melted", "boiled", "frozen", "changed")
 
-C, S, D, K, W, C2, HERE = (("?c", T), ("?s", T), ("?d", T), ("?k", T), ("?w", T), ("?c2", T),
-                           ("?r", R))
+C, S, D, C2, HERE = ("?c", T), ("?s", T), ("?d", T), ("?c2", T), ("?r", R)
 _SUBSTANCE = ("task-substance ?s", "focused ?s", "inside ?s ?c", "inside ?c ?d", "active ?d")
 
 
@@ -103,12 +101,5 @@ def _heat_on() -> tuple[Schema, ...]:
                         "inside ?s ?c", "task-substance ?s"), add=lits("active ?d")),)
 
 
-def _fill() -> tuple[Schema, ...]:
-    return (Schema("fill", (W, C, K, HERE),
-                   lits("at ?r", "in-room ?k ?r", "runs-water ?k", "inside ?c ?k", "vessel ?c",
-                        "tap-water ?w", "not contained ?w"),
-                   add=lits("inside ?w ?c", "in-room ?w ?r", "contained ?w", "active ?k")),)
-
-
-PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_placing(), *_heat_on(), *_fill()),
+PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_placing(), *_heat_on()),
                   GOAL_PREDICATES)

@@ -1,13 +1,14 @@
 """What the heat tasks need that the game never prints, learned from its answers on train
 variations (`data/heat.json`, with the evidence): which substances are liquid at room
 temperature, which printed names are one substance (ice, water, steam), which devices change
-which substance, where the pot, the sinks and the blast furnace are. The LLM's part of LLM-DP;
-offline it is this file."""
+which substance, where the pot and the blast furnace are (sinks, vessels and the tap's water
+are `tap`'s, shared). The LLM's part of LLM-DP; offline it is this file."""
 
 from __future__ import annotations
 
 from functools import cache
 
+from llmdp.envs.scienceworld.families import tap
 from llmdp.envs.scienceworld.families.base import shipped_json
 
 STATES = ("solid", "liquid", "gas")
@@ -59,20 +60,11 @@ def is_cooler(name: str) -> bool:
     return name in knowledge()["coolers"]
 
 
-def is_sink(name: str) -> bool:
-    return name in knowledge()["sinks"]
-
-
-def from_tap(substance: str) -> bool:
-    return substance in knowledge()["tap"]
+is_sink, from_tap, is_vessel = tap.is_sink, tap.from_tap, tap.is_vessel  # shared (`tap`)
 
 
 def is_heat_safe(name: str) -> bool:
     return name in knowledge()["heat_safe"]
-
-
-def is_vessel(name: str) -> bool:
-    return name in knowledge()["vessels"]
 
 
 def is_cool_vessel(name: str) -> bool:

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from llmdp.envs.scienceworld.families import heat_knowledge as kn
+from llmdp.envs.scienceworld.families import tap
 from llmdp.envs.scienceworld.items import Item
 from llmdp.envs.scienceworld.observe import Kind, kind_of, parse_entry
 
@@ -18,7 +19,6 @@ if TYPE_CHECKING:
 
 NAME = "heat"
 TASKS = ("1-1", "1-2", "1-3", "1-4")
-TAP = "tap_water"
 #: (state before, state after) -> the events the change is
 CHANGES = {("solid", "liquid"): ("melted",), ("liquid", "solid"): ("frozen",),
            ("liquid", "gas"): ("boiled",), ("solid", "gas"): ("boiled",),
@@ -129,18 +129,6 @@ def _track(world: ScienceWorldModel, st: Heat) -> bool:
     return True
 
 
-def _fill(world: ScienceWorldModel, action: Action) -> bool:
-    """The sink ran into the pot: the tap's water is in it."""
-    pot, sink = world.items.get(action.args[1]), world.items.get(action.args[2])
-    if pot is None or sink is None:
-        return False
-    sink.active = True
-    if not any(is_substance(world, i) for i in world.items.descendants(pot.const)):
-        const = world.items._new_const("water", {})
-        world.items.by_const[const] = Item(const, "water", pot.room, pot.const, substance=True)
-    return True
-
-
 def _pour(world: ScienceWorldModel, st: Heat, action: Action) -> bool:
     target = world.items.get(action.args[1])
     if target is None:
@@ -238,7 +226,7 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         if (item := world.items.get(action.args[0])) is not None:
             item.active = True
     elif action.name == "fill" and kind is Kind.ACTIVATED:
-        news = _fill(world, action)
+        news = tap.filled(world, action, lambda i: is_substance(world, i))
     elif action.name.startswith("pour") and kind is Kind.POURED:
         news = _pour(world, st, action)
     elif action.name.startswith("focus") and kind is Kind.FOCUS:
