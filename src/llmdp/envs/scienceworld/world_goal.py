@@ -65,10 +65,22 @@ class GoalNeeds:
                    focuses)
 
     def alias(self, world: ScienceWorldModel, const: str) -> str | None:
-        """The seen thing a goal constant names, or None while it is unseen. Where the task
-        sentence says which room the thing is around, only a thing of that name seen there
-        is it (a shovel outside is a decoy when the task's is in the workshop); once chosen,
-        it stays chosen wherever it is carried."""
+        """The seen thing a goal constant names, else what a family makes stand for it while
+        it is unseen (`Family.stand_ins`: the tap's water, which is made, not found), else None
+        (a placeholder is looked for)."""
+        seen = self._seen(world, const)
+        if seen is not None:
+            return seen
+        from llmdp.envs.scienceworld.families import FAMILIES
+
+        return next((s for family in FAMILIES
+                     if (s := family.stand_ins(world).get(const)) is not None), None)
+
+    def _seen(self, world: ScienceWorldModel, const: str) -> str | None:
+        """The seen thing a goal constant names. Where the task sentence says which room the
+        thing is around, only a thing of that name seen there is it (a shovel outside is a
+        decoy when the task's is in the workshop); once chosen, it stays chosen wherever it is
+        carried."""
         chosen = world.aliases.get(const)
         if chosen is not None and world.items.get(chosen) is not None:
             return chosen

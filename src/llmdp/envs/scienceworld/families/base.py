@@ -40,6 +40,10 @@ def _no_hints(world: ScienceWorldModel) -> dict[str, str]:
     return {}
 
 
+def _no_stand_ins(world: ScienceWorldModel) -> dict[str, str]:
+    return {}
+
+
 def _no_news(world: ScienceWorldModel, action: Action, command: str, text: str) -> bool:
     return False
 
@@ -66,6 +70,9 @@ class Family:
     #: (task id, the sentence's slots) -> slots its sentence leaves unsaid but knowledge
     #: gives (the room its things are in on every train variation); the sentence's win
     known_slots: Callable[[str, Mapping[str, str]], dict[str, str]] = _no_slots
+    #: goal constant -> the constant that stands for it while it is unseen and is no
+    #: placeholder to look for: it is made, not found (the tap's water, `tap.TAP`)
+    stand_ins: Callable[[ScienceWorldModel], dict[str, str]] = _no_stand_ins
     #: what its W starts as (`world.state[name]`)
     start_state: Callable[[], Any] = dict
 

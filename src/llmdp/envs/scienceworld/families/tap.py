@@ -123,8 +123,8 @@ def water_facts(b: Builder) -> str:
 
 
 def sink_facts(b: Builder, world: ScienceWorldModel) -> bool:
-    """``runs-water`` for the working sinks in the problem, ``vessel`` for its vessels; True if
-    a working sink is among them."""
+    """``runs-water`` for the working sinks in the problem, ``vessel`` for its vessels that hold
+    nothing (a cup of orange juice would mix); True if a working sink is among them."""
     broken, found = state(world).broken, False
     for item in world.items:
         if item.const not in b.objects:
@@ -132,7 +132,8 @@ def sink_facts(b: Builder, world: ScienceWorldModel) -> bool:
         if is_sink(item.name) and item.const not in broken:
             b.add("runs-water", item.const)
             found = True
-        if is_vessel(item.name):
+        if is_vessel(item.name) and item.contents_seen \
+                and not world.items.descendants(item.const):
             b.add("vessel", item.const)
     return found
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from llmdp.envs.scienceworld.domain_core import DomainPart
+from llmdp.envs.scienceworld.families import tap
 from llmdp.envs.scienceworld.families.base import Family
 from llmdp.envs.scienceworld.families.thermo_w import MELT_TASKS, Thermo, knowledge
 from llmdp.envs.scienceworld.items import slug
@@ -138,10 +139,46 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
                 b.add("container", const)
                 b.add("is-open", const)
     _experiment_facts(b, world, w)
+    if names_of(world, w.subject) == tap.TAP:
+        _tap_facts(b, world)
     above, below = _boxes(world.task.slots)
     for side, box in (("above", above), ("below", below)):
         if w.decision in (None, side):  # before the decision either box; then the right one
             b.add("box-for", names_of(world, w.subject), names_of(world, box))
+
+
+def _from_tap(world: ScienceWorldModel) -> bool:
+    """2-2's substance is one the game has only from a sink (water)."""
+    return world.task.task_id == "2-2" and tap.from_tap(world.task.slots.get("substance", ""))
+
+
+def stand_ins(world: ScienceWorldModel) -> dict[str, str]:
+    """Water no one has seen is the tap's (`tap.TAP`): filled into a vessel at a sink."""
+    return {state_of(world).subject: tap.TAP} if _from_tap(world) else {}
+
+
+def _tap_facts(b: Builder, world: ScienceWorldModel) -> None:
+    """The tap's water is liquid and comes from a working sink (seen, else hidden where
+    knowledge puts sinks) into an empty vessel (a seen one, or the metal pot to find)."""
+    tap.water_facts(b)
+    b.atoms.discard(Atom("movable", (tap.TAP,)))
+    if not tap.sink_facts(b, world):
+        tap.hide_sink(b, world)
+    for const in b.objects:
+        if world.items.get(const) is None and _class(const) == "metal_pot":
+            b.add("vessel", const)
+
+
+def _water_bound(world: ScienceWorldModel, action: Action, text: str) -> bool:
+    """A fill ran the sink into the vessel: the water in it is the task's (wherever the sink
+    is: the kitchen's may be broken), so the goal's constant names it from now on."""
+    if action.name != "fill" or kind_of(text.strip()) is not Kind.ACTIVATED:
+        return False
+    water = [i for i in world.items.descendants(action.args[1]) if tap.is_tap_water(i.name)]
+    if not water:
+        return False
+    world.aliases[state_of(world).subject] = water[0].const
+    return True
 
 
 def names_of(world: ScienceWorldModel, const: str) -> str:
@@ -185,7 +222,17 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
     task = world.task.task_id
     if task == "2-1":
         return item.name == "thermometer"
-    return task in MELT_TASKS and item.name in TOOLS
+    if task in MELT_TASKS and item.name in TOOLS:
+        return True
+    if not _from_tap(world) or names_of(world, state_of(world).subject) != tap.TAP:
+        return False
+    return tap.is_sink(item.name) or _empty_vessel(world, item)
+
+
+def _empty_vessel(world: ScienceWorldModel, item: Item) -> bool:
+    """A vessel holding nothing (a cup of orange juice would mix with the water)."""
+    return tap.is_vessel(item.name) and item.contents_seen and \
+        not world.items.descendants(item.const)
 
 
 def room_hints(world: ScienceWorldModel) -> dict[str, str]:
@@ -198,6 +245,8 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     if world.task.task_id not in ("2-1", *MELT_TASKS):
         return False
     w = state_of(world)
+    if _water_bound(world, action, text):
+        return True
     if action.name.startswith("measure"):
         t = temperature(text)
         if t is not None:
@@ -260,5 +309,4 @@ SPELLINGS = {
 
 FAMILY = Family(NAME, part=PART, goals={"2-1": write_2_1, "2-2": write_melt, "2-3": write_melt},
                 facts=facts, relevant=relevant, observe=observe, spellings=SPELLINGS,
-                room_hints=room_hints,
-                start_state=Thermo)
+                room_hints=room_hints, stand_ins=stand_ins, start_state=Thermo)

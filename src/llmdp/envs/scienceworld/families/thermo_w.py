@@ -5,7 +5,8 @@ A reading is ``use thermometer on X``'s answer. In 2-3 the name carries the stat
 unknown substance C`` stops matching once it melts: "No known action matches", no tick), so a
 reading gives the temperature and the state at once. In 2-2 the bare name (``chocolate``) may
 match every state, so the state is probed with the other state's name (``liquid chocolate``):
-a failed probe says "still the start state" at that tick, and the bare reading follows.
+a failed probe says "still the start state" at that tick, and the bare reading follows; a
+substance the game names anew in each state (water, ice: knowledge) needs no probe.
 
 Decisions (only certain ones): solid at t > T: the melting point is above T. Liquid at t < T
 when first read (before any cooling) or after melting while heated: below T. A liquid cooled
@@ -83,14 +84,23 @@ class Thermo:
 
     # ----- names -----
 
+    def names(self) -> dict[str, str]:
+        """State -> the game's own name of the substance in it, where each state has one
+        (water, ice): the name alone then says the state, no probe is needed."""
+        return dict(knowledge().get("names", {}).get(self.base, {})) if self.task == "2-2" \
+            else {}
+
     def name_in(self, state: str) -> str:
         if self.task == "2-3":
             return f"{state} {self.base}"
+        named = self.names()
+        if state in named:
+            return named[state]
         return self.base if state == self.default else f"{state} {self.base}"
 
     def measure_name(self) -> str:
         """The name the next reading is spelled with (a probe in 2-2 when one is due)."""
-        if self.task == "2-2" and self.probed is None and self.probe_due():
+        if self.task == "2-2" and self.probed is None and not self.names() and self.probe_due():
             return self.name_in(other(self.state_now))
         return self.name_in(self.state_now)
 
@@ -136,7 +146,7 @@ class Thermo:
         if self.task == "2-1":
             return None
         for state in STATES:
-            if spelled == f"{state} {self.base}":
+            if spelled == f"{state} {self.base}" or self.names().get(state) == spelled:
                 return state
         return self.probed  # 2-2's bare name: known only after a failed probe this tick
 
