@@ -167,3 +167,23 @@ def test_in_the_bathroom_the_prompt_picks_the_water_in_the_pot_not_the_toilets()
     measure = Action("measure", ("thermometer", water, "bathroom"))
     w.update(measure, "use thermometer on water", prompt)
     assert to_command(w, measure) == "1"
+
+
+def test_frozen_to_ice_and_printed_anew_it_is_still_the_task_water_and_stays_noted() -> None:
+    w = world("-10.0")
+    water = filled(w)
+    w.update(Action("focus-second", (water, "thermometer", "kitchen")), "focus on water",
+             "You focus on the water.")
+    w.update(Action("pick-up-from", ("metal_pot", "sink", "kitchen")), "pick up metal pot",
+             "You move the metal pot to the inventory.")
+    w.update(Action("open", ("freezer", "kitchen")), "open freezer", "The freezer is now open.")
+    w.update(Action("put", ("metal_pot", "freezer", "kitchen")), "move metal pot to freezer",
+             "You move the metal pot to the freezer.")
+    frozen = KITCHEN.replace("a freezer. The freezer door is closed. ", "a freezer. The freezer "
+                             "door is open. In the freezer is: a metal pot (containing a "
+                             "substance called ice).")
+    w.observe(frozen)  # a look around: the water's item is printed as ice
+    ice = w.goal_name("water")
+    assert ice != tap.TAP and w.items.get(ice).name == "ice"
+    init = {(a.predicate, *a.args) for a in w.to_problem(w.needs, {}).init}
+    assert ("noted", ice) in init and ("tap-water", tap.TAP) not in init

@@ -153,8 +153,16 @@ def _from_tap(world: ScienceWorldModel) -> bool:
 
 
 def stand_ins(world: ScienceWorldModel) -> dict[str, str]:
-    """Water no one has seen is the tap's (`tap.TAP`): filled into a vessel at a sink."""
-    return {state_of(world).subject: tap.TAP} if _from_tap(world) else {}
+    """Water no one has seen is the tap's (`tap.TAP`): filled into a vessel at a sink; once
+    filled, what the vessel holds under any of its names (``ice`` once it froze)."""
+    if not _from_tap(world):
+        return {}
+    w = state_of(world)
+    if w.vessel is None:
+        return {w.subject: tap.TAP}
+    names = set(w.names().values()) | {w.base}
+    inside = [i for i in world.items.descendants(w.vessel) if i.name in names]
+    return {w.subject: inside[0].const} if inside else {}
 
 
 def _tap_facts(b: Builder, world: ScienceWorldModel) -> None:
@@ -177,7 +185,8 @@ def _water_bound(world: ScienceWorldModel, action: Action, text: str) -> bool:
     water = [i for i in world.items.descendants(action.args[1]) if tap.is_tap_water(i.name)]
     if not water:
         return False
-    world.aliases[state_of(world).subject] = water[0].const
+    w = state_of(world)
+    world.aliases[w.subject], w.vessel = water[0].const, action.args[1]
     return True
 
 
@@ -189,7 +198,7 @@ def names_of(world: ScienceWorldModel, const: str) -> str:
 def _experiment_facts(b: Builder, world: ScienceWorldModel, w: Thermo) -> None:
     x = names_of(world, w.subject)
     b.add("answer-by-box" if w.task == "2-1" else "answer-by-focus", x)
-    if x in world.focused or w.subject in world.focused:
+    if x in world.focused or w.subject in world.focused or w.noted:
         b.add("noted", x)
     if w.decision is not None:
         if w.task == "2-1":
@@ -247,6 +256,8 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     w = state_of(world)
     if _water_bound(world, action, text):
         return True
+    if action.name.startswith("focus-second") and kind_of(text.strip()) is Kind.FOCUS:
+        w.noted = True  # for good: a renamed substance (ice) is not focused again
     if action.name.startswith("measure"):
         t = temperature(text)
         if t is not None:

@@ -63,6 +63,8 @@ class Thermo:
     ready: bool = False
     fresh: bool = False  # the last step was a reading
     fresh_pair: bool = False  # ... and the one before it too
+    noted: bool = False  # the game confirmed the focus on it (renamed since or not)
+    vessel: str | None = None  # 2-2 tap water: the vessel it was filled into
 
     def setup(self, world: ScienceWorldModel) -> Thermo:
         if self.ready:
