@@ -70,10 +70,12 @@ def test_a_broken_sink_runs_no_water() -> None:
                     "The sink appears broken, and can't be activated or deactivated.")
     assert "sink" in tap.state(w).broken
     b = Builder()
-    b.objects.update({"sink": "thing", "metal_pot": "thing", "tin_cup": "thing"})
+    b.objects.update({"sink": "thing", "metal_pot": "thing", "tin_cup": "thing",
+                      "glass_cup": "thing"})
     assert not tap.sink_facts(b, w)
     assert ("runs-water", "sink") not in {(a.predicate, *a.args) for a in b.atoms}
-    assert ("vessel", "tin_cup") in {(a.predicate, *a.args) for a in b.atoms}
+    vessels = {a.args[0] for a in b.atoms if a.predicate == "vessel"}
+    assert vessels == {"metal_pot", "tin_cup"}  # not the glass cup of orange juice
 
 
 def test_the_water_to_come_and_a_placeholder_sink() -> None:

@@ -132,10 +132,15 @@ def sink_facts(b: Builder, world: ScienceWorldModel) -> bool:
         if is_sink(item.name) and item.const not in broken:
             b.add("runs-water", item.const)
             found = True
-        if is_vessel(item.name) and item.contents_seen \
-                and not world.items.descendants(item.const):
+        if empty_vessel(world, item):
             b.add("vessel", item.const)
     return found
+
+
+def empty_vessel(world: ScienceWorldModel, item: Item) -> bool:
+    """A vessel seen holding nothing (a cup of orange juice would mix with the water)."""
+    return is_vessel(item.name) and item.contents_seen and \
+        not world.items.descendants(item.const)
 
 
 def hide_sink(b: Builder, world: ScienceWorldModel) -> None:

@@ -9,7 +9,9 @@ agent replans: either the readings decide (W asserts ``box-for`` only for the ri
 ``decided``), or the next experiment is planned: a solid heated in the metal pot on the stove or
 in the oven, a liquid cooled in the freezer (``wait`` then a reading). Before the decision both
 boxes are ``box-for`` (the plan walks to either), and nothing but ``decided`` lets a plan reach
-the goal: a box is focused (or filled) only when the readings decided.
+the goal: a box is focused (or filled) only when the readings decided. 2-2's water is the
+tap's (`tap`): unseen, it is `tap.TAP` (made, not found: ``fill`` an empty vessel at a sink),
+then the water in that vessel, whatever it is printed as (``ice`` once frozen).
 """
 
 from __future__ import annotations
@@ -166,8 +168,8 @@ def stand_ins(world: ScienceWorldModel) -> dict[str, str]:
 
 
 def _tap_facts(b: Builder, world: ScienceWorldModel) -> None:
-    """The tap's water is liquid and comes from a working sink (seen, else hidden where
-    knowledge puts sinks) into an empty vessel (a seen one, or the metal pot to find)."""
+    """The tap's water comes from a working sink (seen, else hidden where knowledge puts
+    sinks) into an empty vessel (a seen one, or the metal pot to find); poured, not carried."""
     tap.water_facts(b)
     b.atoms.discard(Atom("movable", (tap.TAP,)))
     if not tap.sink_facts(b, world):
@@ -235,13 +237,7 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
         return True
     if not _from_tap(world) or names_of(world, state_of(world).subject) != tap.TAP:
         return False
-    return tap.is_sink(item.name) or _empty_vessel(world, item)
-
-
-def _empty_vessel(world: ScienceWorldModel, item: Item) -> bool:
-    """A vessel holding nothing (a cup of orange juice would mix with the water)."""
-    return tap.is_vessel(item.name) and item.contents_seen and \
-        not world.items.descendants(item.const)
+    return tap.is_sink(item.name) or tap.empty_vessel(world, item)
 
 
 def room_hints(world: ScienceWorldModel) -> dict[str, str]:
