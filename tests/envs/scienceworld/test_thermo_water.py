@@ -187,3 +187,50 @@ def test_frozen_to_ice_and_printed_anew_it_is_still_the_task_water_and_stays_not
     assert ice != tap.TAP and w.items.get(ice).name == "ice"
     init = {(a.predicate, *a.args) for a in w.to_problem(w.needs, {}).init}
     assert ("noted", ice) in init and ("tap-water", tap.TAP) not in init
+
+
+BATHROOM = """This room is called the bathroom. In it, you see: 
+\tthe agent
+\ta substance called air
+\ta bathtub, which is turned off. In the bathtub is: nothing.
+\ta drawing
+\ta glass cup (containing nothing)
+\ta sink, which is turned off. In the sink is: nothing.
+\ta toilet. In the toilet is: A drain, which is closed, a substance called water.
+You also see:
+\tA door to the kitchen (that is open)"""
+
+
+def test_a_broken_kitchen_sink_sends_the_vessel_to_the_bathrooms(planners) -> None:
+    w = world()
+    w.update(Action("move-from", ("glass_cup", "table", "sink", "kitchen")),
+             "move glass cup to sink", "You move the glass cup to the sink.")
+    fill = Action("fill", (tap.TAP, "glass_cup", "sink", "kitchen"))
+    assert w.update(fill, "activate sink",
+                    "The sink appears broken, and can't be activated or deactivated.")
+    for plan in plans(planners, w):
+        fills = [a for a in plan if a.name == "fill"]
+        assert fills and fills[0].args[2] == tap.SINK and fills[0].args[3] == "bathroom"
+    w.update(Action("open-door", ("kitchen", "bathroom")), "open door to bathroom",
+             "The door is now open.")
+    w.update(Action("pick-up-from", ("glass_cup", "sink", "kitchen")), "pick up glass cup",
+             "You move the glass cup to the inventory.")
+    w.update(Action("go", ("kitchen", "bathroom")), "go to bathroom", "You move to the bathroom.")
+    w.update(Action("look-around", ("bathroom",)), "look around", BATHROOM)
+    assert w.goal_name("water") == tap.TAP  # the toilet's water is no vessel's
+    for plan in plans(planners, w):  # a glass cup (the one carried, or the bathroom's) in
+        names = [a.name for a in plan]  # the bathroom's sink, then the fill there
+        assert names[0] in ("put", "move") and plan[0].args[1] == "sink_2", plan
+        assert names[1] == "fill" and plan[1].args[2] == "sink_2", plan
+    w.update(Action("put", ("glass_cup", "sink_2", "bathroom")), "move glass cup to sink",
+             "You move the glass cup to the sink.")
+    bathroom_fill = Action("fill", (tap.TAP, "glass_cup", "sink_2", "bathroom"))
+    assert w.update(bathroom_fill, "activate sink", "The sink is now activated.")
+    water = w.goal_name("water")
+    assert water != tap.TAP and w.items.get(water).parent == "glass_cup"
+    focus = Action("focus-second", (water, "thermometer", "bathroom"))
+    prompt = ("Ambiguous request: Please enter the number for the action you intended (or blank "
+              "to cancel):\n0:\tfocus on water (in toilet, in bathroom)\n1:\tfocus on water (in "
+              "glass cup, in sink, in bathroom)")
+    w.update(focus, "focus on water", prompt)
+    assert to_command(w, focus) == "1"
