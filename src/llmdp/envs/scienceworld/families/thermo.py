@@ -9,7 +9,9 @@ agent replans: either the readings decide (W asserts ``box-for`` only for the ri
 ``decided``), or the next experiment is planned: a solid heated in the metal pot on the stove or
 in the oven, a liquid cooled in the freezer (``wait`` then a reading). Before the decision both
 boxes are ``box-for`` (the plan walks to either), and nothing but ``decided`` lets a plan reach
-the goal: a box is focused (or filled) only when the readings decided.
+the goal: a box is focused (or filled) only when the readings decided. 2-2's water is the
+tap's (`tap`): unseen, it is `tap.TAP` (made, not found: ``fill`` an empty vessel at a sink),
+then the water in that vessel, whatever it is printed as (``ice`` once frozen).
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from llmdp.envs.scienceworld.domain_core import DomainPart
+from llmdp.envs.scienceworld.families import tap
 from llmdp.envs.scienceworld.families.base import Family
 from llmdp.envs.scienceworld.families.thermo_w import MELT_TASKS, Thermo, knowledge
 from llmdp.envs.scienceworld.items import slug
@@ -138,10 +141,55 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
                 b.add("container", const)
                 b.add("is-open", const)
     _experiment_facts(b, world, w)
+    if names_of(world, w.subject) == tap.TAP:
+        _tap_facts(b, world)
     above, below = _boxes(world.task.slots)
     for side, box in (("above", above), ("below", below)):
         if w.decision in (None, side):  # before the decision either box; then the right one
             b.add("box-for", names_of(world, w.subject), names_of(world, box))
+
+
+def _from_tap(world: ScienceWorldModel) -> bool:
+    """2-2's substance is one the game has only from a sink (water)."""
+    return world.task.task_id == "2-2" and tap.from_tap(world.task.slots.get("substance", ""))
+
+
+def stand_ins(world: ScienceWorldModel) -> dict[str, str]:
+    """Water no one has seen is the tap's (`tap.TAP`): filled into a vessel at a sink; once
+    filled, what the vessel holds under any of its names (``ice`` once it froze)."""
+    if not _from_tap(world):
+        return {}
+    w = state_of(world)
+    if w.vessel is None:
+        return {w.subject: tap.TAP}
+    names = set(w.names().values()) | {w.base}
+    inside = [i for i in world.items.descendants(w.vessel) if i.name in names]
+    return {w.subject: inside[0].const} if inside else {}
+
+
+def _tap_facts(b: Builder, world: ScienceWorldModel) -> None:
+    """The tap's water comes from a working sink (seen, else hidden where knowledge puts
+    sinks) into an empty vessel (a seen one, or the metal pot to find); poured, not carried."""
+    tap.water_facts(b)
+    b.atoms.discard(Atom("movable", (tap.TAP,)))
+    if not tap.sink_facts(b, world):
+        tap.hide_sink(b, world)
+    for const in b.objects:
+        if world.items.get(const) is None and _class(const) == "metal_pot":
+            b.add("vessel", const)
+
+
+def _water_bound(world: ScienceWorldModel, action: Action, text: str) -> bool:
+    """A fill ran the sink into the vessel: the water in it is the task's (wherever the sink
+    is: the kitchen's may be broken), so the goal's constant names it from now on."""
+    if action.name != "fill" or kind_of(text.strip()) is not Kind.ACTIVATED:
+        return False
+    water = [i for i in world.items.descendants(action.args[1]) if tap.is_tap_water(i.name)]
+    if not water:
+        return False
+    w = state_of(world)
+    world.aliases[w.subject], w.vessel = water[0].const, action.args[1]
+    return True
 
 
 def names_of(world: ScienceWorldModel, const: str) -> str:
@@ -152,7 +200,7 @@ def names_of(world: ScienceWorldModel, const: str) -> str:
 def _experiment_facts(b: Builder, world: ScienceWorldModel, w: Thermo) -> None:
     x = names_of(world, w.subject)
     b.add("answer-by-box" if w.task == "2-1" else "answer-by-focus", x)
-    if x in world.focused or w.subject in world.focused:
+    if x in world.focused or w.subject in world.focused or w.noted:
         b.add("noted", x)
     if w.decision is not None:
         if w.task == "2-1":
@@ -185,7 +233,11 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
     task = world.task.task_id
     if task == "2-1":
         return item.name == "thermometer"
-    return task in MELT_TASKS and item.name in TOOLS
+    if task in MELT_TASKS and item.name in TOOLS:
+        return True
+    if not _from_tap(world) or names_of(world, state_of(world).subject) != tap.TAP:
+        return False
+    return tap.is_sink(item.name) or tap.empty_vessel(world, item)
 
 
 def room_hints(world: ScienceWorldModel) -> dict[str, str]:
@@ -198,6 +250,10 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     if world.task.task_id not in ("2-1", *MELT_TASKS):
         return False
     w = state_of(world)
+    if _water_bound(world, action, text):
+        return True
+    if action.name.startswith("focus-second") and kind_of(text.strip()) is Kind.FOCUS:
+        w.noted = True  # for good: a renamed substance (ice) is not focused again
     if action.name.startswith("measure"):
         t = temperature(text)
         if t is not None:
@@ -260,5 +316,4 @@ SPELLINGS = {
 
 FAMILY = Family(NAME, part=PART, goals={"2-1": write_2_1, "2-2": write_melt, "2-3": write_melt},
                 facts=facts, relevant=relevant, observe=observe, spellings=SPELLINGS,
-                room_hints=room_hints,
-                start_state=Thermo)
+                room_hints=room_hints, stand_ins=stand_ins, start_state=Thermo)
