@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import TYPE_CHECKING
 
+from llmdp.envs.scienceworld.families import circuit_water as water
 from llmdp.envs.scienceworld.families.base import Family, shipped_json
 from llmdp.envs.scienceworld.families.circuit_domain import PART
 from llmdp.envs.scienceworld.items import slug
@@ -72,6 +73,8 @@ def _power_goal(slots: dict[str, str]) -> str:
 def _test_goal(slots: dict[str, str]) -> str:
     x = slug(printed(slots["thing"]))
     yes, no = slug(f"{slots['conductive']} box"), slug(f"{slots['nonconductive']} box")
+    if water.asks_water("3-3", slots):  # the tap's water: no constant names it
+        return water.goal(yes, no)
     return (f"(:goal (and (focused {x}) (box-if-conductive {x} {yes}) "
             f"(box-if-nonconductive {x} {no}) "
             f"(exists (?b - thing) (and (right-box {x} ?b) (boxed {x} ?b)))))")
@@ -106,7 +109,7 @@ def _is_bulb(world: ScienceWorldModel, item: Item) -> bool:
 
 
 def relevant(world: ScienceWorldModel, item: Item) -> bool:
-    return _is_source(world, item) or _is_bulb(world, item)
+    return _is_source(world, item) or _is_bulb(world, item) or water.relevant(world, item)
 
 
 def _hide_like(b: Builder, world: ScienceWorldModel, kit: str, anchors: list[str]) -> None:
@@ -193,21 +196,26 @@ def _power_facts(b: Builder, world: ScienceWorldModel) -> None:
 
 def _test_facts(b: Builder, world: ScienceWorldModel) -> None:
     slots, name, state = world.task.slots, _names(world), _state(world)
-    x = name(slug(slots["subject"]))
+    if water.asks_water(world.task.task_id, slots):
+        subjects = water.facts(b, world)
+    else:
+        subjects = [name(slug(slots["subject"]))]
+        b.add("test-subject", subjects[0])
     boxes = {name(slug(f"{slots[s]} box")): s for s in ("conductive", "nonconductive")}
-    b.add("test-subject", x)
     for box, outcome in boxes.items():
-        b.add(f"box-if-{outcome}", x, box)
         b.atoms.discard(Atom("container", (box,)))  # no put before the test: see the domain
         right = state.conductive is not None and (outcome == "conductive") == state.conductive
-        if right:
-            b.add("right-box", x, box)
-        else:
+        if not right:
             b.atoms.discard(Atom("answer-box", (box,)))
+        for x in subjects:
+            b.add(f"box-if-{outcome}", x, box)
+            if right:
+                b.add("right-box", x, box)
     if state.conductive is not None:
-        b.add("tested", x)
+        for x in subjects:
+            b.add("tested", x)
     bulbs = [i.const for i in world.items if i.const in b.objects and _is_bulb(world, i)
-             and i.const != x]
+             and i.const not in subjects]
     for bulb in bulbs:
         b.add("test-bulb", bulb)
     if not bulbs:
@@ -243,6 +251,7 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
 
 _LINK_OF = {"wire-first": "half", "wire-second": "both", "wire-bulb": "bulb",
             "wire-subject": "subject", "close-circuit": "closed"}
+_REACH = ("-held", "-carried")
 
 
 def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -> bool:
@@ -251,7 +260,8 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     state, text = _state(world), text.strip()
     news = _disconnect(world, state, text)
     kind = kind_of(text)
-    link = _LINK_OF.get(action.name.removesuffix("-held"))
+    link = _LINK_OF.get(next((action.name.removesuffix(r) for r in _REACH
+                              if action.name.endswith(r)), action.name))
     if link and kind is Kind.CONNECTED:
         args = action.args[:-1]
         if link == "both":
@@ -259,7 +269,8 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         state.links.add((link, *args))
     elif action.name == "activate-generator" and kind in (Kind.ACTIVATED, Kind.ALREADY):
         state.activated.add(action.args[0])
-    elif action.name == "pick-up-source" and kind is Kind.MOVED:
+    elif action.name in ("pick-up-source", "take-subject", "take-subject-from") and \
+            kind is Kind.MOVED:  # the vessel carries the water in it (`items.move`)
         world.items.move(action.args[0], None, None)
     elif action.name.startswith("drop") and _DROPPED.match(text):
         item = world.items.get(action.args[0])
@@ -304,9 +315,13 @@ _TEMPLATES = {
     "close-circuit": "connect {0} to {1} cathode",
     "test-conductive": "look around", "test-nonconductive": "look around",
 }
-_HELD = ("wire-first", "wire-second", "wire-subject", "close-circuit")  # also "-held"
+_HELD = ("wire-first", "wire-second", "wire-bulb", "wire-subject", "close-circuit")  # "-held"
+_CARRIED = ("wire-bulb", "wire-subject", "close-circuit")  # "-carried": in a carried vessel
 SPELLINGS = {**{name: _spell(t) for name, t in _TEMPLATES.items()},
-             **{f"{name}-held": _spell(_TEMPLATES[name]) for name in _HELD}}
+             **{f"{name}-held": _spell(_TEMPLATES[name]) for name in _HELD},
+             **{f"{name}-carried": _spell(_TEMPLATES[name]) for name in _CARRIED},
+             "take-subject": _spell("pick up {0}"), "take-subject-from": _spell("pick up {0}"),
+             "focus-carried": _spell("focus on {0}")}
 
 FAMILY = Family(NAME, part=PART,
                 goals={"3-1": _power_goal, "3-2": _power_goal, "3-3": _test_goal,

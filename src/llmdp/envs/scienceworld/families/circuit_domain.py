@@ -16,6 +16,10 @@ its outcome asks for as the right one and as an answer box, so a plan reaches th
 through the test; W asserts ``right-box`` only once the bulb was seen, and until then the boxes
 are no answer boxes and no containers (`circuit.facts`), so no step puts the subject in a box
 before the test.
+
+Water (3-3's test variations) is the tap's (`tap`: ``fill``), in a vessel: the vessel is
+carried with it (``take-subject``), the water is focused and wired in the carried vessel
+(``focus-carried``, ``-carried``) and goes in the box in it (the core's ``put-carrier-answer``).
 """
 
 from __future__ import annotations
@@ -32,18 +36,24 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     "test-subject": (T,), "test-bulb": (T,), "bulb-wired": (T, T, T),
     "subject-wired": (T, T, T), "circuit-closed": (T, T, T), "box-if-conductive": (T, T),
     "box-if-nonconductive": (T, T), "right-box": (T, T), "tested": (T,),
+    "subject-carried": (T,),
 }
 GOAL_PREDICATES = ("powered-by", "renewable", "nonrenewable", "right-box",
-                   "box-if-conductive", "box-if-nonconductive", "tested")
+                   "box-if-conductive", "box-if-nonconductive", "tested", "test-subject")
 
 S, D, X, L, B, G, P, HERE = (("?s", T), ("?d", T), ("?x", T), ("?l", T), ("?b", T), ("?g", T),
                              ("?p", T), ("?r", R))
 
 
-def _both_reaches(name: str, var: str, params, pre: tuple[str, ...], add: tuple[str, ...]):
-    """The schema with ``var`` in the room (``name``) or carried (``name-held``)."""
+def _both_reaches(name: str, var: str, params, pre: tuple[str, ...], add: tuple[str, ...],
+                  vessel: bool = False):
+    """The schema with ``var`` in the room (``name``) or carried (``name-held``); a subject
+    also in a carried vessel (``name-carried``: the tap's water in a cup)."""
+    reaches = [("", f"in-room {var} ?r"), ("-held", f"held {var}")]
+    if vessel:
+        reaches.append(("-carried", f"subject-carried {var}"))
     return tuple(Schema(name + suffix, params, lits(*pre, reach), add=lits(*add))
-                 for suffix, reach in (("", f"in-room {var} ?r"), ("-held", f"held {var}")))
+                 for suffix, reach in reaches)
 
 
 def _sources() -> tuple[Schema, ...]:
@@ -89,18 +99,42 @@ def _testing() -> tuple[Schema, ...]:
             lits(*bulb, "circuit-closed ?x ?s ?l", f"box-if-{outcome} ?x ?b", "not tested ?x"),
             add=lits("tested ?x", "right-box ?x ?b", "answer-box ?b")))
     return (
-        Schema("wire-bulb", args,
-               lits(*bulb, "test-subject ?x", "focused ?x", "power-source ?s", "source-ready ?s",
-                    "in-room ?s ?r", "not bulb-wired ?x ?s ?l"),
-               add=lits("bulb-wired ?x ?s ?l")),
+        # with the subject at hand: no plan wires the bulb and then walks off to fetch it
+        *_both_reaches("wire-bulb", "?x", args,
+                       (*bulb, "test-subject ?x", "focused ?x", "power-source ?s",
+                        "source-ready ?s", "in-room ?s ?r", "not bulb-wired ?x ?s ?l"),
+                       ("bulb-wired ?x ?s ?l",), vessel=True),
         *_both_reaches("wire-subject", "?x", args,
                        (*bulb, "bulb-wired ?x ?s ?l", "not subject-wired ?x ?s ?l"),
-                       ("subject-wired ?x ?s ?l",)),
+                       ("subject-wired ?x ?s ?l",), vessel=True),
         *_both_reaches("close-circuit", "?x", args,
                        ("at ?r", "in-room ?s ?r", "subject-wired ?x ?s ?l",
-                        "not circuit-closed ?x ?s ?l"), ("circuit-closed ?x ?s ?l",)),
+                        "not circuit-closed ?x ?s ?l"), ("circuit-closed ?x ?s ?l",),
+                       vessel=True),
         *tests,
     )
 
 
-PART = DomainPart(SIGNATURES, (*_sources(), *_powering(), *_testing()), GOAL_PREDICATES)
+def _vessels() -> tuple[Schema, ...]:
+    """A liquid subject is reached through its vessel: picking the vessel up (off a holder, or
+    off the floor) carries the subject too (``subject-carried``; the core's ``pick-up`` leaves
+    what a thing holds where it was), and it is focused and wired only so. The world asserts no
+    ``held``, ``in-room`` or ``movable`` for a seen one, so no step moves the liquid itself
+    (the game refuses: "You can't pick up a liquid directly") and no plan leaves it behind to
+    look for the kit first; the core's ``put-carrier-answer`` puts the vessel in the box."""
+    c, o = ("?c", T), ("?o", T)
+    reach = ("at ?r", "in-room ?c ?r", "movable ?c", "test-subject ?x", "inside ?x ?c")
+    carried = ("held ?c", "subject-carried ?x", "carried-by ?x ?c")
+    return (
+        Schema("take-subject-from", (c, X, o, HERE),
+               lits(*reach, "inside ?c ?o", "is-open ?o"), add=lits(*carried),
+               delete=lits("in-room ?c ?r", "in-room ?x ?r", "inside ?c ?o", "contained ?c")),
+        Schema("take-subject", (c, X, HERE), lits(*reach, "not contained ?c"),
+               add=lits(*carried), delete=lits("in-room ?c ?r", "in-room ?x ?r")),
+        Schema("focus-carried", (X,), lits("may-focus", "subject-carried ?x", "not focused ?x"),
+               add=lits("focused ?x")),
+    )
+
+
+PART = DomainPart(SIGNATURES, (*_sources(), *_powering(), *_testing(), *_vessels()),
+                  GOAL_PREDICATES)
