@@ -315,8 +315,8 @@ _TEMPLATES = {
     "close-circuit": "connect {0} to {1} cathode",
     "test-conductive": "look around", "test-nonconductive": "look around",
 }
-_HELD = ("wire-first", "wire-second", "wire-bulb", "wire-subject", "close-circuit")  # "-held"
-_CARRIED = ("wire-bulb", "wire-subject", "close-circuit")  # "-carried": in a carried vessel
+_HELD = ("wire-first", "wire-second", "wire-subject", "close-circuit")  # also "-held"
+_CARRIED = ("wire-subject", "close-circuit")  # also "-carried" (in a carried vessel)
 SPELLINGS = {**{name: _spell(t) for name, t in _TEMPLATES.items()},
              **{f"{name}-held": _spell(_TEMPLATES[name]) for name in _HELD},
              **{f"{name}-carried": _spell(_TEMPLATES[name]) for name in _CARRIED},

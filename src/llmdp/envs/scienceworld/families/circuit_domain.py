@@ -99,11 +99,10 @@ def _testing() -> tuple[Schema, ...]:
             lits(*bulb, "circuit-closed ?x ?s ?l", f"box-if-{outcome} ?x ?b", "not tested ?x"),
             add=lits("tested ?x", "right-box ?x ?b", "answer-box ?b")))
     return (
-        # with the subject at hand: no plan wires the bulb and then walks off to fetch it
-        *_both_reaches("wire-bulb", "?x", args,
-                       (*bulb, "test-subject ?x", "focused ?x", "power-source ?s",
-                        "source-ready ?s", "in-room ?s ?r", "not bulb-wired ?x ?s ?l"),
-                       ("bulb-wired ?x ?s ?l",), vessel=True),
+        Schema("wire-bulb", args,
+               lits(*bulb, "test-subject ?x", "focused ?x", "power-source ?s", "source-ready ?s",
+                    "in-room ?s ?r", "not bulb-wired ?x ?s ?l"),
+               add=lits("bulb-wired ?x ?s ?l")),
         *_both_reaches("wire-subject", "?x", args,
                        (*bulb, "bulb-wired ?x ?s ?l", "not subject-wired ?x ?s ?l"),
                        ("subject-wired ?x ?s ?l",), vessel=True),
