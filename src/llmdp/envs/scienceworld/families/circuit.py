@@ -272,6 +272,8 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     elif action.name in ("pick-up-source", "take-subject", "take-subject-from") and \
             kind is Kind.MOVED:  # the vessel carries the water in it (`items.move`)
         world.items.move(action.args[0], None, None)
+    elif action.name == "put-carrier-answer" and kind is Kind.MOVED:
+        water.boxed(world, action)
     elif action.name.startswith("drop") and _DROPPED.match(text):
         item = world.items.get(action.args[0])
         if item is not None and world.house.here:

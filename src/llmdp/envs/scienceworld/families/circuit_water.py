@@ -26,6 +26,7 @@ if TYPE_CHECKING:
     from llmdp.envs.scienceworld.items import Item
     from llmdp.envs.scienceworld.problem import Builder
     from llmdp.envs.scienceworld.world import ScienceWorldModel
+    from llmdp.pddl.model import Action
 
 VESSEL = "vessel_h1"
 
@@ -52,10 +53,19 @@ def _in_vessel(world: ScienceWorldModel, item: Item) -> bool:
 
 
 def subjects(world: ScienceWorldModel) -> list[Item]:
-    """The water W is sure is the task's: in a vessel; once one was focused, that one."""
-    found = [i for i in world.items if _in_vessel(world, i)]
-    focused = [i for i in found if i.const in world.focused]
-    return focused or found
+    """The water W is sure is the task's: in a vessel; once one was focused, that one
+    wherever it is."""
+    focused = [i for i in world.items if i.const in world.focused and tap.is_tap_water(i.name)]
+    return focused or [i for i in world.items if _in_vessel(world, i)]
+
+
+def boxed(world: ScienceWorldModel, action: Action) -> None:
+    """``put-carrier-answer`` moved the vessel into the box with the water in it (the core
+    moved the water alone)."""
+    water, vessel, box = (world.items.get(c) for c in action.args[:3])
+    if _asks(world) and water and vessel and box:
+        world.items.move(vessel.const, box.room, box.const)
+        world.items.move(water.const, box.room, vessel.const)
 
 
 def relevant(world: ScienceWorldModel, item: Item) -> bool:
