@@ -36,7 +36,7 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     "test-subject": (T,), "test-bulb": (T,), "bulb-wired": (T, T, T),
     "subject-wired": (T, T, T), "circuit-closed": (T, T, T), "box-if-conductive": (T, T),
     "box-if-nonconductive": (T, T), "right-box": (T, T), "tested": (T,),
-    "subject-carried": (T,),
+    "subject-carried": (T,), "liquid-subject": (T,),
 }
 GOAL_PREDICATES = ("powered-by", "renewable", "nonrenewable", "right-box",
                    "box-if-conductive", "box-if-nonconductive", "tested", "test-subject")
@@ -115,14 +115,15 @@ def _testing() -> tuple[Schema, ...]:
 
 
 def _vessels() -> tuple[Schema, ...]:
-    """A liquid subject is reached through its vessel: picking the vessel up (off a holder, or
-    off the floor) carries the subject too (``subject-carried``; the core's ``pick-up`` leaves
-    what a thing holds where it was), and it is focused and wired only so. The world asserts no
-    ``held``, ``in-room`` or ``movable`` for a seen one, so no step moves the liquid itself
-    (the game refuses: "You can't pick up a liquid directly") and no plan leaves it behind to
-    look for the kit first; the core's ``put-carrier-answer`` puts the vessel in the box."""
+    """A liquid subject (``liquid-subject``: the tap's water) is reached through its vessel:
+    picking the vessel up (off a holder, or off the floor) carries the subject too
+    (``subject-carried``; the core's ``pick-up`` leaves what a thing holds where it was), and it
+    is focused and wired only so. The world asserts no ``held``, ``in-room`` or ``movable`` for
+    a seen one, so no step moves the liquid itself (the game refuses: "You can't pick up a
+    liquid directly") and no plan leaves it behind to look for the kit first; the core's
+    ``put-carrier-answer`` puts the vessel in the box."""
     c, o = ("?c", T), ("?o", T)
-    reach = ("at ?r", "in-room ?c ?r", "movable ?c", "test-subject ?x", "inside ?x ?c")
+    reach = ("at ?r", "in-room ?c ?r", "movable ?c", "liquid-subject ?x", "inside ?x ?c")
     carried = ("held ?c", "subject-carried ?x", "carried-by ?x ?c")
     return (
         Schema("take-subject-from", (c, X, o, HERE),

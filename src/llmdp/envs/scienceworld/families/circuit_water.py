@@ -98,6 +98,7 @@ def facts(b: Builder, world: ScienceWorldModel) -> list[str]:
             _hide_vessel(b, world)
     for c in consts:
         b.add("test-subject", c)
+        b.add("liquid-subject", c)
     b.add("focus-in-hand")  # the core's focus waits for a thing in hand: `focus-carried` only
     return consts
 
