@@ -173,3 +173,34 @@ def test_the_knowledge_records_the_water_evidence() -> None:
     from llmdp.envs.scienceworld.families.circuit import knowledge
 
     assert "circuit_water.jsonl" in knowledge()["water"]["evidence"]
+
+
+def test_the_focus_prompt_is_answered_with_the_water_in_the_cup() -> None:
+    """In the bathroom ``focus on water`` also lists the toilet's water, never the subject."""
+    rows = [r for r in ROWS if r["script"] == "bathroom"]
+    w = _world()
+    by_command = {"open door to kitchen": Action("open-door", ("hallway", "kitchen")),
+                  "go to kitchen": Action("go", ("hallway", "kitchen")),
+                  "open door to bathroom": Action("open-door", ("kitchen", "bathroom")),
+                  "go to bathroom": Action("go", ("kitchen", "bathroom")),
+                  "look around": Action("look-around", ("bathroom",)),
+                  "move glass cup to sink": Action("move", ("glass_cup", "sink", "bathroom")),
+                  "activate sink": Action("fill", (TAP, "glass_cup", "sink", "bathroom"))}
+    for row in rows[1:8]:
+        w.update(by_command[row["command"]], row["command"], row["observation"])
+    toilet = next(i for i in w.items if i.name == "toilet")
+    ours = [i.const for i in w.items if i.name == "water" and i.parent == "glass_cup"]
+    theirs = [i.const for i in w.items if i.name == "water" and i.parent == toilet.const]
+    assert len(ours) == 1 and len(theirs) == 1
+    p = w.to_problem(w.needs, {"red_box_h1": "workshop", "green_box_h1": "workshop"})
+    assert Atom("test-subject", (ours[0],)) in p.init
+    assert Atom("test-subject", (theirs[0],)) not in p.init
+    take = Action("take-subject-from", ("glass_cup", ours[0], "sink", "bathroom"))
+    assert to_command(w, take) == rows[8]["command"]
+    w.update(take, rows[8]["command"], rows[8]["observation"])
+    focus = Action("focus-carried", (ours[0],))
+    assert to_command(w, focus) == "focus on water"
+    w.update(focus, "focus on water", rows[9]["observation"])
+    assert to_command(w, focus) == rows[10]["command"]  # the cup's option
+    w.update(focus, rows[10]["command"], rows[10]["observation"])
+    assert w.focused == {ours[0]}
