@@ -7,7 +7,8 @@ W (``world.state["circuit"]``): the connects the game confirmed, the generators 
 the test's outcome once the bulb was seen. Things the plan needs before the workshop is seen
 (a source, a bulb) are placeholders hidden where the goal's own placeholders are (the device,
 the boxes), since the kit is always found with them; an unknown outdoors is a mark hidden in
-each room never looked at.
+each room never looked at. Water, which the game has only from a tap, is tested in the vessel
+it was run into (`circuit_water`).
 """
 
 from __future__ import annotations
