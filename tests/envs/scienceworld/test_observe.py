@@ -199,3 +199,10 @@ def test_a_life_stage_with_a_trait_after_it_is_read_off_the_name() -> None:
 
     thing = parse_entry("a pea plant in the adult stage with a tall height")
     assert thing is not None and (thing.name, thing.stage) == ("pea plant", "adult")
+
+
+def test_a_plant_that_looks_unwell_keeps_its_name() -> None:
+    # the inventory printed this after a first-step pick-up (4-1 var 152, train): the game
+    # takes "focus on apple tree", not the whole line
+    thing = parse_entry("a apple tree in the adult stage (that looks unwell)")
+    assert thing is not None and (thing.name, thing.stage) == ("apple tree", "adult")

@@ -11,7 +11,7 @@ from llmdp.envs.scienceworld.goals import translate
 from llmdp.envs.scienceworld.tasks import read_task
 from llmdp.envs.scienceworld.world import ScienceWorldModel
 from llmdp.pddl.goal import parse_goal
-from llmdp.pddl.model import Action
+from llmdp.pddl.model import Action, Atom
 from llmdp.pddl.simulate import validate_plan
 
 TASK = ("Your task is to find a(n) living thing. First, focus on the thing. Then, move it to the "
@@ -48,12 +48,17 @@ def world() -> ScienceWorldModel:
     return w
 
 
-def test_w_reads_the_room_and_b_puts_the_box_beyond_the_doors() -> None:
+def test_w_reads_the_room_and_the_task_sentence_puts_the_box_in_its_room() -> None:
     w = world()
     assert w.location == "outside" and w.looked == {"outside"}
     assert w.items.get("blue_jay_egg") is not None and "agent" not in w.items.by_const
-    assert w.placeholders() == {"orange_box_h1": "orange_box"}  # the egg is a known living one
-    assert w.beliefs() == {"orange_box_h1": frozenset({"kitchen"})}  # the task says where
+    # the egg is a known living one; the box is where the sentence says, before any look
+    box = w.items.get("orange_box")
+    assert box is not None and box.room == "kitchen" and box.container
+    assert w.placeholders() == {} and "kitchen" not in w.looked
+    problem = w.to_problem(w.needs, {})
+    assert Atom("answer-box", ("orange_box",)) in problem.init
+    assert Atom("in-room", ("orange_box", "kitchen")) in problem.init
 
 
 def test_a_hinted_room_not_known_yet_is_beyond_the_rooms_never_looked_at() -> None:
@@ -116,3 +121,21 @@ def test_commands_name_things_and_answer_the_ambiguity_prompt() -> None:
               "(in outside)")
     w.update(Action("focus", ("blue_jay_egg", "outside")), "focus on blue jay egg", prompt)
     assert to_command(w, Action("focus", ("blue_jay_egg", "outside"))) == "1"
+
+
+def test_a_pick_up_answered_by_a_generic_name_keeps_the_things_name() -> None:
+    w = world()
+    w.update(Action("pick-up", ("blue_jay_egg", "outside")), "pick up blue jay egg",
+             "You move the plant to the inventory.")  # 4-1 var 152's first-step answer
+    egg = w.items.get("blue_jay_egg")
+    assert egg is not None and egg.room is None and egg.name == "blue jay egg"
+
+
+def test_the_answer_box_is_never_the_thing_it_takes() -> None:
+    task = TASK.replace("living", "non-living")
+    w = ScienceWorldModel(parse_goal(translate(task), DOMAIN), read_task(task),
+                          categories=lambda name: frozenset({"nonliving"}))
+    w.observe(f"{task}\n\n{KITCHEN}")
+    problem = w.to_problem(w.needs, {})
+    assert Atom("nonliving", ("glass_cup",)) in problem.init
+    assert Atom("nonliving", ("orange_box",)) not in problem.init  # 4-2 var 8 boxed the box

@@ -35,7 +35,9 @@ _NUMBER = r"-?\d+(?:\.\d+)?"
 _READING = re.compile(rf"currently reading a temperature of (?P<t>{_NUMBER}) degrees celsius")
 _MEASURES = re.compile(rf"the thermometer measures a temperature of (?P<t>{_NUMBER}) degrees "
                        r"celsius")
-_STAGE = re.compile(r"(?P<name>.+?) in the (?P<stage>[\w -]+?) stage(?: with .+)?$")
+#: "apple tree in the adult stage (that looks unwell)": the game's name is "apple tree"
+_STAGE = re.compile(r"(?P<name>.+?) in the (?P<stage>[\w -]+?) stage(?: with .+)?"
+                    r"(?: \(that looks [\w -]+\))?$")
 _CALLED = re.compile(r"substance called (?P<name>.+)$")
 _TITLED = re.compile(r"(?P<name>book \(.+?\)) titled .+ by .+$")  # the game's name: book (X)
 CONTAINING = "(containing "

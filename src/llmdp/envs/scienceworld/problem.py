@@ -96,8 +96,8 @@ def _things(b: Builder, world: ScienceWorldModel, sample: Mapping[str, str]) -> 
         for holder in world.items.ancestors(c)[:2]:  # in a box, or in a pot in a box
             if holder.const in boxes:
                 b.add("boxed", c, holder.const)
-        for kind in world.kinds(item) & set(KINDS):
-            b.add(kind, c)
+        for kind in world.kinds(item) & set(KINDS) if c not in boxes else ():
+            b.add(kind, c)  # an answer box is never the thing it takes (4-2's box)
 
 
 def _placeholders(b: Builder, world: ScienceWorldModel, sample: Mapping[str, str]) -> None:

@@ -87,7 +87,12 @@ class ScienceWorldModel(LookRules):
         news = False
         for part in observation.split("\n\n"):
             news = self._take("", part.strip())[1] or news
+        self._told()
         return news
+
+    def _told(self) -> None:
+        for family in FAMILIES:  # what the task sentence says of W (the box in its room)
+            family.told(self)
 
     def update(self, action: Action, command: str, observation: str) -> bool:
         """Take in a step; True only for news (a room or inventory shown that differs from
@@ -116,6 +121,7 @@ class ScienceWorldModel(LookRules):
                 news = True
         for family in FAMILIES:  # each reads its own W from the answer (all of them run)
             news = family.observe(self, action, command, observation) or news
+        self._told()
         return news
 
     def _take(self, command: str, text: str) -> tuple[Kind, bool]:
@@ -137,8 +143,10 @@ class ScienceWorldModel(LookRules):
         item = self.items.get(args[0]) if args else None
         if name in ("pick-up", "pick-up-from") and kind is Kind.MOVED and item:
             self.items.move(item.const, None, None)
-            if (moved := _MOVED.match(self._last)) and moved["to"] == "inventory":
-                item.name = moved["thing"]  # the game's referent now ("bee 0")
+            moved = _MOVED.match(self._last)
+            if moved and moved["to"] == "inventory" and set(moved["thing"].split()) & set(
+                    item.name.split()):  # the game's referent now ("bee 0"), not "plant"
+                item.name = moved["thing"]
         elif name.startswith(("put", "move")) and kind is Kind.MOVED and item:
             holder = self.items.get(args[-2])
             if holder is not None:

@@ -44,6 +44,10 @@ def _no_news(world: ScienceWorldModel, action: Action, command: str, text: str) 
     return False
 
 
+def _untold(world: ScienceWorldModel) -> None:
+    return None
+
+
 @dataclass(frozen=True)
 class Family:
     """One family of tasks (see the module's docstring)."""
@@ -66,6 +70,9 @@ class Family:
     #: (task id, the sentence's slots) -> slots its sentence leaves unsaid but knowledge
     #: gives (the room its things are in on every train variation); the sentence's win
     known_slots: Callable[[str, Mapping[str, str]], dict[str, str]] = _no_slots
+    #: what the task sentence tells W before any look (4-x's box in the room it names), run
+    #: after every observation
+    told: Callable[[ScienceWorldModel], None] = _untold
     #: what its W starts as (`world.state[name]`)
     start_state: Callable[[], Any] = dict
 

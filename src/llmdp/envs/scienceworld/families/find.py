@@ -9,7 +9,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from llmdp.envs.scienceworld.families.base import Family, GoalWriter
-from llmdp.envs.scienceworld.items import slug
+from llmdp.envs.scienceworld.items import Item, slug
 
 if TYPE_CHECKING:
     from llmdp.envs.scienceworld.problem import Builder
@@ -32,8 +32,23 @@ def _facts(b: Builder, world: ScienceWorldModel) -> None:
         b.add("focus-in-hand")
 
 
+def _told(world: ScienceWorldModel) -> None:
+    """The box is where the task sentence says ("the red box in the kitchen"; printed loose
+    there on every train variation): it is in W before that room is looked at, so no look is
+    spent on finding it. A look at the room replaces it by what the room shows."""
+    slots = world.task.slots
+    if world.task.task_id not in KINDS or "box" not in slots or "box_room" not in slots:
+        return
+    room = next((r for r in world.known_rooms() if slug(r) == slug(slots["box_room"])), None)
+    const = slug(f"{slots['box']} box")
+    if room is None or room in world.looked or world.items.get(const) is not None:
+        return
+    world.items.by_const[const] = Item(const, f"{slots['box']} box", room, container=True,
+                                       movable=False)
+
+
 FAMILY = Family("find", goals={task: _writer(kind) for task, kind in KINDS.items()},
-                facts=_facts)
+                facts=_facts, told=_told)
 
 
 #: the knowledge file's category names -> the domain's kind predicates
