@@ -139,3 +139,16 @@ def test_the_answer_box_is_never_the_thing_it_takes() -> None:
     problem = w.to_problem(w.needs, {})
     assert Atom("nonliving", ("glass_cup",)) in problem.init
     assert Atom("nonliving", ("orange_box",)) not in problem.init  # 4-2 var 8 boxed the box
+
+
+def test_an_animal_is_looked_for_outside_and_a_substance_is_never_the_thing() -> None:
+    task = TASK.replace("living thing", "animal")
+    w = ScienceWorldModel(parse_goal(translate(task), DOMAIN), read_task(task),
+                          categories=living)
+    w.observe(f"{task}\n\n{KITCHEN}")  # doors to the outside and the hallway
+    assert w.beliefs() == {"animal_h1": frozenset({"outside"})}  # not the hallway on the way
+    assert "air" in w.unmovable  # poured, not carried
+    w.update(Action("go", ("kitchen", "outside")), "go to outside", "You move to the outside.")
+    w.update(Action("look-around", ("outside",)), "look around",
+             OUTSIDE.replace("\ta blue jay egg\n", ""))
+    assert w.beliefs() == {"animal_h1": frozenset({"cupboard", "foundry", "hallway"})}  # anywhere

@@ -37,7 +37,12 @@ def _told(world: ScienceWorldModel) -> None:
     there on every train variation): it is in W before that room is looked at, so no look is
     spent on finding it. A look at the room replaces it by what the room shows."""
     slots = world.task.slots
-    if world.task.task_id not in KINDS or "box" not in slots or "box_room" not in slots:
+    if world.task.task_id not in KINDS:
+        return
+    # a substance is poured, not carried ("You can't pick up a liquid directly", 4-2 var 1's
+    # blue paint): never the thing, while a room always has things that are carried
+    world.unmovable.update(i.name for i in world.items if i.substance)
+    if "box" not in slots or "box_room" not in slots:
         return
     room = next((r for r in world.known_rooms() if slug(r) == slug(slots["box_room"])), None)
     const = slug(f"{slots['box']} box")
@@ -47,8 +52,20 @@ def _told(world: ScienceWorldModel) -> None:
                                        movable=False)
 
 
+#: where every train variation had the kind loose: animals outside (the greenhouse's bees are
+#: shut in their hive), plants in the greenhouse's pots
+_KIND_ROOMS = {"4-3": ("plant", "greenhouse"), "4-4": ("animal", "outside")}
+
+
+def _room_hints(world: ScienceWorldModel) -> dict[str, str]:
+    """The kind's room, until a look there found none of it (then anywhere unseen): no look
+    is spent in a room passed on the way (the greenhouse on the way outside)."""
+    kind, room = _KIND_ROOMS.get(world.task.task_id, ("", ""))
+    return {kind: room} if kind and room not in world.looked else {}
+
+
 FAMILY = Family("find", goals={task: _writer(kind) for task, kind in KINDS.items()},
-                facts=_facts, told=_told)
+                facts=_facts, told=_told, room_hints=_room_hints)
 
 
 #: the knowledge file's category names -> the domain's kind predicates
