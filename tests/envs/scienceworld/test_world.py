@@ -152,3 +152,21 @@ def test_an_animal_is_looked_for_outside_and_a_substance_is_never_the_thing() ->
     w.update(Action("look-around", ("outside",)), "look around",
              OUTSIDE.replace("\ta blue jay egg\n", ""))
     assert w.beliefs() == {"animal_h1": frozenset({"cupboard", "foundry", "hallway"})}  # anywhere
+
+
+ART_STUDIO = """This room is called the art studio. In it, you see: 
+\tthe agent
+\ta substance called air
+\ta large cupboard. The large cupboard door is closed. 
+\ta table. On the table is: a bowl (containing nothing).
+\ta wood cup (containing blue paint)
+You also see:
+\tA door to the hallway (that is closed)"""  # 4-2 var 1 (train)
+
+
+def test_a_mass_printed_without_an_article_is_never_the_non_living_thing() -> None:
+    task = TASK.replace("living", "non-living")
+    w = ScienceWorldModel(parse_goal(translate(task), DOMAIN), read_task(task),
+                          categories=lambda name: frozenset({"nonliving"}))
+    w.observe(f"{task}\n\n{ART_STUDIO}")
+    assert {"air", "blue paint"} <= w.unmovable and "bowl" not in w.unmovable

@@ -5,6 +5,7 @@ focus is never spent on a liquid or a fixture that cannot be carried to the box.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from typing import TYPE_CHECKING
 
@@ -15,6 +16,9 @@ if TYPE_CHECKING:
     from llmdp.envs.scienceworld.problem import Builder
     from llmdp.envs.scienceworld.world import ScienceWorldModel
 
+#: a thing counted one by one is printed with an article ("a bowl"); a mass ("blue paint",
+#: "soil") without one
+_COUNTED = re.compile(r"(?:a|an|the) ", re.IGNORECASE)
 KINDS = {"4-1": "living", "4-2": "nonliving", "4-3": "plant", "4-4": "animal"}
 
 
@@ -39,9 +43,11 @@ def _told(world: ScienceWorldModel) -> None:
     slots = world.task.slots
     if world.task.task_id not in KINDS:
         return
-    # a substance is poured, not carried ("You can't pick up a liquid directly", 4-2 var 1's
-    # blue paint): never the thing, while a room always has things that are carried
-    world.unmovable.update(i.name for i in world.items if i.substance)
+    # a substance is poured, not carried ("You can't pick up a liquid directly": 4-2 var 1's
+    # "wood cup (containing blue paint)", printed without an article): never the thing, while
+    # a room always has things that are carried
+    world.unmovable.update(i.name for i in world.items if i.substance or (
+        i.parent is not None and not _COUNTED.match(i.text)))
     if "box" not in slots or "box_room" not in slots:
         return
     room = next((r for r in world.known_rooms() if slug(r) == slug(slots["box_room"])), None)
