@@ -170,3 +170,12 @@ def test_a_mass_printed_without_an_article_is_never_the_non_living_thing() -> No
                           categories=lambda name: frozenset({"nonliving"}))
     w.observe(f"{task}\n\n{ART_STUDIO}")
     assert {"air", "blue paint"} <= w.unmovable and "bowl" not in w.unmovable
+
+
+def test_a_non_living_thing_is_looked_for_in_the_box_room_first() -> None:
+    task = TASK.replace("living", "non-living")
+    w = ScienceWorldModel(parse_goal(translate(task), DOMAIN), read_task(task),
+                          categories=lambda name: frozenset({"nonliving"} if name == "glass cup"
+                                                            else ()))
+    w.observe(f"{task}\n\n{OUTSIDE}")
+    assert w.beliefs() == {"nonliving_h1": frozenset({"kitchen"})}  # not the foundry

@@ -59,15 +59,18 @@ def _told(world: ScienceWorldModel) -> None:
 
 
 #: where every train variation had the kind loose: animals outside (the greenhouse's bees are
-#: shut in their hive), plants in the greenhouse's pots
-_KIND_ROOMS = {"4-3": ("plant", "greenhouse"), "4-4": ("animal", "outside")}
+#: shut in their hive), plants in the greenhouse's pots, non-living things in the box's room
+_KIND_ROOMS = {"4-2": ("nonliving", ""), "4-3": ("plant", "greenhouse"),
+               "4-4": ("animal", "outside")}
 
 
 def _room_hints(world: ScienceWorldModel) -> dict[str, str]:
     """The kind's room, until a look there found none of it (then anywhere unseen): no look
     is spent in a room passed on the way (the greenhouse on the way outside)."""
     kind, room = _KIND_ROOMS.get(world.task.task_id, ("", ""))
-    return {kind: room} if kind and room not in world.looked else {}
+    room = room or slug(world.task.slots.get("box_room", ""))
+    looked = {slug(r) for r in world.looked}
+    return {kind: room} if kind and room and room not in looked else {}
 
 
 FAMILY = Family("find", goals={task: _writer(kind) for task, kind in KINDS.items()},
