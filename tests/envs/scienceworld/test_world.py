@@ -179,3 +179,13 @@ def test_a_non_living_thing_is_looked_for_in_the_box_room_first() -> None:
                                                             else ()))
     w.observe(f"{task}\n\n{OUTSIDE}")
     assert w.beliefs() == {"nonliving_h1": frozenset({"kitchen"})}  # not the foundry
+
+
+def test_in_the_4_2_box_room_the_thing_is_focused_where_it_is() -> None:
+    task = TASK.replace("living", "non-living")
+    w = ScienceWorldModel(parse_goal(translate(task), DOMAIN), read_task(task),
+                          categories=lambda name: frozenset({"nonliving"}))
+    w.observe(f"{task}\n\n{KITCHEN}")
+    assert Atom("focus-in-hand", ()) not in w.to_problem(w.needs, {}).init
+    w.observe(f"{task}\n\n{OUTSIDE}")  # elsewhere: in hand first
+    assert Atom("focus-in-hand", ()) in w.to_problem(w.needs, {}).init

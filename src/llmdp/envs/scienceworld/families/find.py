@@ -1,7 +1,9 @@
 """Topic 4, find a living thing / non-living thing / plant / animal: focus on one, then put it
 in the named box. The kinds are knowledge (`knowledge`); the core's schemas do the rest. The
 thing is picked up before it is focused (the game takes a focus on a thing in hand), so the one
-focus is never spent on a liquid or a fixture that cannot be carried to the box."""
+focus is never spent on a liquid or a fixture that cannot be carried to the box; in 4-2's box
+room it is focused and moved in where it is. The box is in W where the task sentence puts it,
+and each kind is looked for in its room first (`_KIND_ROOMS`)."""
 
 from __future__ import annotations
 
@@ -31,8 +33,12 @@ def _writer(kind: str) -> GoalWriter:
 
 def _facts(b: Builder, world: ScienceWorldModel) -> None:
     """The thing is focused once it is in hand: a liquid or a fixture the game will not let
-    go of is found out before the one focus is spent on it."""
-    if world.task.task_id in KINDS:
+    go of is found out before the one focus is spent on it. In 4-2's box room a thing is
+    focused where it is and moved straight into the box (no pick-up): masses are never the
+    thing (`_told`), and every other thing a 4-2 train run picked up was carried."""
+    task = world.task.task_id
+    in_box_room = task == "4-2" and world.location == slug(world.task.slots.get("box_room", ""))
+    if task in KINDS and not in_box_room:
         b.add("focus-in-hand")
 
 
