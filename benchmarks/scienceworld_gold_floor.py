@@ -36,7 +36,7 @@ def _done(out: Path) -> dict[str, int]:
 def _table(lengths: dict[str, int]) -> str:
     by_task: dict[str, list[int]] = defaultdict(list)
     for game, n in lengths.items():
-        by_task[parse_name(game).task.task_id].append(n)
+        by_task[parse_name(game).task.id].append(n)
     rows = [f"{'task':<6} {'variations':>10} {'gold mean':>10} {'min':>5} {'max':>5}"]
     for task in sorted(by_task, key=lambda t: tuple(int(p) for p in t.split("-"))):
         ns = by_task[task]
