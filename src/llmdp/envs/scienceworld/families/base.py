@@ -48,6 +48,10 @@ def _no_news(world: ScienceWorldModel, action: Action, command: str, text: str) 
     return False
 
 
+def _untold(world: ScienceWorldModel) -> None:
+    return None
+
+
 @dataclass(frozen=True)
 class Family:
     """One family of tasks (see the module's docstring)."""
@@ -73,6 +77,9 @@ class Family:
     #: goal constant -> the constant that stands for it while it is unseen and is no
     #: placeholder to look for: it is made, not found (the tap's water, `tap.TAP`)
     stand_ins: Callable[[ScienceWorldModel], dict[str, str]] = _no_stand_ins
+    #: what the task sentence tells W before any look (4-x's box in the room it names), run
+    #: after every observation
+    told: Callable[[ScienceWorldModel], None] = _untold
     #: what its W starts as (`world.state[name]`)
     start_state: Callable[[], Any] = dict
 
