@@ -107,6 +107,14 @@ def _hide(b: Builder, world: ScienceWorldModel, const: str, what: str) -> None:
         b.add(predicate, const, where)
 
 
+def _untested(world: ScienceWorldModel, st: Heat, item: Item) -> bool:
+    """A substance knowledge does not know, under its bare name, never tried: its state is
+    unknown (not the default's guess) until the game carries it or refuses it as a liquid."""
+    s = substance(world)
+    return not kn.known(s) and item.name == s and not st.tested and \
+        item.name not in world.liquids
+
+
 def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str]:
     s = substance(world)
     items = [i for i in world.items if i.const in b.objects and is_candidate(world, i)]
@@ -120,8 +128,12 @@ def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str
         form = "liquid" if item.name in world.liquids else kn.state_of(s, item.name)
         b.add("task-substance", c)
         b.add(form, c)
-        if form != "solid":
+        if form != "solid" or _untested(world, st, item):
             b.atoms.discard(Atom("movable", (c,)))  # a liquid is poured, not moved
+        if _untested(world, st, item):
+            b.add("untested", c)  # tried first: carried if solid, refused if liquid
+        if item.parent in b.objects:  # what holds it can pour it (a paper cup of mercury)
+            b.add("vessel", item.parent)
         if item is mine:
             b.add("focused", c)
         else:
@@ -283,6 +295,13 @@ def _heat_on(world: ScienceWorldModel, action: Action) -> str:
     return f"activate {_name(world, action.args[0])}"
 
 
+def _test(world: ScienceWorldModel, action: Action) -> str:
+    s = _name(world, action.args[0])
+    if action.name.startswith("move"):
+        return f"move {s} to {_name(world, action.args[-2])}"
+    return f"pick up {s}"
+
+
 def _fill(world: ScienceWorldModel, action: Action) -> str:
     return f"activate {_name(world, action.args[2])}"
 
@@ -292,6 +311,8 @@ SPELLINGS = {**{name: _wait for name in WAIT_EVENT},
              **{f"{verb}-{kind}{tail}": _place for verb in ("put", "move")
                 for kind in ("heat", "cool") for tail in ("", "-from")
                 if not (verb == "put" and tail)},
+             **{name: _test for name in ("move-test", "move-test-from", "pick-up-test",
+                                         "pick-up-test-from")},
              "look-in": _look_in, "heat-on": _heat_on, "fill": _fill}
 
 FAMILY = Family(NAME, part=PART, goals={task: _writer(e) for task, e in EVENTS.items()},

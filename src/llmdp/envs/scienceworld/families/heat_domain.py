@@ -25,13 +25,14 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     "melted": (T,), "boiled": (T,), "frozen": (T,), "changed": (T,),
     "heater": (T,), "scalds": (T,), "cooler": (T,), "heat-safe": (T,), "vessel": (T,),
     "melts-in": (T, T), "boils-in": (T, T), "hot": (T,), "runs-water": (T,), "tap-water": (T,),
-    "takes": (T,),
+    "takes": (T,), "untested": (T,),
 }
 GOAL_PREDICATES = ("task-substance", "melted", "boiled", "frozen", "changed")
 
 C, S, D, K, W, C2, HERE = (("?c", T), ("?s", T), ("?d", T), ("?k", T), ("?w", T), ("?c2", T),
                            ("?r", R))
-_SUBSTANCE = ("task-substance ?s", "focused ?s", "inside ?s ?c", "inside ?c ?d", "active ?d")
+_SUBSTANCE = ("task-substance ?s", "focused ?s", "inside ?s ?c", "inside ?c ?d", "active ?d",
+              "not untested ?s")
 
 
 def _waits() -> tuple[Schema, ...]:
@@ -47,7 +48,7 @@ def _waits() -> tuple[Schema, ...]:
                add=lits("gas ?s", "boiled ?s", "changed ?s"), delete=lits("solid ?s", "liquid ?s")),
         Schema("wait-freeze", (C, S, D),
                lits("task-substance ?s", "focused ?s", "inside ?s ?c", "inside ?c ?d", "cooler ?d",
-                    "liquid ?s", "not hot ?c"),
+                    "liquid ?s", "not hot ?c", "not untested ?s"),
                add=lits("solid ?s", "frozen ?s", "changed ?s"), delete=lits("liquid ?s")),
     )
 
@@ -67,7 +68,7 @@ def _pours() -> tuple[Schema, ...]:
                 f"pour-{src}-{dst}", (C, C2, S, HERE),
                 lits("at ?r", *reach, "task-substance ?s", "inside ?s ?c", "vessel ?c",
                      "vessel ?c2", "container ?c2", "is-open ?c2", "not inside ?s ?c2",
-                     "not hot ?c2"),
+                     "not hot ?c2", "not untested ?s"),
                 add=lits(*add), delete=lits(*delete)))
     return tuple(out)
 
@@ -103,6 +104,31 @@ def _heat_on() -> tuple[Schema, ...]:
                         "inside ?s ?c", "task-substance ?s"), add=lits("active ?d")),)
 
 
+def _tests() -> tuple[Schema, ...]:
+    """A substance knowledge does not know, printed under its bare name (``a substance called
+    gallium``), is tried before anything else: carried into the pot (``move``) or picked up; a
+    liquid is refused ("You can't pick up a liquid directly"), a solid goes (`heat`)."""
+    s, o, c = S, ("?o", T), C
+    into = ("in-room ?c ?r", "container ?c", "is-open ?c", "heat-safe ?c")
+    tested = lits("untested ?s")
+    return (
+        Schema("move-test", (s, c, HERE),
+               lits("at ?r", "in-room ?s ?r", "untested ?s", "not contained ?s", *into),
+               add=lits("inside ?s ?c", "contained ?s"), delete=tested),
+        Schema("move-test-from", (s, o, c, HERE),
+               lits("at ?r", "in-room ?s ?r", "untested ?s", "inside ?s ?o", "is-open ?o",
+                    "not inside ?s ?c", *into),
+               add=lits("inside ?s ?c"), delete=(*tested, *lits("inside ?s ?o"))),
+        Schema("pick-up-test", (s, HERE),
+               lits("at ?r", "in-room ?s ?r", "untested ?s", "not contained ?s"),
+               add=lits("held ?s"), delete=(*tested, *lits("in-room ?s ?r"))),
+        Schema("pick-up-test-from", (s, o, HERE),
+               lits("at ?r", "in-room ?s ?r", "untested ?s", "inside ?s ?o", "is-open ?o"),
+               add=lits("held ?s"),
+               delete=(*tested, *lits("in-room ?s ?r", "inside ?s ?o", "contained ?s"))),
+    )
+
+
 def _fill() -> tuple[Schema, ...]:
     return (Schema("fill", (W, C, K, HERE),
                    lits("at ?r", "in-room ?k ?r", "runs-water ?k", "inside ?c ?k", "vessel ?c",
@@ -110,5 +136,6 @@ def _fill() -> tuple[Schema, ...]:
                    add=lits("inside ?w ?c", "in-room ?w ?r", "contained ?w", "active ?k")),)
 
 
-PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_placing(), *_heat_on(), *_fill()),
+PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_placing(), *_heat_on(), *_tests(),
+                   *_fill()),
                   GOAL_PREDICATES)

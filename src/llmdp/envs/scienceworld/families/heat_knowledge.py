@@ -30,6 +30,13 @@ def forms(substance: str) -> dict[str, str]:
     return {substance: k["room_temperature"].get(substance, k["default_state"])}
 
 
+def known(substance: str) -> bool:
+    """Whether knowledge says the substance's state at room temperature (else its bare printed
+    name says nothing: it is found out by trying to carry it, `heat`)."""
+    k = knowledge()
+    return substance in k["room_temperature"] or any(substance in t for t in k["forms"].values())
+
+
 def state_of(substance: str, name: str) -> str | None:
     """The state a printed name says the task's substance is in; None if it is not it."""
     if name.endswith(_FIRE):

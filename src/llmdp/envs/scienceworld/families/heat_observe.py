@@ -40,6 +40,7 @@ class Heat:
     hot: set[str] = field(default_factory=set)
     waits: Counter = field(default_factory=Counter)
     check_next: bool = False  # a wait was sent: look at the container next
+    tested: bool = False  # the game carried the substance: it is solid
 
 
 def state(world: ScienceWorldModel) -> Heat:
@@ -245,6 +246,12 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         item = world.items.get(action.args[0])
         if item is not None and is_substance(world, item):
             st.focused, st.focus_at = True, (item.room, item.parent)
+    elif action.name.endswith(("-test", "-test-from")) and kind is Kind.MOVED:
+        st.tested = news = True  # carried: a solid (a liquid is refused)
+        if action.name.startswith("pick-up"):
+            world.items.move(action.args[0], None, None)
+        if st.focused:
+            _follow(world, st, action)
     elif kind is Kind.MOVED and action.args and st.focused:
         _follow(world, st, action)
     elif action.name.startswith("wait-"):
