@@ -79,10 +79,16 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
 
 # ----- facts -----
 
+def _in_heater(world: ScienceWorldModel, const: str) -> bool:
+    item = world.items.get(const)
+    return item is not None and bool(kn.heater_kind(item.name))
+
+
 def _hide(b: Builder, world: ScienceWorldModel, const: str, what: str) -> None:
     """A placeholder where knowledge puts ``what`` (in its rooms, in its holder there); with
     those rooms looked at, in every room never looked at and closed container; with one of
-    them not known yet, in the rooms never looked at (the house is explored first)."""
+    them not known yet, in the rooms never looked at (the house is explored first). Never in
+    a heater: no train variation left anything in the oven or the blast furnace."""
     spec = kn.place(what)
     unlooked, known = world.unlooked_rooms(), {slug(r) for r in world.known_rooms()}
     rooms = [slug(r) for r in spec.get("rooms", ())]
@@ -92,13 +98,14 @@ def _hide(b: Builder, world: ScienceWorldModel, const: str, what: str) -> None:
     holder, loose = spec.get("holder"), what in ("substance", "metal pot")
     for item in world.items:
         if loose and item.const in b.objects and item.container and not item.contents_seen \
-                and item.room and slug(item.room) in rooms and holder in (None, item.name):
+                and item.room and slug(item.room) in rooms and holder in (None, item.name) \
+                and not _in_heater(world, item.const):
             places.append(("hidden-in", item.const))
     if not places:
         places = [("hidden-in-room", r) for r in sorted(unlooked)]
         if loose and set(rooms) <= known:
             places += [("hidden-in", c) for c in sorted(world.closed_holders())
-                       if c in b.objects]
+                       if c in b.objects and not _in_heater(world, c)]
     b.objects[const] = "thing"
     for predicate, where in places:
         if predicate == "hidden-in-room":  # as if there: the step on it is a look there

@@ -218,11 +218,24 @@ def _wait(world: ScienceWorldModel, st: Heat, action: Action, kind: Kind,
         st.too_weak.add(device)  # it did not change the substance: try a hotter one
 
 
+def _look_on_entering(world: ScienceWorldModel, kind: Kind) -> None:
+    """Entered a room never looked at where the substance may be: look now (one command),
+    not on a later walk back (a plan may pass through it towards another candidate)."""
+    here = world.house.here
+    if kind is not Kind.MOVED_TO or here is None or here in world.looked or \
+            kn.from_tap(substance(world)) or any(is_candidate(world, i) for i in world.items):
+        return
+    rooms = kn.place("substance").get("rooms", [])
+    if here in rooms or all(r in world.looked for r in rooms):
+        world.stale = True  # the next plan step is sent as a look around (`commands`)
+
+
 def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -> bool:
     if not active(world):
         return False
     st, text = state(world), text.strip()
     kind = kind_of(text)
+    _look_on_entering(world, kind)
     news = False
     if action.name == "look-in" and command.startswith("open "):  # another one opened first
         name = command.removeprefix("open ").strip()
