@@ -67,6 +67,8 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
     while something is still to be found in them."""
     if not active(world):
         return False
+    if kn.is_sink(item.name) and not kn.from_tap(substance(world)):
+        return False  # only the tap's water needs a sink (four sinks slowed every search)
     if is_substance(world, item) or _is_device(item) or kn.is_heat_safe(item.name):
         return True
     if kn.is_vessel(item.name):
