@@ -107,7 +107,9 @@ def _heat_on() -> tuple[Schema, ...]:
 def _tests() -> tuple[Schema, ...]:
     """A substance knowledge does not know, printed under its bare name (``a substance called
     gallium``), is tried before anything else: carried into the pot (``move``) or picked up; a
-    liquid is refused ("You can't pick up a liquid directly"), a solid goes (`heat`)."""
+    liquid is refused ("You can't pick up a liquid directly"), a solid goes (`heat`). Not moved
+    from one pot to another: "move ice cream to metal pot" from a second pot is ambiguous and
+    the game's choice left it where it was (dev 1-3/14); it is picked up instead."""
     s, o, c = S, ("?o", T), C
     into = ("in-room ?c ?r", "container ?c", "is-open ?c", "heat-safe ?c")
     tested = lits("untested ?s")
@@ -117,7 +119,7 @@ def _tests() -> tuple[Schema, ...]:
                add=lits("inside ?s ?c", "contained ?s"), delete=tested),
         Schema("move-test-from", (s, o, c, HERE),
                lits("at ?r", "in-room ?s ?r", "untested ?s", "inside ?s ?o", "is-open ?o",
-                    "not inside ?s ?c", *into),
+                    "not heat-safe ?o", *into),
                add=lits("inside ?s ?c"), delete=(*tested, *lits("inside ?s ?o"))),
         Schema("pick-up-test", (s, HERE),
                lits("at ?r", "in-room ?s ?r", "untested ?s", "not contained ?s"),
