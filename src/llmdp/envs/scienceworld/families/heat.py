@@ -67,6 +67,8 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
     while something is still to be found in them."""
     if not active(world):
         return False
+    if kn.is_sink(item.name) and not kn.from_tap(substance(world)):
+        return False  # only the tap's water needs a sink (four sinks slowed every search)
     if is_substance(world, item) or _is_device(item) or kn.is_heat_safe(item.name):
         return True
     if kn.is_vessel(item.name):
@@ -79,10 +81,16 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
 
 # ----- facts -----
 
+def _in_heater(world: ScienceWorldModel, const: str) -> bool:
+    item = world.items.get(const)
+    return item is not None and bool(kn.heater_kind(item.name))
+
+
 def _hide(b: Builder, world: ScienceWorldModel, const: str, what: str) -> None:
     """A placeholder where knowledge puts ``what`` (in its rooms, in its holder there); with
     those rooms looked at, in every room never looked at and closed container; with one of
-    them not known yet, in the rooms never looked at (the house is explored first)."""
+    them not known yet, in the rooms never looked at (the house is explored first). Never in
+    a heater: no train variation left anything in the oven or the blast furnace."""
     spec = kn.place(what)
     unlooked, known = world.unlooked_rooms(), {slug(r) for r in world.known_rooms()}
     rooms = [slug(r) for r in spec.get("rooms", ())]
@@ -92,19 +100,28 @@ def _hide(b: Builder, world: ScienceWorldModel, const: str, what: str) -> None:
     holder, loose = spec.get("holder"), what in ("substance", "metal pot")
     for item in world.items:
         if loose and item.const in b.objects and item.container and not item.contents_seen \
-                and item.room and slug(item.room) in rooms and holder in (None, item.name):
+                and item.room and slug(item.room) in rooms and holder in (None, item.name) \
+                and not _in_heater(world, item.const):
             places.append(("hidden-in", item.const))
     if not places:
         places = [("hidden-in-room", r) for r in sorted(unlooked)]
         if loose and set(rooms) <= known:
             places += [("hidden-in", c) for c in sorted(world.closed_holders())
-                       if c in b.objects]
+                       if c in b.objects and not _in_heater(world, c)]
     b.objects[const] = "thing"
     for predicate, where in places:
         if predicate == "hidden-in-room":  # as if there: the step on it is a look there
             b.objects.setdefault(where, "room")
             predicate = "in-room"
         b.add(predicate, const, where)
+
+
+def _untested(world: ScienceWorldModel, st: Heat, item: Item) -> bool:
+    """A substance knowledge does not know, under its bare name, never tried: its state is
+    unknown (not the default's guess) until the game carries it or refuses it as a liquid."""
+    s = substance(world)
+    return not kn.known(s) and item.name == s and not st.tested and \
+        item.name not in world.liquids
 
 
 def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str]:
@@ -120,8 +137,12 @@ def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str
         form = "liquid" if item.name in world.liquids else kn.state_of(s, item.name)
         b.add("task-substance", c)
         b.add(form, c)
-        if form != "solid":
+        if form != "solid" or _untested(world, st, item):
             b.atoms.discard(Atom("movable", (c,)))  # a liquid is poured, not moved
+        if _untested(world, st, item):
+            b.add("untested", c)  # tried first: carried if solid, refused if liquid
+        if item.parent in b.objects:  # what holds it can pour it (a paper cup of mercury)
+            b.add("vessel", item.parent)
         if item is mine:
             b.add("focused", c)
         else:
@@ -280,11 +301,20 @@ def _heat_on(world: ScienceWorldModel, action: Action) -> str:
     return f"activate {_name(world, action.args[0])}"
 
 
+def _test(world: ScienceWorldModel, action: Action) -> str:
+    s = _name(world, action.args[0])
+    if action.name.startswith("move"):
+        return f"move {s} to {_name(world, action.args[-2])}"
+    return f"pick up {s}"
+
+
 SPELLINGS = {**{name: _wait for name in WAIT_EVENT},
              **{f"pour-{a}-{b}": _pour for a in ("in-room", "held") for b in ("in-room", "held")},
              **{f"{verb}-{kind}{tail}": _place for verb in ("put", "move")
                 for kind in ("heat", "cool") for tail in ("", "-from")
                 if not (verb == "put" and tail)},
+             **{name: _test for name in ("move-test", "move-test-from", "pick-up-test",
+                                         "pick-up-test-from")},
              "look-in": _look_in, "heat-on": _heat_on}  # ``fill``: `tap`
 
 FAMILY = Family(NAME, part=PART, goals={task: _writer(e) for task, e in EVENTS.items()},

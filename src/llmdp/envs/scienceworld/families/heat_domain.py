@@ -24,12 +24,13 @@ SIGNATURES: dict[str, tuple[str, ...]] = {
     "task-substance": (T,), "solid": (T,), "liquid": (T,), "gas": (T,),
     "melted": (T,), "boiled": (T,), "frozen": (T,), "changed": (T,),
     "heater": (T,), "scalds": (T,), "cooler": (T,), "heat-safe": (T,),
-    "melts-in": (T, T), "boils-in": (T, T), "hot": (T,), "takes": (T,),
+    "melts-in": (T, T), "boils-in": (T, T), "hot": (T,), "takes": (T,), "untested": (T,),
 }
 GOAL_PREDICATES = ("task-substance", "melted", "boiled", "frozen", "changed")
 
 C, S, D, C2, HERE = ("?c", T), ("?s", T), ("?d", T), ("?c2", T), ("?r", R)
-_SUBSTANCE = ("task-substance ?s", "focused ?s", "inside ?s ?c", "inside ?c ?d", "active ?d")
+_SUBSTANCE = ("task-substance ?s", "focused ?s", "inside ?s ?c", "inside ?c ?d", "active ?d",
+              "not untested ?s")
 
 
 def _waits() -> tuple[Schema, ...]:
@@ -45,7 +46,7 @@ def _waits() -> tuple[Schema, ...]:
                add=lits("gas ?s", "boiled ?s", "changed ?s"), delete=lits("solid ?s", "liquid ?s")),
         Schema("wait-freeze", (C, S, D),
                lits("task-substance ?s", "focused ?s", "inside ?s ?c", "inside ?c ?d", "cooler ?d",
-                    "liquid ?s", "not hot ?c"),
+                    "liquid ?s", "not hot ?c", "not untested ?s"),
                add=lits("solid ?s", "frozen ?s", "changed ?s"), delete=lits("liquid ?s")),
     )
 
@@ -65,7 +66,7 @@ def _pours() -> tuple[Schema, ...]:
                 f"pour-{src}-{dst}", (C, C2, S, HERE),
                 lits("at ?r", *reach, "task-substance ?s", "inside ?s ?c", "vessel ?c",
                      "vessel ?c2", "container ?c2", "is-open ?c2", "not inside ?s ?c2",
-                     "not hot ?c2"),
+                     "not hot ?c2", "not untested ?s"),
                 add=lits(*add), delete=lits(*delete)))
     return tuple(out)
 
@@ -101,5 +102,32 @@ def _heat_on() -> tuple[Schema, ...]:
                         "inside ?s ?c", "task-substance ?s"), add=lits("active ?d")),)
 
 
-PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_placing(), *_heat_on()),
+def _tests() -> tuple[Schema, ...]:
+    """A substance knowledge does not know, printed under its bare name (``a substance called
+    gallium``), is tried before anything else: carried into the pot (``move``) or picked up; a
+    liquid is refused ("You can't pick up a liquid directly"), a solid goes (`heat`). Not moved
+    from one pot to another: "move ice cream to metal pot" from a second pot is ambiguous and
+    the game's choice left it where it was (dev 1-3/14); it is picked up instead."""
+    s, o, c = S, ("?o", T), C
+    into = ("in-room ?c ?r", "container ?c", "is-open ?c", "heat-safe ?c")
+    tested = lits("untested ?s")
+    return (
+        Schema("move-test", (s, c, HERE),
+               lits("at ?r", "in-room ?s ?r", "untested ?s", "not contained ?s", *into),
+               add=lits("inside ?s ?c", "contained ?s"), delete=tested),
+        Schema("move-test-from", (s, o, c, HERE),
+               lits("at ?r", "in-room ?s ?r", "untested ?s", "inside ?s ?o", "is-open ?o",
+                    "not heat-safe ?o", *into),
+               add=lits("inside ?s ?c"), delete=(*tested, *lits("inside ?s ?o"))),
+        Schema("pick-up-test", (s, HERE),
+               lits("at ?r", "in-room ?s ?r", "untested ?s", "not contained ?s"),
+               add=lits("held ?s"), delete=(*tested, *lits("in-room ?s ?r"))),
+        Schema("pick-up-test-from", (s, o, HERE),
+               lits("at ?r", "in-room ?s ?r", "untested ?s", "inside ?s ?o", "is-open ?o"),
+               add=lits("held ?s"),
+               delete=(*tested, *lits("in-room ?s ?r", "inside ?s ?o", "contained ?s"))),
+    )
+
+
+PART = DomainPart(SIGNATURES, (*_waits(), *_pours(), *_placing(), *_heat_on(), *_tests()),
                   GOAL_PREDICATES)

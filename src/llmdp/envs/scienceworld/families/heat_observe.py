@@ -40,6 +40,7 @@ class Heat:
     hot: set[str] = field(default_factory=set)
     waits: Counter = field(default_factory=Counter)
     check_next: bool = False  # a wait was sent: look at the container next
+    tested: bool = False  # the game carried the substance: it is solid
 
 
 def state(world: ScienceWorldModel) -> Heat:
@@ -205,11 +206,24 @@ def _wait(world: ScienceWorldModel, st: Heat, action: Action, kind: Kind,
         st.too_weak.add(device)  # it did not change the substance: try a hotter one
 
 
+def _look_on_entering(world: ScienceWorldModel, kind: Kind) -> None:
+    """Entered a room never looked at where the substance may be: look now (one command),
+    not on a later walk back (a plan may pass through it towards another candidate)."""
+    here = world.house.here
+    if kind is not Kind.MOVED_TO or here is None or here in world.looked or \
+            kn.from_tap(substance(world)) or any(is_candidate(world, i) for i in world.items):
+        return
+    rooms = kn.place("substance").get("rooms", [])
+    if here in rooms or all(r in world.looked for r in rooms):
+        world.stale = True  # the next plan step is sent as a look around (`commands`)
+
+
 def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -> bool:
     if not active(world):
         return False
     st, text = state(world), text.strip()
     kind = kind_of(text)
+    _look_on_entering(world, kind)
     news = False
     if action.name == "look-in" and command.startswith("open "):  # another one opened first
         name = command.removeprefix("open ").strip()
@@ -233,6 +247,12 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         item = world.items.get(action.args[0])
         if item is not None and is_substance(world, item):
             st.focused, st.focus_at = True, (item.room, item.parent)
+    elif action.name.endswith(("-test", "-test-from")) and kind is Kind.MOVED:
+        st.tested = news = True  # carried: a solid (a liquid is refused)
+        if action.name.startswith("pick-up"):
+            world.items.move(action.args[0], None, None)
+        if st.focused:
+            _follow(world, st, action)
     elif kind is Kind.MOVED and action.args and st.focused:
         _follow(world, st, action)
     elif action.name.startswith("wait-"):
