@@ -1,25 +1,24 @@
 """Ground a `StripsDomain` problem for LAPKT: its reachable actions, computed in Python.
 
 Static predicates (no action changes them) are resolved here; the rest is a delete-relaxed
-reachability fixpoint: an action is kept once every positive fluent precondition can hold,
-and its add effects then become reachable. The goal is compiled into hidden ``reach-goal``
-actions (`planners.compile`). The result, a `GroundTask`, is what `planners.lapkt_direct`
-hands to LAPKT's instantiator; `tests/envs/tw_cooking/test_domain.py` checks it against the
-PDDL path.
+reachability fixpoint (`planners.strips_reach`): an action is kept once every positive fluent
+precondition can hold, and its add effects then become reachable. The goal is compiled into
+hidden ``reach-goal`` actions (`planners.compile`). The result, a `GroundTask`, is what
+`planners.lapkt_direct` hands to LAPKT's instantiator; `tests/envs/tw_cooking/test_domain.py`
+checks it against the PDDL path.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator, Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Iterator, Mapping, Sequence
 from functools import cache, lru_cache
-from operator import itemgetter
 from typing import TYPE_CHECKING
 
 from llmdp.pddl.model import Atom, Equals, Problem
 from llmdp.planners.compile import GOAL_ACTION, GOAL_PREDICATE, Disjunct, Literal, goal_disjuncts
 from llmdp.planners.ground_task import Cond, Effect, GroundTask, Unreachable, fluent_name
 from llmdp.planners.ground_task import Schema as GroundSchema
+from llmdp.planners.strips_reach import reachable_actions
 
 if TYPE_CHECKING:
     from llmdp.pddl.strips import Lit, Schema, StripsDomain
@@ -33,17 +32,6 @@ def _by_type(domain: StripsDomain, objects: frozenset[tuple[str, str]]) -> dict[
     return {t: sorted(o for o, c in objects if domain.is_subtype(c, t)) for t in types}
 
 
-@dataclass(frozen=True)
-class _Compiled:
-    """What grounding needs of one schema, worked out once per domain."""
-
-    params: tuple[str, ...]
-    order: tuple[int, ...]  # the enumeration order of the parameters
-    ready: tuple[tuple[tuple, ...], ...]  # per position: static (template, positive) to check
-    needs: tuple[Callable[[Sequence[str]], tuple], ...]  # positive fluent preconditions
-    adds: tuple[Callable[[Sequence[str]], tuple], ...]  # add effects (atoms of a binding)
-
-
 def _template(lit: Lit, params: Sequence[str]) -> tuple:
     """A literal as (predicate, slots): a slot is a parameter's index or a constant."""
     return (lit.predicate, *(params.index(a) if a in params else a for a in lit.args))
@@ -53,20 +41,9 @@ def _atom_of(template: tuple, binding: Sequence[str]) -> tuple:
     return (template[0], *(binding[t] if isinstance(t, int) else t for t in template[1:]))
 
 
-def _builder(template: tuple) -> Callable[[Sequence[str]], tuple]:
-    """`_atom_of` for one template, made once: the grounding's inner loop calls it ~10^6
-    times a run."""
-    predicate, slots = template[0], template[1:]
-    if slots and all(isinstance(t, int) for t in slots):
-        pick = itemgetter(*slots)
-        if len(slots) == 1:
-            return lambda binding: (predicate, pick(binding))
-        return lambda binding: (predicate, *pick(binding))
-    return lambda binding: _atom_of(template, binding)
-
-
 def _order(params: Sequence[str], checked: Sequence[Lit]) -> list[int]:
-    """Next, the parameter that completes the most static literals, so that they prune early."""
+    """Next, the parameter that completes the most static literals (the order in which the
+    static bindings were once enumerated: the search's tie-breaking depends on it)."""
     chosen: list[int] = []
     left = list(range(len(params)))
     while left:
@@ -84,162 +61,26 @@ def _order(params: Sequence[str], checked: Sequence[Lit]) -> list[int]:
 
 
 @cache
-def _compile(domain: StripsDomain) -> dict[str, _Compiled]:
+def _orders(domain: StripsDomain) -> dict[str, tuple[int, ...]]:
+    """Per schema, the parameter order its ground actions are sorted by (names compared)."""
     fluents = domain.fluent_predicates
     out = {}
     for schema in domain.schemas:
         params = tuple(v for v, _ in schema.params)
         checked = [lit for lit in schema.pre if lit.predicate not in fluents]
-        order = _order(params, checked) if params else []
-        position = {params[i]: k for k, i in enumerate(order)}
-        ready: list[list[tuple]] = [[] for _ in order]
-        for lit in checked:
-            k = max((position[a] for a in lit.args if a in position), default=0)
-            if ready:
-                ready[k].append((_template(lit, params), lit.positive))
-        out[schema.name] = _Compiled(
-            params, tuple(order), tuple(tuple(r) for r in ready),
-            tuple(_builder(_template(lit, params)) for lit in schema.pre
-                  if lit.positive and lit.predicate in fluents),
-            tuple(_builder(_template(lit, params)) for lit in schema.add))
+        out[schema.name] = tuple(_order(params, checked))
     return out
-
-
-class _StaticIndex:
-    """The static facts, and for each (predicate, position, the other arguments) the values
-    that position takes: the candidates of a parameter come from the facts that mention it,
-    not from every object of its type."""
-
-    def __init__(self, statics: set[tuple]) -> None:
-        self.facts = statics
-        self.values: dict[tuple, list[str]] = {}
-        for fact in statics:
-            for j in range(1, len(fact)):
-                key = (fact[0], j, fact[1:j] + fact[j + 1:])
-                self.values.setdefault(key, []).append(fact[j])
-
-    def candidates(self, template: tuple, i: int, binding: Sequence[str]) -> list[str]:
-        """Values of parameter ``i`` that make the positive ``template`` a static fact."""
-        j = template.index(i)
-        rest = tuple(binding[t] if isinstance(t, int) else t
-                     for t in (*template[1:j], *template[j + 1:]))
-        return self.values.get((template[0], j, rest), [])
-
-
-def _pivot(compiled: _Compiled) -> tuple[tuple | None, ...]:
-    """Per position, a positive static literal naming that position's parameter once (its
-    facts give the candidates), or None (enumerate the parameter's type)."""
-    out = []
-    for k, i in enumerate(compiled.order):
-        usable = [t for t, positive in compiled.ready[k] if positive and t[1:].count(i) == 1]
-        out.append(usable[0] if usable else None)
-    return tuple(out)
-
-
-def _static_bindings(schema: Schema, compiled: _Compiled, by_type: Mapping[str, list[str]],
-                     index: _StaticIndex, fluents: frozenset[str]) -> list[tuple[str, ...]]:
-    """Parameter tuples that satisfy every static literal (positive and negative), in the
-    order of the parameters' type lists."""
-    statics = index.facts
-    if not compiled.params:
-        return [()] if all(((lit.predicate, *lit.args) in statics) == lit.positive
-                           for lit in schema.pre if lit.predicate not in fluents) else []
-    domains = [by_type.get(t, []) for _, t in schema.params]
-    rank = [{o: n for n, o in enumerate(d)} for d in domains]
-    binding: list[str] = [""] * len(compiled.params)
-    out: list[tuple[str, ...]] = []
-    order, ready, pivots = compiled.order, compiled.ready, _pivot(compiled)
-
-    def extend(k: int) -> None:
-        if k == len(order):
-            out.append(tuple(binding))
-            return
-        i = order[k]
-        pivot = pivots[k]
-        if pivot is None:
-            values: Sequence[str] = domains[i]
-        else:
-            typed = rank[i]
-            values = sorted((v for v in index.candidates(pivot, i, binding) if v in typed),
-                            key=typed.__getitem__)
-        for value in values:
-            binding[i] = value
-            if all((_atom_of(t, binding) in statics) == positive for t, positive in ready[k]):
-                extend(k + 1)
-
-    extend(0)
-    return out
-
-
-@lru_cache(maxsize=512)
-def _schema_candidates(domain: StripsDomain, name: str, statics: frozenset[tuple],
-                       types: tuple[tuple[str, ...], ...]) -> list[tuple]:
-    """One schema's static bindings from the static facts of its own predicates and its
-    parameters' type lists. Kept for the next problems: the N worlds of one replan, and the
-    replans of an episode, mostly differ in facts other schemas read."""
-    schema = next(s for s in domain.schemas if s.name == name)
-    by_type = {t: list(v) for (_, t), v in zip(schema.params, types, strict=True)}
-    return _static_bindings(schema, _compile(domain)[name], by_type, _StaticIndex(set(statics)),
-                            domain.fluent_predicates)
-
-
-def _candidates(domain: StripsDomain, statics: set[tuple],
-                by_type: Mapping[str, list[str]]) -> dict[str, list[tuple]]:
-    out = {}
-    for schema in domain.schemas:
-        read = _static_predicates(domain, schema.name)
-        mine = frozenset(f for f in statics if f[0] in read)
-        types = tuple(tuple(by_type.get(t, ())) for _, t in schema.params)
-        out[schema.name] = _schema_candidates(domain, schema.name, mine, types)
-    return out
-
-
-@cache
-def _static_predicates(domain: StripsDomain, name: str) -> frozenset[str]:
-    schema = next(s for s in domain.schemas if s.name == name)
-    return frozenset(lit.predicate for lit in schema.pre
-                     if lit.predicate not in domain.fluent_predicates)
 
 
 def _reachable_actions(domain: StripsDomain, by_type: Mapping[str, list[str]],
                        init: frozenset[Atom]) -> tuple[dict[str, list[tuple]], set[Atom]]:
-    """The delete-relaxed fixpoint: ground actions that can apply, and atoms that can hold.
-
-    Each candidate waits on its first precondition not yet reachable and is looked at again
-    only when that atom becomes reachable (not at every sweep), so the work is linear in the
-    candidates and their preconditions. Each schema's actions keep the candidates' order."""
-    fluents = domain.fluent_predicates
-    compiled = _compile(domain)
-    facts = {(a.predicate, *a.args) for a in init}
-    known = set(facts)
-    candidates = _candidates(domain, {f for f in facts if f[0] not in fluents}, by_type)
-    fired: dict[str, list[int]] = {s.name: [] for s in domain.schemas}
-    waiting: dict[tuple, list[tuple[str, int, int]]] = {}
-    news: list[tuple] = []
-
-    def advance(name: str, n: int, start: int) -> None:
-        binding = candidates[name][n]
-        needs = compiled[name].needs
-        for k in range(start, len(needs)):
-            atom = needs[k](binding)
-            if atom not in known:
-                waiting.setdefault(atom, []).append((name, n, k + 1))
-                return
-        fired[name].append(n)
-        for add in compiled[name].adds:
-            atom = add(binding)
-            if atom not in known:
-                known.add(atom)
-                news.append(atom)
-
-    for schema in domain.schemas:
-        for n in range(len(candidates[schema.name])):
-            advance(schema.name, n, 0)
-    while news:
-        for name, n, k in waiting.pop(news.pop(), ()):
-            advance(name, n, k)
-    actions = {name: [candidates[name][n] for n in sorted(ns)] for name, ns in fired.items()}
-    return actions, {Atom(f[0], tuple(f[1:])) for f in known}
+    """The delete-relaxed fixpoint (`strips_reach`): each schema's ground actions that can
+    apply, sorted by the names of their parameters in the schema's order, and the atoms
+    that can hold."""
+    fired, known = reachable_actions(domain, by_type, init)
+    orders = _orders(domain)
+    return {name: sorted(bindings, key=lambda b, o=orders[name]: tuple(b[i] for i in o))
+            for name, bindings in fired.items()}, known
 
 
 def _ground_schema(schema: Schema, bindings: list[tuple], fluents: frozenset[str]

@@ -140,12 +140,13 @@ def test_the_grounding_keeps_only_reachable_actions() -> None:
 
 
 def test_the_grounding_memo_changes_no_task() -> None:
-    """Static bindings are kept between problems (the N worlds of a replan share most facts):
-    grounding the cases in a row, each after the others, gives what a fresh process gives."""
-    from llmdp.planners import strips_ground
+    """Type lists and join orders are kept between problems (the N worlds of a replan share
+    most facts): grounding the cases in a row, each after the others, gives what a fresh
+    process gives."""
+    from llmdp.planners import strips_ground, strips_reach
 
     def fresh(case: str):
-        strips_ground._schema_candidates.cache_clear()
+        strips_reach._full_steps.cache_clear()
         strips_ground._by_type.cache_clear()
         return DOMAIN.ground(problem(case))
 
