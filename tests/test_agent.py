@@ -760,3 +760,30 @@ def test_a_recipe_goal_the_validator_refuses_ends_the_episode_with_the_text(
     assert records[-1].llm_calls == [LLMCall("goal", 30, 6)]
     assert (episode.prompt_tokens, episode.completion_tokens) == (30, 6)
     assert len(sampler.starts) == 1
+
+
+def test_each_distinct_problem_of_an_episode_is_planned_once() -> None:
+    """Worlds sampled twice in a replan, and replans whose problems did not change, reuse the
+    result; a timeout is planned again; only problems the planner got count as calls."""
+    from llmdp.episode import Episode
+    from llmdp.pddl.model import Atom, Problem
+
+    def problem(room: str) -> Problem:
+        return Problem("p", (("kitchen", "room"),), frozenset({Atom("at", (room,))}),
+                       Atom("at", ("kitchen",)))
+
+    asked: list[list[Problem]] = []
+    answer = {"hall": PlanResult(PlanStatus.SOLVED), "yard": PlanResult(PlanStatus.TIMEOUT),
+              "barn": PlanResult(PlanStatus.UNSOLVABLE)}
+
+    def solve_all(problems):
+        asked.append(list(problems))
+        return [answer[next(iter(p.init)).args[0]] for p in problems]
+
+    player, episode = agent(solve_all), Episode()
+    hall, yard, barn = problem("hall"), problem("yard"), problem("barn")
+    first = player._solve([hall, yard, hall], episode)
+    assert [r.status for r in first] == [PlanStatus.SOLVED, PlanStatus.TIMEOUT, PlanStatus.SOLVED]
+    assert player._solve([problem("hall"), yard, barn], episode)[0] is first[0]
+    assert player._solve([barn, hall], episode) == [answer["barn"], answer["hall"]]
+    assert asked == [[hall, yard], [yard, barn]] and episode.planner_calls == 4

@@ -20,7 +20,7 @@ from llmdp.errors import GoalError, LLMDPError
 from llmdp.language.base import GoalAnswer, LanguageModel
 from llmdp.pddl.goal import Goal, parse_goal
 from llmdp.pddl.model import Action, Problem
-from llmdp.planners.base import PlanResult
+from llmdp.planners.base import PlanResult, PlanStatus
 from llmdp.printable import clip
 from llmdp.sampling.base import BeliefSampler
 from llmdp.sampling.uniform import RandomSampler
@@ -30,6 +30,8 @@ from llmdp.selection.next_step import Selection
 from llmdp.world.base import Sample, WorldModel
 
 MAX_REPLANS_WITHOUT_PROGRESS = 8  # consecutive failed actions before giving up on an episode
+#: results a problem always gets again (a timeout or an error might not happen twice)
+_FINAL = (PlanStatus.SOLVED, PlanStatus.UNSOLVABLE)
 
 SolveAll = Callable[[Sequence[Problem]], list[PlanResult]]
 
@@ -65,10 +67,14 @@ class LLMDPAgent:
         self.fallback = fallback
         self._random = RandomSampler()
         self.selection = Selection(selector, environment.domain, environment.spell)
+        #: this episode's problems and their results: a world sampled twice in a replan, or
+        #: a replan whose news changed no problem, is planned once
+        self._solved: dict[Problem, PlanResult] = {}
 
     def run(self, env: GameEnv, rng: random.Random) -> Episode:
         """Play one episode to its end (won, step limit, or an error recorded in `error`)."""
         episode = Episode()
+        self._solved = {}
         start = env.reset()
         episode.trace.append(EpisodeStart(task=start.task, scene=start.info.get("scene")))
         try:
@@ -196,10 +202,7 @@ class LLMDPAgent:
     def _plan_worlds(self, world: WorldModel, goal: Goal, worlds: list[Sample], episode: Episode,
                      record: StepRecord) -> Choice | None:
         problems = [world.to_problem(goal, sample) for sample in worlds]
-        start = time.perf_counter()
-        results = self.solve_all(problems)
-        episode.planner_s += time.perf_counter() - start
-        episode.planner_calls += len(problems)
+        results = self._solve(problems, episode)
         context = SelectionContext(world, self.sampler)
         step = self.selection.next_step(problems, results, worlds, context)
         offset = len(record.worlds or [])
@@ -209,6 +212,23 @@ class LLMDPAgent:
             record.chosen = {"world": offset + step.choice.world_index,
                              "reason": step.choice.reason}
         return step.choice
+
+
+    def _solve(self, problems: list[Problem], episode: Episode) -> list[PlanResult]:
+        """The results of ``problems``, in order. The planner gets only the distinct problems
+        this episode has not planned yet (a world sampled twice, a replan on news that changed
+        no problem: BFS(f) would search the same task again), and only those count as planner
+        calls; a timeout or an error is not kept, so that problem is planned again."""
+        fresh = [p for p in dict.fromkeys(problems) if p not in self._solved]
+        answers: dict[Problem, PlanResult] = {}
+        if fresh:
+            start = time.perf_counter()
+            results = self.solve_all(fresh)
+            episode.planner_s += time.perf_counter() - start
+            episode.planner_calls += len(fresh)
+            answers = dict(zip(fresh, results, strict=True))
+            self._solved.update((p, r) for p, r in answers.items() if r.status in _FINAL)
+        return [self._solved.get(p) or answers[p] for p in problems]
 
 
 def _count_failed_goal(exc: LLMDPError, episode: Episode) -> None:
