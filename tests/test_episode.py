@@ -46,3 +46,14 @@ def test_an_episode_keeps_the_best_score_it_reached_beside_the_last() -> None:
     unscored = Episode()
     unscored.record_step(Step("", False, False, (), 1, {}))
     assert unscored.score is None and unscored.best_score is None
+
+
+def test_an_episode_that_never_steps_keeps_the_games_starting_score() -> None:
+    from llmdp.envs.contract import Reset
+
+    episode = Episode()
+    episode.record_start(Reset("", "", (), {"score": 0, "max_score": 100}))
+    assert (episode.score, episode.best_score) == (0.0, 0.0)
+    unscored = Episode()
+    unscored.record_start(Reset("", "", (), {}))
+    assert unscored.score is None and unscored.best_score is None

@@ -76,6 +76,7 @@ class LLMDPAgent:
         episode = Episode()
         self._solved = {}
         start = env.reset()
+        episode.record_start(start)
         episode.trace.append(EpisodeStart(task=start.task, scene=start.info.get("scene")))
         try:
             goal = self._goal(start.task, episode)

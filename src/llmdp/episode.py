@@ -16,12 +16,13 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, ClassVar
 
+from llmdp.envs.contract import score_percent
 from llmdp.errors import LLMDPError
 from llmdp.files import read_plain_file
 from llmdp.redact import scrub
 
 if TYPE_CHECKING:
-    from llmdp.envs.contract import Step
+    from llmdp.envs.contract import Reset, Step
 
 TRACE_VERSION = 2
 
@@ -209,6 +210,11 @@ class Episode:
     @property
     def llm_tokens(self) -> int:
         return self.prompt_tokens + self.completion_tokens
+
+    def record_start(self, start: Reset) -> None:
+        """The game's score before any command (0 for a game that keeps one), so an episode
+        that ends before its first step is scored, not left out of the means."""
+        self.score = self.best_score = score_percent(start.info)
 
     def record_step(self, step: Step) -> None:
         """The step's count and score, and the best score reached so far."""

@@ -177,6 +177,7 @@ class _Episode:
 
     def play(self) -> Episode:
         start = self.start = self.env.reset()
+        self.episode.record_start(start)
         task_type = self.env.game.task_type or self.agent.environment.task_type_of(start.task)
         examples = self.agent.examples_for(task_type)
         self.episode.trace.append(EpisodeStart(
