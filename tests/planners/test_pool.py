@@ -79,9 +79,13 @@ def test_closed_pools_and_bad_arguments() -> None:
 
 def test_a_search_past_the_memory_cap_ends_as_an_error(saved_problems) -> None:
     with PlannerPool(1, memory_mb=120, domain="alfred") as small:
+        before = small.worker_pids()
         result = small.solve(endless(saved_problems), timeout=60.0)
-        # bad_alloc either reaches Python (the worker reports it) or aborts the worker
+        # bad_alloc either reaches Python (the worker reports it) or aborts the worker; either
+        # way the worker is replaced (its address space may be what was full) and the problem
+        # was tried once more on the fresh one
         assert result.status is PlanStatus.ERROR and "memory cap" in result.message
+        assert small.worker_pids() != before
         assert small.solve(room_problem(TASKS["put"]), 30.0).solved
     with pytest.raises(ConfigError, match="memory_mb"):
         PlannerPool(1, memory_mb=-1, domain="alfred")

@@ -225,6 +225,7 @@ class PlannerPool:
             raise ConfigError("this PlannerPool is closed; create a new one")
         results: list[PlanResult | None] = [None] * len(problems)
         pending = deque(range(len(problems)))
+        retried: set[int] = set()
         while pending or any(w.job is not None for w in self._workers):
             for worker in list(self._workers):
                 if worker.job is None and pending:
@@ -236,7 +237,11 @@ class PlannerPool:
             ready = set(wait([w.conn for w in busy], timeout=wait_for))
             for worker in busy:
                 if worker.conn in ready:
-                    self._collect(worker, results)
+                    index = worker.index
+                    if self._collect(worker, results) and index not in retried:
+                        retried.add(index)  # the worker's own memory, not the problem's
+                        results[index] = None
+                        pending.appendleft(index)
                 elif time.monotonic() >= worker.deadline:
                     results[worker.index] = PlanResult(
                         PlanStatus.TIMEOUT, (), time.monotonic() - worker.started,
@@ -263,7 +268,10 @@ class PlannerPool:
         worker.started = time.monotonic()
         worker.deadline = worker.started + timeout
 
-    def _collect(self, worker: _Worker, results: list[PlanResult | None]) -> None:
+    def _collect(self, worker: _Worker, results: list[PlanResult | None]) -> bool:
+        """Take the worker's answer; True when it ran out of memory (then it is replaced: a
+        worker's address space grows over the problems it solved, so the problem deserves one
+        more try on a fresh worker)."""
         try:
             job, result = worker.conn.recv()
         except (EOFError, ConnectionError, OSError):
@@ -272,10 +280,15 @@ class PlannerPool:
                 message=f"the planner worker died on this problem (a crash in the C++ planner, "
                         f"its memory cap of {self.memory_mb} MB, or a kill); it was replaced")
             self._replace(worker)
-            return
-        if job == worker.job:
-            results[worker.index] = result
-            worker.job = None
+            return False
+        if job != worker.job:
+            return False
+        results[worker.index] = result
+        worker.job = None
+        if result.status is PlanStatus.ERROR and result.message.startswith("MemoryError"):
+            self._replace(worker)
+            return True
+        return False
 
     def close(self) -> None:
         """Stop the workers (politely, then by force); safe to call twice."""
