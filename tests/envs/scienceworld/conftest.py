@@ -56,3 +56,15 @@ def deadline(simulator: jvm.Simulator) -> Iterator[jvm.Simulator]:
         yield simulator
     finally:
         timer.cancel()
+
+
+@pytest.fixture(scope="module")
+def planners():
+    """Both planner paths on the ScienceWorld domain (our grounding for LAPKT's search, and
+    LAPKT's own PDDL reading), for the tests that check they plan alike."""
+    from llmdp.envs.scienceworld.domain import DOMAIN
+    from llmdp.planners.pool import PlannerPool
+
+    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
+            PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
+        yield fast, reference

@@ -7,8 +7,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import pytest
-
 from llmdp.envs.scienceworld.commands import to_command
 from llmdp.envs.scienceworld.domain import DOMAIN
 from llmdp.envs.scienceworld.families.circuit import knowledge
@@ -115,14 +113,6 @@ def test_w_reads_the_connects_and_the_bulb_after_the_test() -> None:
              "(disconnecting aluminum foil)You move the aluminum foil to the red box.")
     assert not w.state["circuit"].links
 
-
-@pytest.fixture(scope="module")
-def planners():
-    from llmdp.planners.pool import PlannerPool
-
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
-            PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
-        yield fast, reference
 
 
 def _both(planners, problem) -> list[list[str]]:

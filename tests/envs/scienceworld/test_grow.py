@@ -116,14 +116,6 @@ def test_placeholders_hide_where_knowledge_says_until_the_greenhouse_is_seen() -
         == {"outside"}
 
 
-@pytest.fixture(scope="module")
-def planners():
-    from llmdp.planners.pool import PlannerPool
-
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
-            PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
-        yield fast, reference
-
 
 @pytest.mark.parametrize("case", [0, 1, 2])
 def test_both_paths_plan_5_1_in_each_soil_case(planners, case: int) -> None:

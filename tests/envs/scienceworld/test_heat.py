@@ -138,14 +138,6 @@ def test_a_wait_then_a_look_at_the_pot_sees_the_change() -> None:
     assert to_command(w, Action("wait-freeze", ("metal_pot", "chocolate", "freezer"))) == "wait"
 
 
-@pytest.fixture(scope="module")
-def planners():
-    from llmdp.planners.pool import PlannerPool
-
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
-            PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
-        yield fast, reference
-
 
 @pytest.mark.parametrize("task", [MELT, FREEZE, BOIL])
 def test_both_paths_plan_and_the_plans_validate(planners, task) -> None:

@@ -63,14 +63,6 @@ def init(w: ScienceWorldModel) -> set[tuple[str, ...]]:
     return {(a.predicate, *a.args) for a in w.to_problem(w.needs, {}).init}
 
 
-@pytest.fixture(scope="module")
-def planners():
-    from llmdp.planners.pool import PlannerPool
-
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
-            PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
-        yield fast, reference
-
 
 def plan(planners, w: ScienceWorldModel):
     """Both planner paths solve W's problem, their plans validate and are as long."""

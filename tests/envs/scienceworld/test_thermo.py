@@ -124,14 +124,6 @@ def test_2_2_probes_the_state_with_the_other_states_name() -> None:
     assert state.decision == "above"
 
 
-@pytest.fixture(scope="module")
-def planners():
-    from llmdp.planners.pool import PlannerPool
-
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
-            PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
-        yield fast, reference
-
 
 def _plans(planners, w: ScienceWorldModel):
     fast, reference = planners

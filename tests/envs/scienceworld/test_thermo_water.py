@@ -5,8 +5,6 @@ freezer, the bathroom's ambiguity prompt; /work/explore/tap/exp1.py)."""
 
 from __future__ import annotations
 
-import pytest
-
 from llmdp.envs.scienceworld.commands import to_command
 from llmdp.envs.scienceworld.domain import DOMAIN
 from llmdp.envs.scienceworld.families import tap
@@ -56,14 +54,6 @@ def world(threshold: str = "150.0") -> ScienceWorldModel:
     w.observe(f"{task}\n\n{KITCHEN}")
     return w
 
-
-@pytest.fixture(scope="module")
-def planners():
-    from llmdp.planners.pool import PlannerPool
-
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
-            PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
-        yield fast, reference
 
 
 def plans(planners, w: ScienceWorldModel):

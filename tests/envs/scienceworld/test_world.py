@@ -3,8 +3,6 @@ commands plan steps become (no JVM: the text is what the game printed)."""
 
 from __future__ import annotations
 
-import pytest
-
 from llmdp.envs.scienceworld.commands import to_command
 from llmdp.envs.scienceworld.domain import DOMAIN
 from llmdp.envs.scienceworld.goals import translate
@@ -88,14 +86,6 @@ def test_a_step_as_planned_is_no_news_but_a_refusal_is() -> None:
                        "The fire pit is not moveable.")
     assert refused and "fire pit" in w.unmovable
 
-
-@pytest.fixture(scope="module")
-def planners():
-    from llmdp.planners.pool import PlannerPool
-
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
-            PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
-        yield fast, reference
 
 
 def test_both_paths_plan_the_find_task_and_the_plan_validates(planners) -> None:
