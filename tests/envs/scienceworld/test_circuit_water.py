@@ -19,7 +19,7 @@ from llmdp.envs.scienceworld.tasks import read_task
 from llmdp.envs.scienceworld.world import ScienceWorldModel
 from llmdp.pddl.goal import parse_goal
 from llmdp.pddl.model import Action, Atom
-from tests.envs.scienceworld.test_circuit import _both, planners  # noqa: F401 (a fixture)
+from tests.envs.scienceworld.test_circuit import _both
 
 FIXTURES = Path(__file__).parent / "fixtures"
 WATER_TASK = ("Your task is to determine if water is electrically conductive. The water is "
@@ -117,7 +117,7 @@ def test_w_follows_the_water_from_the_sink_to_the_box() -> None:
     assert Atom("boxed", ("water", "green_box")) in p.init
 
 
-def test_both_paths_fetch_the_water_before_leaving_the_kitchen(planners) -> None:  # noqa: F811
+def test_both_paths_fetch_the_water_before_leaving_the_kitchen(planners) -> None:
     w = _world()
     _play(w, "look around")  # the kitchen
     for names in _both(planners, w.to_problem(w.needs, {"red_box_h1": "workshop",
