@@ -8,10 +8,17 @@ from __future__ import annotations
 
 import threading
 from collections.abc import Iterator
+from typing import NamedTuple
 
 import pytest
 
 from llmdp.envs.scienceworld import jvm
+from llmdp.envs.scienceworld.domain import DOMAIN
+from llmdp.pddl.model import Action, Problem
+from llmdp.pddl.simulate import validate_plan
+from llmdp.planners.pool import PlannerPool
+
+Plan = tuple[Action, ...]
 
 START_DEADLINE_S = 120.0
 TEST_DEADLINE_S = 120.0
@@ -58,13 +65,25 @@ def deadline(simulator: jvm.Simulator) -> Iterator[jvm.Simulator]:
         timer.cancel()
 
 
-@pytest.fixture(scope="module")
-def planners():
-    """Both planner paths on the ScienceWorld domain (our grounding for LAPKT's search, and
-    LAPKT's own PDDL reading), for the tests that check they plan alike."""
-    from llmdp.envs.scienceworld.domain import DOMAIN
-    from llmdp.planners.pool import PlannerPool
+class BothPaths(NamedTuple):
+    """Both planner paths on the ScienceWorld domain: our grounding for LAPKT's search, and
+    LAPKT's own PDDL reading."""
 
+    fast: PlannerPool
+    reference: PlannerPool
+
+    def both(self, problem: Problem, reference_s: float = 60.0) -> tuple[Plan, Plan]:
+        """Each path's plan for ``problem``, both asserted found and valid."""
+        ours, theirs = self.fast.solve(problem, 30.0), self.reference.solve(problem, reference_s)
+        assert ours.solved and theirs.solved, (ours.message, theirs.message)
+        for plan in (ours.plan, theirs.plan):
+            assert validate_plan(problem, plan, DOMAIN)
+        return ours.plan, theirs.plan
+
+
+@pytest.fixture(scope="module")
+def planners() -> Iterator[BothPaths]:
+    """The two paths, for the tests that check they plan alike."""
     with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
             PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
-        yield fast, reference
+        yield BothPaths(fast, reference)

@@ -15,7 +15,6 @@ from llmdp.envs.scienceworld.tasks import read_task
 from llmdp.envs.scienceworld.world import ScienceWorldModel
 from llmdp.pddl.goal import parse_goal
 from llmdp.pddl.model import Action, Atom
-from llmdp.pddl.simulate import validate_plan
 
 FIXTURES = Path(__file__).parent / "fixtures"
 TEST_TASK = ("Your task is to determine if aluminum foil is electrically conductive. The aluminum "
@@ -116,12 +115,7 @@ def test_w_reads_the_connects_and_the_bulb_after_the_test() -> None:
 
 
 def _both(planners, problem) -> list[list[str]]:
-    fast, reference = planners
-    ours, theirs = fast.solve(problem, 30.0), reference.solve(problem, 60.0)
-    assert ours.solved and theirs.solved, (ours.message, theirs.message)
-    for plan in (ours.plan, theirs.plan):
-        assert validate_plan(problem, plan, DOMAIN)
-    return [[a.name for a in plan] for plan in (ours.plan, theirs.plan)]
+    return [[a.name for a in plan] for plan in planners.both(problem)]
 
 
 def test_both_paths_plan_the_test_before_the_box(planners) -> None:

@@ -17,7 +17,6 @@ from llmdp.envs.scienceworld.tasks import read_task
 from llmdp.envs.scienceworld.world import ScienceWorldModel
 from llmdp.pddl.goal import parse_goal
 from llmdp.pddl.model import Action
-from llmdp.pddl.simulate import validate_plan
 
 FIXTURES = Path(__file__).parent / "fixtures"
 PLANT = ("Your task is to grow a apple plant from seed. Seeds can be found in the kitchen. First, "
@@ -119,26 +118,18 @@ def test_placeholders_hide_where_knowledge_says_until_the_greenhouse_is_seen() -
 
 @pytest.mark.parametrize("case", [0, 1, 2])
 def test_both_paths_plan_5_1_in_each_soil_case(planners, case: int) -> None:
-    fast, reference = planners
     w = world(PLANT, greenhouse(case))
     problem = w.to_problem(w.needs, {})
-    ours, theirs = fast.solve(problem, 30.0), reference.solve(problem, 60.0)
-    assert ours.solved and theirs.solved, (ours.message, theirs.message)
-    for plan in (ours.plan, theirs.plan):
-        assert validate_plan(problem, plan, DOMAIN)
+    for plan in planners.both(problem):
         names = [a.name for a in plan]
         assert names.index("focus-seed") > names.index("plant-held")  # the seed in its pot
         assert names[-1] == "wait-reproducing" and ("dig" in names) == (case == 2)
 
 
 def test_both_paths_plan_5_2_with_the_doors_closed_before_the_hive(planners) -> None:
-    fast, reference = planners
     w = world(FRUIT, greenhouse(0))
     problem = w.to_problem(w.needs, {})
-    ours, theirs = fast.solve(problem, 30.0), reference.solve(problem, 60.0)
-    assert ours.solved and theirs.solved, (ours.message, theirs.message)
-    for plan in (ours.plan, theirs.plan):
-        assert validate_plan(problem, plan, DOMAIN)
+    for plan in planners.both(problem):
         names = [a.name for a in plan]
         assert names.index("shut-door") < names.index("open-hive-2")
         assert names[-2:] == ["find-fruit", "focus"]  # a look, then the fruit it shows

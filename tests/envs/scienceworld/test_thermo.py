@@ -18,7 +18,6 @@ from llmdp.envs.scienceworld.tasks import read_task
 from llmdp.envs.scienceworld.world import ScienceWorldModel
 from llmdp.pddl.goal import parse_goal
 from llmdp.pddl.model import Action
-from llmdp.pddl.simulate import validate_plan
 
 FIXTURES = Path(__file__).parent / "fixtures"
 
@@ -126,13 +125,8 @@ def test_2_2_probes_the_state_with_the_other_states_name() -> None:
 
 
 def _plans(planners, w: ScienceWorldModel):
-    fast, reference = planners
     problem = w.to_problem(w.needs, {})
-    ours, theirs = fast.solve(problem, 30.0), reference.solve(problem, 60.0)
-    assert ours.solved and theirs.solved, (ours.message, theirs.message)
-    for plan in (ours.plan, theirs.plan):
-        assert validate_plan(problem, plan, DOMAIN)
-    return [[a.name for a in plan] for plan in (ours.plan, theirs.plan)]
+    return [[a.name for a in plan] for plan in planners.both(problem)]
 
 
 def test_both_paths_plan_a_reading_before_any_box_then_the_heating(planners) -> None:

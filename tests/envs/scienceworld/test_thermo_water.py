@@ -14,7 +14,6 @@ from llmdp.envs.scienceworld.tasks import read_task
 from llmdp.envs.scienceworld.world import ScienceWorldModel
 from llmdp.pddl.goal import parse_goal
 from llmdp.pddl.model import Action
-from llmdp.pddl.simulate import validate_plan
 
 TASK = ("Your task is to measure the melting point of water, which is located around the "
         "kitchen. First, focus on the thermometer. Next, focus on the water. If the melting "
@@ -57,14 +56,9 @@ def world(threshold: str = "150.0") -> ScienceWorldModel:
 
 
 def plans(planners, w: ScienceWorldModel):
-    fast, reference = planners
     sample = {ph: "cupboard" for ph in w.placeholders()}  # the pot where a world puts it
     problem = w.to_problem(w.needs, sample)
-    ours, theirs = fast.solve(problem, 30.0), reference.solve(problem, 60.0)
-    assert ours.solved and theirs.solved, (ours.message, theirs.message)
-    for plan in (ours.plan, theirs.plan):
-        assert validate_plan(problem, plan, DOMAIN)
-    return ours.plan, theirs.plan
+    return planners.both(problem)
 
 
 def filled(w: ScienceWorldModel) -> str:
