@@ -225,6 +225,11 @@ class Environment(ABC):
         """The game's spelling of a PDDL constant (for reasons shown to people)."""
         return constant.replace("_", " ")
 
+    def anchors_path(self) -> Path | None:
+        """A JSON file of published agents' scores per task type (`report.anchors`), which
+        the tables put beside a run's; None: nothing published to compare with."""
+        return None
+
     # ----- optional parts: an environment without them refuses the options that need them -----
 
     def goal_prompt(self) -> GoalPrompt:

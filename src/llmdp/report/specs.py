@@ -169,4 +169,7 @@ def all_specs(summary: Summary) -> list[TableSpec]:
         first = grouped[0]
         note = group_note(summary)
         grouped[0] = replace(first, caption=f"{first.caption} {note[0].upper()}{note[1:]}.")
-    return [*grouped, *task_specs(summary)]
+    from llmdp.report.anchors import summary_anchors
+
+    anchors = summary_anchors(summary)
+    return [*grouped, *task_specs(summary), *([anchors] if anchors else [])]

@@ -90,7 +90,7 @@ def rich_tables(summary: Summary, specs: Sequence[TableSpec] | None = None) -> l
         for label, note, cells in zip(spec.labels, spec.notes, spec.cells, strict=True):
             # Text, not markup: labels come from config files and may hold brackets.
             table.add_row(
-                Text.assemble(label, ("\n" + note, "dim")),
+                Text.assemble(label, ("\n" + note, "dim")) if note else Text(label),
                 *(Text(value) if sd is None else Text.assemble(value, (f"\n± {sd}", "dim"))
                   for value, sd in cells),
             )
@@ -114,6 +114,7 @@ def print_summary(summary: Summary, console: Console, compact: bool | None = Non
         console.print(group_note(summary), style="dim", markup=False,
                       highlight=False)
     print_task_tables(summary, console, compact)
+    print_anchor_table(summary, console)
     for number, row in enumerate(summary.rows, 1):
         line = not_won(r for f in row.runs for r in f.run.results)
         if line:
@@ -176,6 +177,24 @@ def print_task_tables(summary: Summary, console: Console, compact: bool) -> None
                   style="dim", markup=False, highlight=False)
 
 
+def print_anchor_table(summary: Summary, console: Console) -> None:
+    """The per-task table beside published agents (`report.anchors`), when the run's
+    environment has one; where it does not fit, one line saying where to see it."""
+    from llmdp.report.anchors import summary_anchors
+    from llmdp.report.compact import fits
+
+    spec = summary_anchors(summary)
+    if spec is None:
+        return
+    table = rich_tables(summary, [spec])
+    if fits(table, console):
+        console.print(*table)
+        return
+    console.print("the per-task table beside published agents does not fit the console: see "
+                  "it in `llmdp report RUN --format markdown` or `--html`", style="dim",
+                  markup=False, highlight=False)
+
+
 def print_table(
     results: Sequence[EpisodeResult],
     console: Console,
@@ -214,7 +233,7 @@ def _markdown(summary: Summary) -> str:
         out.append("| " + " | ".join(spec.header) + " |")
         out.append("|" + "---|" + "---:|" * (len(spec.header) - 1))
         for label, note, cells in zip(spec.labels, spec.notes, spec.cells, strict=True):
-            name = _md_escape(f"{label} [{note}]")
+            name = _md_escape(f"{label} [{note}]" if note else label)
             out.append("| " + " | ".join([name, *(_joined(c) for c in cells)]) + " |")
         out.append(f"\n{spec.caption}\n")
     out += [f"**Warning:** {_md_escape(warning)}\n" for warning in summary.warnings]

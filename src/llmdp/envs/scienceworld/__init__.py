@@ -150,6 +150,13 @@ class ScienceWorld(Environment):
         return (f"scienceworld: games are made by the simulator ({folder}) when played, "
                 f"nothing to make; {listed}")
 
+    def anchors_path(self) -> Path | None:
+        """The published agents' per-task scores of the issues' tables (TALES 2025's o3 and
+        gpt-4o, SwiftSage's `easy` runs), with their sources, in ``data/anchors.json``."""
+        from importlib import resources
+
+        return Path(str(resources.files("llmdp.envs.scienceworld") / "data" / "anchors.json"))
+
     def location_prior(self) -> Any:
         """The train-fitted prior of ``--sampler prior`` (`priors`), with the knowledge
         file's categories for kind placeholders when this llmdp has it."""
