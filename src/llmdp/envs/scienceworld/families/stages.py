@@ -34,7 +34,6 @@ from llmdp.envs.scienceworld.families.stages_observe import (
     pot_stage,
     shown_animal_stage,
     since_probe,
-    stages_needed,
     state,
     wait_budget,
 )
