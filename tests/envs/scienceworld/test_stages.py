@@ -127,6 +127,16 @@ def test_a_late_first_probe_of_a_later_stage_word_is_never_focused() -> None:
     w.house.here = "outside"
     step(w, "wait-stage-1", ("stage_animal", "outside"), "a juvenile turtle")
     assert shown_animal_stage(w) is None
+    init = {a.predicate for a in w.to_problem(w.needs, {}).init}
+    assert not any(p.startswith(("may-show", "shows")) for p in init)  # lost: the game ends
+
+
+def test_8_2_plans_no_wait_for_a_seed_once_every_plant_is_past_it() -> None:
+    sprouted = OUTSIDE.replace("a apple seed,", "a apple tree in the seedling stage,")
+    w = world(APPLE, sprouted)
+    atoms = {(a.predicate, a.args) for a in w.to_problem(w.needs, {}).init}
+    assert not any(p in ("shows-1", "may-show-1") for p, _ in atoms)
+    assert ("may-show-3", ("self_watering_flower_pot_4",)) in atoms
 
 
 def test_both_paths_plan_8_1_from_the_hallway(planners) -> None:

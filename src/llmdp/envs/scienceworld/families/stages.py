@@ -6,10 +6,12 @@ longer in that stage. W and the answers are in `stages_observe`; the stage order
 words and the clock are knowledge learned on train variations (``data/stages.json``).
 
 Schemas: ``focus-stage-k ?x ?r`` (the k-th stage, once the (k-1)-th was focused, on a thing
-W shows in stage k: ``shows-k``) and the time effect ``wait-stage-k ?x ?r`` (stage k comes),
-spelled by the waiting protocol: 8-1 probes the animal with ``look at <animal>`` and waits
-``wait``/``wait1`` between probes; 8-2 waits ``wait1`` and looks around. Every such step is
-news: the plan is made again from what the game printed, so no focus follows a wait unseen.
+W shows in stage k: ``shows-k``) and the time effect ``wait-stage-k ?x ?r`` (stage k comes) on
+a thing that may still show stage k (``may-show-k``: stages only go on; an animal whose probe
+shows that a stage passed unseen shows none, so a lost game ends instead of waiting to the
+step limit), spelled by the waiting protocol: 8-1 probes the animal with ``look at <animal>``
+and waits ``wait``/``wait1`` between probes; 8-2 waits ``wait1`` and looks around. Every such
+step is news: the plan is made again from what the game printed, so no focus follows a wait unseen.
 8-1's animal is ``stage_animal``, in the room knowledge puts it (outside on every train
 variation); 8-2's pots, until seen, are a placeholder outside (the task sentence's room).
 """
@@ -27,6 +29,7 @@ from llmdp.envs.scienceworld.families.stages_observe import (
     Stages,
     active,
     animal,
+    animal_lost,
     is_pot,
     knowledge,
     observe,
@@ -50,7 +53,8 @@ T, R = "thing", "room"
 ANIMAL = "stage_animal"
 KS = range(1, MAX_STAGES + 1)
 SIGNATURES: dict[str, tuple[str, ...]] = {
-    "stage-target": (T,), **{f"shows-{k}": (T,) for k in KS}, **{f"stage-done-{k}": () for k in KS},
+    "stage-target": (T,), **{f"shows-{k}": (T,) for k in KS},
+    **{f"may-show-{k}": (T,) for k in KS}, **{f"stage-done-{k}": () for k in KS},
 }
 
 
@@ -63,7 +67,8 @@ def _schemas() -> tuple[Schema, ...]:
                           lits(*here, f"shows-{k} ?x", *before, f"not stage-done-{k}"),
                           add=lits(f"stage-done-{k}")))
         out.append(Schema(f"wait-stage-{k}", (("?x", T), ("?r", R)),
-                          lits(*here, *before, f"not stage-done-{k}", f"not shows-{k} ?x"),
+                          lits(*here, *before, f"not stage-done-{k}", f"may-show-{k} ?x",
+                               f"not shows-{k} ?x"),
                           add=lits(f"shows-{k} ?x")))
     return tuple(out)
 
@@ -104,6 +109,9 @@ def _animal_facts(b: Builder, world: ScienceWorldModel) -> None:
     room, done = _room(b, world), _done(b, world)
     b.objects[ANIMAL] = "thing"
     b.add("stage-target", ANIMAL)
+    if not animal_lost(world):  # a stage passed unseen: no later focus can win
+        for later in range(done + 1, MAX_STAGES + 1):
+            b.add(f"may-show-{later}", ANIMAL)
     if room in {slug(r) for r in world.known_rooms()} or world.teleport \
             or world.location == room:
         b.add("in-room", ANIMAL, room)
@@ -126,12 +134,16 @@ def _pot_facts(b: Builder, world: ScienceWorldModel) -> None:
         k = order.index(stage) + 1
         if k > done:
             b.add(f"shows-{k}", pot.const)
+        for later in range(max(k, done + 1), MAX_STAGES + 1):  # stages only go on: a plant
+            b.add(f"may-show-{later}", pot.const)  # past stage k never shows it again
     if not any(is_pot(i) for i in world.items):  # not seen yet: looked for where the task says
         ph = f"{slug(world.task.slots.get('plant', 'plant'))}_pot_h1"
         b.objects[ph] = "thing"
         b.add("stage-target", ph)
         b.add("hidden-in-room", ph, room)
         b.add(f"shows-{done + 1}", ph)
+        for later in range(done + 1, MAX_STAGES + 1):
+            b.add(f"may-show-{later}", ph)
 
 
 def facts(b: Builder, world: ScienceWorldModel) -> None:

@@ -161,6 +161,17 @@ def shown_animal_stage(world: ScienceWorldModel) -> str | None:
     return probe.name if _next_certain(world, before, probe) else None
 
 
+def animal_lost(world: ScienceWorldModel) -> bool:
+    """The probe shows a name that is not the focused stage and is not certainly the next: a
+    stage passed unseen (or the animal died); no later focus can win, so none is planned."""
+    st = state(world)
+    if not st.probes or not st.fresh or len(st.focused) >= stages_needed(world):
+        return False
+    if st.focused and st.probes[-1].name == st.focused[-1]:
+        return False
+    return shown_animal_stage(world) is None
+
+
 def wait_budget(world: ScienceWorldModel) -> float:
     """How long to let the animal age after its last probe before probing again. Right after
     a stage was focused: nearly a stage when train animals went on from its stage word (the
