@@ -11,7 +11,7 @@ from pathlib import Path
 from llmdp.errors import ConfigError
 from llmdp.files import write_text_atomically
 
-REBUILDS = ("knowledge", "react-examples", "house-map")
+REBUILDS = ("knowledge", "react-examples", "house-map", "lifespan")
 REPEATS = 2  # each (find task, name) is asked in this many variations
 LOG = logging.getLogger(__name__)
 
@@ -26,6 +26,8 @@ def rebuild(name: str, data: str | None, out: Path | None, seed: int | None) -> 
         return _react_examples(out, seed)
     if name == "house-map":
         return _house_map(out)
+    if name == "lifespan":
+        return _lifespan(out)
     return _knowledge(out, 0 if seed is None else seed)
 
 
@@ -42,6 +44,21 @@ def _house_map(out: Path | None) -> list[str]:
     write_text_atomically(out, json.dumps(payload, indent=1, sort_keys=True) + "\n")
     return [f"wrote {out}: {len(payload['doors'])} doors, from "
             f"{len(payload['source']['variations'])} train variations"]
+
+
+def _lifespan(out: Path | None) -> list[str]:
+    """7-1 / 7-2's lifespan tiers from focus answers on every train variation."""
+    from llmdp.envs.scienceworld import jvm
+    from llmdp.envs.scienceworld.families import lifespan_learn as learner
+
+    start = time.perf_counter()
+    rows = learner.learn(jvm.shared(), learner.default_plan(), log=LOG.info)
+    payload = learner.build(rows, time.perf_counter() - start)
+    out = out or learner.default_path()
+    write_text_atomically(out, learner.to_json(payload))
+    tiers = [a["tier"] for a in payload["animals"].values()]
+    return [f"wrote {out}: {len(tiers)} animals, {sum(t is not None for t in tiers)} with a "
+            f"tier, from {len(rows)} train variations ({payload['source']['probes']} probes)"]
 
 
 def _knowledge(out: Path | None, offset: int) -> list[str]:
