@@ -130,8 +130,13 @@ def test_7_3_focuses_the_longest_first_on_both_paths(planners) -> None:
     assert to_command(w, step) == "focus on brown bear"
     w.update(step, "focus on brown bear", "You focus on the baby brown bear.")
     assert w.focused == {"baby_brown_bear"}
+    assert w.state["lifespan"].focused == {"brown bear"}
     for plan in planners.both(w.to_problem(w.needs, {})):
         assert [str(a) for a in plan] == ["(focus-then baby_mouse baby_brown_bear outside)"]
+    w.observe(outside("a adult brown bear", "mouse", "wolf"))  # grown up: a new name
+    assert w.goal_name("longest_animal") == "adult_brown_bear"
+    for plan in planners.both(w.to_problem(w.needs, {})):  # still focused: never again
+        assert [str(a) for a in plan] == ["(focus-then baby_mouse adult_brown_bear outside)"]
 
 
 def test_the_placeholders_plan_a_walk_and_a_look(planners) -> None:

@@ -20,6 +20,7 @@ the animal by its base name (``focus on giant tortoise``), which the game takes 
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import TYPE_CHECKING
 
@@ -103,10 +104,19 @@ def decide(world: ScienceWorldModel, table: dict[str, str] | None = None) -> dic
     return out
 
 
+@dataclass
+class LifespanState:
+    """This family's W: the animals chosen, and the base names the game said were focused
+    (an animal renamed by its age is still the one focused)."""
+
+    chosen: dict[str, str] = field(default_factory=dict)
+    focused: set[str] = field(default_factory=set)
+
+
 def _stand_ins(world: ScienceWorldModel) -> dict[str, str]:
     if world.task.task_id not in ORDER:
         return {}
-    chosen: dict[str, str] = world.state["lifespan"]
+    chosen = world.state["lifespan"].chosen
     if not all(world.items.get(c) is not None for c in chosen.values()):
         chosen.clear()  # a renamed animal: decide again from the last look
     if not chosen:
@@ -123,8 +133,20 @@ def _facts(b: Builder, world: ScienceWorldModel) -> None:
     b.add("first-target", names[0])
     if len(names) == 2:
         b.add("then-target", names[1], names[0])
+    focused = world.state["lifespan"].focused
     for name in names:
         b.atoms.discard(Atom("movable", (name,)))
+        item = world.items.get(name)
+        if item is not None and base_name(item.name) in focused:
+            b.add("focused", name)
+
+
+def _observe(world: ScienceWorldModel, action: Action, command: str, text: str) -> bool:
+    if action.name in ("focus-first", "focus-then") and text.startswith("You focus on"):
+        item = world.items.get(action.args[0])
+        if item is not None:
+            world.state["lifespan"].focused.add(base_name(item.name))
+    return False
 
 
 def _room_hints(world: ScienceWorldModel) -> dict[str, str]:
@@ -140,5 +162,6 @@ def _spell(world: ScienceWorldModel, action: Action) -> str:
 
 FAMILY = Family("lifespan", part=DomainPart(SIGNATURES, SCHEMAS),
                 goals={task: (lambda slots, t=task: _write(t)) for task in ORDER},
-                facts=_facts, stand_ins=_stand_ins, room_hints=_room_hints,
+                facts=_facts, stand_ins=_stand_ins, room_hints=_room_hints, observe=_observe,
+                start_state=LifespanState,
                 spellings={"focus-first": _spell, "focus-then": _spell})
