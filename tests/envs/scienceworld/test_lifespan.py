@@ -9,8 +9,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import pytest
-
 from llmdp.envs.scienceworld.commands import to_command
 from llmdp.envs.scienceworld.domain import DOMAIN
 from llmdp.envs.scienceworld.families import lifespan, lifespan_learn
@@ -102,10 +100,11 @@ def test_w_decides_from_the_outside_look_by_base_name() -> None:
     assert lifespan.decide(adult)["longest_animal"] == "adult_giant_tortoise"
 
 
-def test_an_unknown_animal_decides_nothing_and_no_plan_focuses() -> None:
+def test_an_unknown_animal_decides_nothing_and_no_plan_focuses(planners) -> None:
     w = world(LONGEST, outside("brown bear", "mouse", "platypus"))
     assert lifespan.decide(w) == {}
     assert w.beliefs() == {"longest_animal_h1": frozenset()}  # nowhere left to look
+    assert not planners.fast.solve(w.to_problem(w.needs, {}), 10.0).solved  # the agent stops
     two_long = world(LONGEST, outside("brown bear", "elephant", "mouse"))
     assert lifespan.decide(two_long) == {"shortest_animal": "baby_mouse"}
 
@@ -167,8 +166,7 @@ def test_the_learner_builds_tiers_from_focus_answers() -> None:
         "baby brown bear", "baby mouse", "baby wolf"]
 
 
-@pytest.mark.parametrize("task", ["7-3"])
-def test_one_real_variation_end_to_end(deadline, task: str) -> None:
+def test_one_real_variation_end_to_end(deadline) -> None:
     """7-3 train variation 2 played by the agent: won with walk, look and the two focuses."""
     import random
 

@@ -88,8 +88,8 @@ def decide(world: ScienceWorldModel, table: dict[str, str] | None = None) -> dic
         return {}
     animals: dict[str, int] = {}
     for item in world.items:
-        if item.room is None or slug(item.room) != room or item.parent is not None:
-            continue
+        if item.room is None or slug(item.room) != room:
+            continue  # in or on something there too: the water in the fountain
         tier = table.get(base_name(item.name))
         if tier is not None:
             animals[item.const] = TIERS.index(tier)
