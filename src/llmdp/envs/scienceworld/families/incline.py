@@ -20,6 +20,7 @@ workshop; the block is a wood block, a steel block or a brick.
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -267,6 +268,12 @@ def room_hints(world: ScienceWorldModel) -> dict[str, str]:
     return {p: room for p in planes(world)}
 
 
+def known_slots(task_id: str, slots: Mapping[str, str]) -> dict[str, str]:
+    """The room of the planes, which the sentence leaves unsaid (a teleport reaches it
+    before any door to it is seen)."""
+    return {"room": knowledge()["room"]} if task_id in TASKS else {}
+
+
 FAMILY = Family(NAME, part=PART, goals={task: _writer(task) for task in TASKS}, facts=facts,
                 observe=observe, spellings=SPELLINGS, room_hints=room_hints, told=told,
-                start_state=Incline)
+                known_slots=known_slots, start_state=Incline)
