@@ -8,11 +8,8 @@ import argparse
 import io
 import re
 
-import pytest
-
 from llmdp.cli import play
 from llmdp.envs.scienceworld import jvm
-from llmdp.envs.scienceworld.games import TASKS
 from llmdp.envs.scienceworld.goals import WRITERS
 from llmdp.envs.scienceworld.react_examples import read_command
 
@@ -42,18 +39,16 @@ def test_the_hint_of_a_find_task_is_a_game_command(deadline: jvm.Simulator) -> N
     assert "[1] > hint" in out  # the second hint came after the player's look around
 
 
-def test_a_task_without_an_offline_goal_says_so_in_one_line(deadline: jvm.Simulator) -> None:
-    # the first task no family writes a goal for yet (the families of issue 25 fill them in)
-    missing = [task for task in TASKS if task.id not in WRITERS]
-    if not missing:
-        pytest.skip("every ScienceWorld task has an offline goal")
-    task = missing[0]
-    code, out = session(f"{task.id}-{task.name}/var-0", ["hint", "commands", "look around",
-                                                         "quit"])
+def test_a_task_without_an_offline_goal_says_so_in_one_line(deadline: jvm.Simulator,
+                                                           monkeypatch) -> None:
+    # every task has a goal writer: take 7-1's away to see what a task without one says
+    monkeypatch.delitem(WRITERS, "7-1")
+    code, out = session("7-1-lifespan-longest-lived/var-0", ["hint", "commands", "look around",
+                                                             "quit"])
     assert code == 1
     (hint,) = hints(out)
-    assert re.fullmatch(rf"not available \(ScienceWorld task {task.id} has no offline goal yet: "
-                        r"tasks [0-9, -]+ have\)", hint), hint
+    assert re.fullmatch(r"not available \(ScienceWorld task 7-1 has no offline goal yet: tasks "
+                        r"[0-9, -]+ have\)", hint), hint
     assert "(this game lists none: `help` shows a few)" in out
     looked = out.split("[1] > look around")[0]
     assert "This room is called the" in looked or "This outside location" in looked
