@@ -139,10 +139,24 @@ def _f1_seeds(world: ScienceWorldModel) -> list[Item]:
     return out
 
 
+def _pots(world: ScienceWorldModel) -> set[str]:
+    """The pots the experiment uses: those planted, and as many empty ones with soil as it
+    still needs (more only widen the search)."""
+    st = state(world)
+    pots = sorted((i for i in world.items if is_pot(i)), key=lambda i: i.name)
+    used = {p.const for p in pots if plant_in(world, p) is not None}
+    used |= set(st.parent_pots) | set(st.f1_pots)
+    free = [p.const for p in pots if p.const not in used
+            and any(is_soil(x) for x in world.items.descendants(p.const))]
+    return used | set(free[:max(0, _pots_wanted(world) - len(used))])
+
+
 def relevant(world: ScienceWorldModel, item: Item) -> bool:
     if not active(world):
         return False
-    if is_pot(item) or is_sink(item) or is_hive(item) or item.name == "seed jar":
+    if is_pot(item):
+        return item.const in _pots(world)
+    if is_sink(item) or is_hive(item) or item.name == "seed jar":
         return True
     up = holder(world, item)
     if is_plant_seed(world, item) and up is not None and up.name == "seed jar":
@@ -229,12 +243,13 @@ def _experiment_facts(b: Builder, world: ScienceWorldModel) -> None:
     st, k = state(world), knowledge()
     b.add("gen-seed-trait" if seed_trait(world) else "gen-plant-trait")
     seeds = _f1_seeds(world) if not seed_trait(world) else []
-    if st.hive_waits >= k["waits_to_f1"] and (st.look_waits > 0 or seeds or st.f1_pots):
+    enough = len(seeds) + len(st.f1_pots) >= 2  # F1 seeds enough for two F1 plants
+    if st.hive_waits >= k["waits_to_f1"] and (st.look_waits > 0 or enough):
         b.add("gen-f1-due")
-    for seed in seeds:
+    for seed in seeds if enough else ():
         b.add("gen-f1-seed", seed.const)
         b.atoms.discard(Atom("movable", (seed.const,)))
-    if not seed_trait(world) and not seeds and not st.f1_pots:
+    if not seed_trait(world) and not enough:
         for ghost in ("f1_seed_g1", "f1_seed_g2"):
             b.objects[ghost] = "thing"
             b.add("gen-f1-ghost", ghost)
