@@ -52,6 +52,7 @@ class Genetics:
     f1_waits: int = 0  # ``wait`` sent since the first F1 seed was planted
     decision: str | None = None  # "dominant" / "recessive", once the looks decide it
     evidence: str = ""  # what decided it (parents' values, F1 values)
+    plant_seen: dict[str, list[str]] = field(default_factory=dict)  # pot -> its plant's value
 
 
 def state(world: ScienceWorldModel) -> Genetics:
@@ -140,12 +141,14 @@ def _seed_evidence(world: ScienceWorldModel, st: Genetics) -> tuple[list[list[st
 
 
 def _plant_evidence(world: ScienceWorldModel, st: Genetics) -> tuple[list[list[str]], list]:
-    parents = []
-    for plant in _plants(world, st.parent_pots):
+    """Each plant's value as first printed, kept across looks (a flower is printed for a
+    while only: it wilts and turns into a seed)."""
+    for plant in _plants(world, st.parent_pots + st.f1_pots):
         values = plant_values(world, plant)
-        if values:
-            parents.append(values[0])
-    kids = [values[0] for p in _plants(world, st.f1_pots) if (values := plant_values(world, p))]
+        if values and plant.parent is not None:
+            st.plant_seen.setdefault(plant.parent, values[0])
+    parents = [st.plant_seen[p] for p in st.parent_pots if p in st.plant_seen]
+    kids = [st.plant_seen[p] for p in st.f1_pots if p in st.plant_seen]
     return parents, kids
 
 
