@@ -127,3 +127,12 @@ def test_one_real_variation_end_to_end(deadline) -> None:
         game = env.find_game("10-1-mendelian-genetics-known-plant/var-44")
         episode = agent.run(env.make(game), random.Random(1))
     assert episode.success and episode.steps < 25, (episode.error, episode.steps)
+
+
+def test_two_plant_traits_in_one_phrase_are_read_apart() -> None:
+    """Dev 10-2 var 270 (unknown C): "with a short height and pointed leaves"."""
+    w = world("leaves_270")  # pointed leaf shape; parents round (pot 3) x pointed (pot 5)
+    state(w).parent_pots.extend(["flower_pot_3", "flower_pot_5"])
+    state(w).f1_pots.extend(["flower_pot_4", "flower_pot_6"])
+    look(w, RUNS["leaves_270"]["looks"][1])
+    assert decide(w) == "dominant" and "round" in state(w).evidence

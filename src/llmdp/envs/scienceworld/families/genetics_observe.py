@@ -31,7 +31,9 @@ if TYPE_CHECKING:
 NAME = "genetics"
 TASKS = ("10-1", "10-2")
 SEED_TRAITS = ("seed color", "seed shape")
-_PHRASES = {"plant height": r"with an? (\w+) height", "leaf shape": r"with (\w+) leaves"}
+# the plant's own text: "in the adult stage with a short height and pointed leaves"
+_PHRASES = {"plant height": r"(?:with|and) an? (\w+) height\b",
+            "leaf shape": r"(?:with|and) (\w+) leaves\b"}
 
 
 @cache
