@@ -136,3 +136,15 @@ def test_two_plant_traits_in_one_phrase_are_read_apart() -> None:
     state(w).f1_pots.extend(["flower_pot_4", "flower_pot_6"])
     look(w, RUNS["leaves_270"]["looks"][1])
     assert decide(w) == "dominant" and "round" in state(w).evidence
+
+
+def test_easy_pots_water_themselves() -> None:
+    """Train 10-1 var 0 with --settings easy: the pots print water before any planting, and
+    the parents grew with it gone from the text: no sink is needed."""
+    w = world("easy_0")
+    state(w).parent_pots.append("flower_pot_1")
+    look(w, RUNS["easy_0"]["looks"][0].replace("flower pot 1 (containing soil, a substance "
+                                               "called water)", "flower pot 1 (containing "
+                                               "a pea seed, soil)"))
+    init = {(a.predicate, a.args) for a in w.to_problem(w.needs, {}).init}
+    assert ("watered", ("flower_pot_1",)) in init

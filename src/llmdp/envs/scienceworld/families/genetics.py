@@ -202,7 +202,7 @@ def _pot_facts(b: Builder, world: ScienceWorldModel) -> None:
             b.atoms.discard(Atom("movable", (x.const,)))
         if any(is_soil(x) for x in world.items.descendants(c)):
             b.add("has-soil", c)
-        if is_watered(world, pot):
+        if is_watered(world, pot) or c in st.self_wet:
             b.add("watered", c)
         if plant_in(world, pot) is not None or c in st.f1_pots:
             b.add("seeded", c)

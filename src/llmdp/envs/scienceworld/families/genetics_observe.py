@@ -54,6 +54,7 @@ class Genetics:
     f1_waits: int = 0  # ``wait`` sent since the first F1 seed was planted
     decision: str | None = None  # "dominant" / "recessive", once the looks decide it
     evidence: str = ""  # what decided it (parents' values, F1 values)
+    self_wet: set[str] = field(default_factory=set)  # pots printed with water before planting
     plant_seen: dict[str, list[str]] = field(default_factory=dict)  # pot -> its plant's value
 
 
@@ -190,6 +191,9 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     st, kind, name = state(world), kind_of(text.strip()), action.name
     if kind is Kind.ROOM:
         _jar(world, st)
+        if not st.parent_pots:  # water in a pot no one watered: a self-watering pot (easy)
+            st.self_wet |= {i.parent for i in world.items if i.name == "water" and i.parent
+                            and is_pot(world.items.get(i.parent) or i)}
         waited, st.look_waits = st.look_waits, 0
         before = st.decision
         return decide(world) != before or waited > 0 or name.startswith("read-")
