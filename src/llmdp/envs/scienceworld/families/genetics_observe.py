@@ -32,8 +32,7 @@ NAME = "genetics"
 TASKS = ("10-1", "10-2")
 SEED_TRAITS = ("seed color", "seed shape")
 # the plant's own text: "in the adult stage with a short height and pointed leaves"
-_PHRASES = {"plant height": r"(?:with|and) an? (\w+) height\b",
-            "leaf shape": r"(?:with|and) (\w+) leaves\b"}
+_PHRASES = {"plant height": r"\b(\w+) height\b", "leaf shape": r"\b(\w+) leaves\b"}
 
 
 @cache
