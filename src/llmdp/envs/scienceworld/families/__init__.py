@@ -5,7 +5,6 @@ so the merged domain lists the schemas in the order they had when heat declared 
 from __future__ import annotations
 
 from llmdp.envs.scienceworld.families.base import Family
-
 from llmdp.envs.scienceworld.families.circuit import FAMILY as CIRCUIT
 from llmdp.envs.scienceworld.families.find import FAMILY as FIND
 from llmdp.envs.scienceworld.families.genetics import FAMILY as GENETICS
