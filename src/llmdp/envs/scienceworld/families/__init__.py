@@ -9,7 +9,8 @@ from llmdp.envs.scienceworld.families.circuit import FAMILY as CIRCUIT
 from llmdp.envs.scienceworld.families.find import FAMILY as FIND
 from llmdp.envs.scienceworld.families.grow import FAMILY as GROW
 from llmdp.envs.scienceworld.families.heat import FAMILY as HEAT
+from llmdp.envs.scienceworld.families.mix import FAMILY as MIX
 from llmdp.envs.scienceworld.families.tap import FAMILY as TAP
 from llmdp.envs.scienceworld.families.thermo import FAMILY as THERMO
 
-FAMILIES: tuple[Family, ...] = (FIND, HEAT, TAP, THERMO, CIRCUIT, GROW)
+FAMILIES: tuple[Family, ...] = (FIND, HEAT, TAP, THERMO, CIRCUIT, GROW, MIX)
