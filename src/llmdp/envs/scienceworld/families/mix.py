@@ -216,13 +216,20 @@ def _candidates(b: Builder, world: ScienceWorldModel, part: str) -> list[str]:
         out.append(_stand_ins(world)[slug(part)])
     if tap.from_tap(part):
         out.append(tap.water_facts(b))
-    if not out:
-        const = f"{slug(part)}_h1"
-        room = knowledge()["rooms"].get(part) or world.task.slots.get("room")
+    room = knowledge()["rooms"].get(part) or world.task.slots.get("room")
+    for k in range(1, _need(world, part) - len(out) + 1):  # one per recipe still to make
+        const = f"{slug(part)}_h{k}"
         _hide(b, world, const, [slug(room)] if room else [])
         b.add("movable", const)
         out.append(const)
     return out
+
+
+def _need(world: ScienceWorldModel, part: str) -> int:
+    """How many of the products still to make use the part (6-3's blue paint: twice)."""
+    return sum(1 for product in products(world)
+               if _product_item(world, product) is None and slug(product) not in world.focused
+               and part in recipe(world, product))
 
 
 def _recipe_facts(b: Builder, world: ScienceWorldModel, product: str, const: str) -> bool:
@@ -278,6 +285,8 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
     if item.name in parts or item.name in products(world):
         return True
     if item.name in knowledge()["mixers"]:
+        return True
+    if item.openable and not item.contents_seen:  # where a part not seen may be (`_hide`)
         return True
     return tap.is_sink(item.name) and any(tap.from_tap(p) for p in parts)
 
