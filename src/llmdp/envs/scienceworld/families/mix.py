@@ -50,6 +50,7 @@ class Mix:
 
     recipes: dict[str, tuple[str, ...]] = field(default_factory=dict)
     spoiled: set[str] = field(default_factory=set)
+    opened: set[str] = field(default_factory=set)  # closed-looking containers opened
 
 
 def state(world: ScienceWorldModel) -> Mix:
@@ -93,6 +94,13 @@ def _product_item(world: ScienceWorldModel, product: str) -> Item | None:
 
 def part_names(world: ScienceWorldModel) -> set[str]:
     return {p for product in products(world) for p in recipe(world, product)}
+
+
+def is_part(world: ScienceWorldModel, name: str, part: str) -> bool:
+    """A thing named the part or the part with one word before it ("red jam" for the
+    recipe's "jam"), never a product ("blue paper" is no "paper")."""
+    return name == part or (name.endswith(f" {part}") and name not in products(world)
+                            and len(name.split()) == len(part.split()) + 1)
 
 
 def canonical(world: ScienceWorldModel, printed: str) -> str:
@@ -150,6 +158,8 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         return _mixed(world, action, text)
     if action.name.startswith("pour"):
         return _poured(world, action, text)
+    if action.name == "open" and action.args and ("now open" in text or "already" in text):
+        state(world).opened.add(action.args[0])
     return False
 
 
@@ -161,6 +171,14 @@ def _told(world: ScienceWorldModel) -> None:
         return
     poured = set(knowledge()["poured"])
     world.unmovable.update(poured)
+    parts = part_names(world)
+    for item in world.items:  # "A blank paper" is "paper" to the parser (the recipe's word)
+        named = next((p for p in parts if item.name != p and is_part(world, item.name, p)), None)
+        if named is not None:
+            item.name = named
+    for item in world.items:  # a glass jar is shut though a look shows what it holds
+        if item.name in knowledge()["closed"] and item.const not in state(world).opened:
+            item.openable, item.is_open = True, False
     for item in world.items:
         if item.name in poured and item.parent is not None:
             cup = world.items.get(item.parent)
@@ -190,7 +208,8 @@ def _mixers(world: ScienceWorldModel, b: Builder) -> list[str]:
             continue
         inside = {i.name for i in world.items.descendants(item.const)}
         near = [i for i in world.items if i.name == item.name and i.room in (item.room, None)]
-        if len(near) == 1 and inside <= parts and \
+        clean = all(n in parts or any(is_part(world, n, p) for p in parts) for n in inside)
+        if len(near) == 1 and clean and \
                 item.const not in state(world).spoiled and item.contents_seen:
             found.append(item.const)
     return found
@@ -211,7 +230,7 @@ def _hide(b: Builder, world: ScienceWorldModel, const: str, rooms: list[str]) ->
 
 
 def _candidates(b: Builder, world: ScienceWorldModel, part: str) -> list[str]:
-    out = [i.const for i in world.items if i.name == part and i.const in b.objects]
+    out = [i.const for i in world.items if is_part(world, i.name, part) and i.const in b.objects]
     if part in products(world):
         out.append(_stand_ins(world)[slug(part)])
     if tap.from_tap(part):
@@ -282,7 +301,7 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
     if world.task.task_id not in TASKS:
         return False
     parts = part_names(world)
-    if item.name in parts or item.name in products(world):
+    if any(is_part(world, item.name, p) for p in parts) or item.name in products(world):
         return True
     if item.name in knowledge()["mixers"]:
         return True
