@@ -33,6 +33,7 @@ if TYPE_CHECKING:
 NAME = "mix"
 TASKS = ("6-1", "6-2", "6-3")
 VESSEL = "vessel_h1"
+RECIPE = "recipe_h1"
 _MADE = re.compile(r"(?:.+ and .+|The paints) mix to produce (?:an? )?(?P<made>.+?)\.$")
 _RECIPE = re.compile(r"To make (?P<made>.+?), you need to mix (?P<parts>.+?)\.\s*$")
 _POURED = re.compile(r"You pour the (?P<thing>.+?) into the (?P<to>.+?)\.$")
@@ -51,6 +52,7 @@ class Mix:
     recipes: dict[str, tuple[str, ...]] = field(default_factory=dict)
     spoiled: set[str] = field(default_factory=set)
     opened: set[str] = field(default_factory=set)  # closed-looking containers opened
+    unreadable: set[str] = field(default_factory=set)  # products a read did not tell
 
 
 def state(world: ScienceWorldModel) -> Mix:
@@ -154,6 +156,9 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
         news = state(world).recipes.get(read["made"]) != parts
         state(world).recipes[read["made"]] = parts
         return news
+    if action.name == "read-recipe":  # read, yet no recipe came: never read it again
+        state(world).unreadable.add(action.args[1])
+        return True
     if action.name in MIXES or command.startswith("mix "):
         return _mixed(world, action, text)
     if action.name.startswith("pour"):
@@ -251,9 +256,26 @@ def _need(world: ScienceWorldModel, part: str) -> int:
                and part in recipe(world, product))
 
 
+def _read_facts(b: Builder, world: ScienceWorldModel, const: str) -> None:
+    """A recipe to read: a recipe seen (``A recipe titled instructions to make ...``), else
+    one hidden in the task's room."""
+    if const in state(world).unreadable:
+        return
+    b.add("unread", const)
+    recipes = [i.const for i in world.items if i.name.startswith("recipe")]
+    if not recipes:
+        room = world.task.slots.get("room")
+        _hide(b, world, RECIPE, [slug(room)] if room else [])
+        recipes = [RECIPE]
+    for x in recipes:
+        b.objects[x] = "thing"
+        b.add("recipe-of", x, const)
+
+
 def _recipe_facts(b: Builder, world: ScienceWorldModel, product: str, const: str) -> bool:
     parts = recipe(world, product)
     if len(parts) not in (2, 3):
+        _read_facts(b, world, const)
         return False
     b.add("unmade", const)
     b.add("two-parts" if len(parts) == 2 else "three-parts", const)
@@ -307,6 +329,8 @@ def relevant(world: ScienceWorldModel, item: Item) -> bool:
         return True
     if item.openable and not item.contents_seen:  # where a part not seen may be (`_hide`)
         return True
+    if item.name.startswith("recipe") and not all(recipe(world, p) for p in products(world)):
+        return True
     return tap.is_sink(item.name) and any(tap.from_tap(p) for p in parts)
 
 
@@ -325,7 +349,12 @@ def _mix(world: ScienceWorldModel, action: Action) -> str:
     return f"mix {spell(world, action.args[0])}"
 
 
-SPELLINGS = {"pour": _pour, "pour-held": _pour, **{name: _mix for name in MIXES}}
+def _read(world: ScienceWorldModel, action: Action) -> str:
+    return "read recipe"
+
+
+SPELLINGS = {"pour": _pour, "pour-held": _pour, "read-recipe": _read,
+             **{name: _mix for name in MIXES}}
 
 FAMILY = Family(NAME, part=PART, goals={t: _writer(t) for t in TASKS}, facts=facts,
                 relevant=relevant, observe=observe, spellings=SPELLINGS,

@@ -6,7 +6,7 @@
 container. A product whose recipe asks for a focused part first (6-3's tertiary paint is made of
 the secondary, which the game wants focused before) is made by ``mix2-after``. ``pour`` moves a
 liquid (``pourable``: paint in a cup) from its cup into the mixer, the cup on the floor or in
-hand.
+hand. ``read-recipe`` reads a recipe knowledge lacks.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ T, R = "thing", "room"
 SIGNATURES: dict[str, tuple[str, ...]] = {
     "mixer": (T,), "pourable": (T,), "unmade": (T,), "two-parts": (T,), "three-parts": (T,),
     "after-focus": (T,), "part-a": (T, T), "part-b": (T, T), "part-c": (T, T),
+    "unread": (T,), "recipe-of": (T, T),
 }
 _MIXER = ("at ?r", "in-room ?c ?r", "mixer ?c", "is-open ?c")
 
@@ -46,8 +47,16 @@ def _mix(name: str, parts: str, extra: tuple[str, ...]) -> Schema:
                   delete=lits("unmade ?p", *gone))
 
 
+def _read() -> Schema:
+    """A recipe no knowledge has is read where it lies (the game prints it); its effect is a
+    promise kept by the replan its answer forces: the product's real recipe joins W."""
+    return Schema("read-recipe", (("?x", T), ("?p", T), ("?r", R)),
+                  lits("at ?r", "in-room ?x ?r", "recipe-of ?x ?p", "unread ?p"),
+                  add=lits("in-room ?p ?r"), delete=lits("unread ?p"))
+
+
 PART = DomainPart(SIGNATURES, (
-    *_pours(),
+    *_pours(), _read(),
     _mix("mix2", "ab", ("two-parts ?p", "not after-focus ?p")),
     _mix("mix2-after", "ab", ("two-parts ?p", "after-focus ?p", "focused ?a")),
     _mix("mix3", "abc", ("three-parts ?p",)),
