@@ -164,7 +164,9 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     if action.name.startswith("pour"):
         return _poured(world, action, text)
     if action.name == "open" and action.args and ("now open" in text or "already" in text):
+        item = world.items.get(action.args[0])
         state(world).opened.add(action.args[0])
+        return item is not None and item.name in knowledge()["closed"]  # now a vessel
     return False
 
 
@@ -309,7 +311,14 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
     mixers = _mixers(world, b)
     for const in mixers:
         b.add("mixer", const)
-        b.add("vessel", const)
+        item = world.items.get(const)
+        if item is not None and item.is_open:  # a shut jar in a running sink stays dry
+            b.add("vessel", const)
+    for item in world.items:  # what a shut jar shows is there once it is opened
+        holder = world.items.get(item.parent) if item.parent else None
+        if holder is not None and holder.name in knowledge()["closed"] and holder.room \
+                and item.const in b.objects and world.items.reachable(holder.const):
+            b.add("in-room", item.const, slug(holder.room))
     if not mixers:
         _hide(b, world, VESSEL, [slug(r) for r in knowledge()["mixer_rooms"]])
         for predicate in ("mixer", "vessel", "container", "is-open", "movable",
