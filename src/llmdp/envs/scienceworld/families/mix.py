@@ -99,10 +99,10 @@ def part_names(world: ScienceWorldModel) -> set[str]:
 
 
 def is_part(world: ScienceWorldModel, name: str, part: str) -> bool:
-    """A thing named the part or the part with one word before it ("red jam" for the
-    recipe's "jam"), never a product ("blue paper" is no "paper")."""
+    """A thing named the part or the part with words before it ("red jam" for the recipe's
+    "jam"), never a product ("blue paper" is no "paper") nor the recipe itself."""
     return name == part or (name.endswith(f" {part}") and name not in products(world)
-                            and len(name.split()) == len(part.split()) + 1)
+                            and not name.startswith("recipe"))
 
 
 def canonical(world: ScienceWorldModel, printed: str) -> str:
@@ -237,7 +237,8 @@ def _hide(b: Builder, world: ScienceWorldModel, const: str, rooms: list[str]) ->
 
 
 def _candidates(b: Builder, world: ScienceWorldModel, part: str) -> list[str]:
-    out = [i.const for i in world.items if is_part(world, i.name, part) and i.const in b.objects]
+    out = [i.const for i in world.items if is_part(world, i.name, part) and i.const in b.objects
+           and not (tap.from_tap(part) and not _in_vessel(world, i))]
     if part in products(world):
         out.append(_stand_ins(world)[slug(part)])
     if tap.from_tap(part):
@@ -249,6 +250,13 @@ def _candidates(b: Builder, world: ScienceWorldModel, part: str) -> list[str]:
         b.add("movable", const)
         out.append(const)
     return out
+
+
+def _in_vessel(world: ScienceWorldModel, item: Item) -> bool:
+    """Water the agent can use: in a cup or pot, not a toilet's or a fountain's (dev 6-1 var
+    21: "You can't pick up a liquid directly")."""
+    holder = world.items.get(item.parent) if item.parent else None
+    return holder is not None and holder.name in knowledge()["mixers"]
 
 
 def _need(world: ScienceWorldModel, part: str) -> int:
@@ -276,15 +284,15 @@ def _read_facts(b: Builder, world: ScienceWorldModel, const: str) -> None:
 
 def _recipe_facts(b: Builder, world: ScienceWorldModel, product: str, const: str) -> bool:
     parts = recipe(world, product)
-    if len(parts) not in (2, 3):
+    if len(parts) not in (2, 3, 4):
         _read_facts(b, world, const)
         return False
     b.add("unmade", const)
-    b.add("two-parts" if len(parts) == 2 else "three-parts", const)
+    b.add({2: "two-parts", 3: "three-parts", 4: "four-parts"}[len(parts)], const)
     if world.task.task_id == "6-3" and product == products(world)[-1]:
         b.add("after-focus", const)
     water = False
-    for letter, part in zip("abc", parts, strict=False):
+    for letter, part in zip("abcd", parts, strict=False):
         for cand in _candidates(b, world, part):
             b.add(f"part-{letter}", const, cand)
         water = water or tap.from_tap(part)

@@ -1,7 +1,7 @@
 """The mix family's schemas: pour a liquid into the mixing container, mix what it holds.
 
-``mix2``/``mix3`` make a product (``unmade``) out of exactly its two or three parts
-(``part-a``/``part-b``/``part-c``, static: the recipe) inside a clean mixing container
+``mix2``/``mix3``/``mix4`` make a product (``unmade``) out of exactly its two to four parts
+(``part-a``..``part-d``, static: the recipe) inside a clean mixing container
 (``mixer``: it holds nothing but parts); the parts are used up and the product is in the
 container. A product whose recipe asks for a focused part first (6-3's tertiary paint is made of
 the secondary, which the game wants focused before) is made by ``mix2-after``. ``pour`` moves a
@@ -17,6 +17,7 @@ from llmdp.pddl.strips import Schema, lits
 T, R = "thing", "room"
 SIGNATURES: dict[str, tuple[str, ...]] = {
     "mixer": (T,), "pourable": (T,), "unmade": (T,), "two-parts": (T,), "three-parts": (T,),
+    "four-parts": (T,), "part-d": (T, T),
     "after-focus": (T,), "part-a": (T, T), "part-b": (T, T), "part-c": (T, T),
     "unread": (T,), "recipe-of": (T, T),
 }
@@ -35,7 +36,7 @@ def _pours() -> tuple[Schema, ...]:
 
 
 def _mix(name: str, parts: str, extra: tuple[str, ...]) -> Schema:
-    letters = {"a": "?a", "b": "?b", "c": "?d"}
+    letters = {"a": "?a", "b": "?b", "c": "?d", "d": "?e"}
     used = [letters[p] for p in parts]
     pre = [*_MIXER, "unmade ?p", *extra]
     pre += [f"part-{p} ?p {v}" for p, v in zip(parts, used, strict=True)]
@@ -60,5 +61,6 @@ PART = DomainPart(SIGNATURES, (
     _mix("mix2", "ab", ("two-parts ?p", "not after-focus ?p")),
     _mix("mix2-after", "ab", ("two-parts ?p", "after-focus ?p", "focused ?a")),
     _mix("mix3", "abc", ("three-parts ?p",)),
+    _mix("mix4", "abcd", ("four-parts ?p",)),  # none on train or dev: a recipe may ask it
 ))
-MIXES = ("mix2", "mix2-after", "mix3")
+MIXES = ("mix2", "mix2-after", "mix3", "mix4")
