@@ -163,3 +163,14 @@ def test_one_real_variation_end_to_end(deadline) -> None:
         game = env.find_game("6-2-chemistry-mix-paint-secondary-color/var-1")
         episode = agent.run(env.make(game), random.Random(1))
     assert episode.success and episode.steps < 10, (episode.error, episode.steps)
+
+
+def test_a_thing_the_game_twice_did_not_understand_is_no_part_any_more() -> None:
+    w = world(SALT, KITCHEN.replace("a glass jar (containing a substance called sodium "
+                                    "chloride)", "a substance called sodium chloride"))
+    move = Action("move", ("sodium_chloride", "glass_cup", "kitchen"))
+    answer = "No known action matches that input."
+    assert not w.update(move, "move sodium chloride to glass cup", answer)
+    assert ("part-a", ("salt_water", "sodium_chloride")) in init(w)
+    assert w.update(move, "move sodium chloride to glass cup", answer)
+    assert ("part-a", ("salt_water", "sodium_chloride")) not in init(w)

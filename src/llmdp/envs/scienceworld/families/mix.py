@@ -53,6 +53,10 @@ class Mix:
     spoiled: set[str] = field(default_factory=set)
     opened: set[str] = field(default_factory=set)  # closed-looking containers opened
     unreadable: set[str] = field(default_factory=set)  # products a read did not tell
+    #: commands the game did not understand (how often): a thing named by one twice is not
+    #: used again (it is no part; it must be named otherwise)
+    unknown: dict[str, int] = field(default_factory=dict)
+    unusable: set[str] = field(default_factory=set)
 
 
 def state(world: ScienceWorldModel) -> Mix:
@@ -150,6 +154,12 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     if world.task.task_id not in TASKS:
         return False
     text = text.strip()
+    if text.startswith("No known action") and action.args and not command.isdigit():
+        seen = state(world).unknown[command] = state(world).unknown.get(command, 0) + 1
+        if seen >= 2:
+            state(world).unusable.add(action.args[0])
+            return True
+        return False
     read = _RECIPE.search(text)
     if read is not None:
         parts = tuple(p.strip() for p in read["parts"].split(","))
@@ -216,7 +226,7 @@ def _mixers(world: ScienceWorldModel, b: Builder) -> list[str]:
         inside = {i.name for i in world.items.descendants(item.const)}
         near = [i for i in world.items if i.name == item.name and i.room in (item.room, None)]
         clean = all(n in parts or any(is_part(world, n, p) for p in parts) for n in inside)
-        if len(near) == 1 and clean and \
+        if len(near) == 1 and clean and item.const not in state(world).unusable and \
                 item.const not in state(world).spoiled and item.contents_seen:
             found.append(item.const)
     return found
@@ -238,7 +248,8 @@ def _hide(b: Builder, world: ScienceWorldModel, const: str, rooms: list[str]) ->
 
 def _candidates(b: Builder, world: ScienceWorldModel, part: str) -> list[str]:
     out = [i.const for i in world.items if is_part(world, i.name, part) and i.const in b.objects
-           and not (tap.from_tap(part) and not _in_vessel(world, i))]
+           and not (tap.from_tap(part) and not _in_vessel(world, i))
+           and i.const not in state(world).unusable]
     if part in products(world):
         out.append(_stand_ins(world)[slug(part)])
     if tap.from_tap(part):
