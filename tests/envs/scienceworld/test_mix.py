@@ -174,3 +174,13 @@ def test_a_thing_the_game_twice_did_not_understand_is_no_part_any_more() -> None
     assert ("part-a", ("salt_water", "sodium_chloride")) in init(w)
     assert w.update(move, "move sodium chloride to glass cup", answer)
     assert ("part-a", ("salt_water", "sodium_chloride")) not in init(w)
+
+
+def test_a_part_the_game_calls_a_liquid_is_poured_from_its_cup() -> None:
+    look = KITCHEN.replace("a glass cup (containing nothing)", "a jug (containing nothing), "
+                           "a glass cup (containing a substance called soap)")
+    w = world(SALT.replace("salt water", "soapy water"), look)
+    move = Action("move-from", ("soap", "glass_cup", "jug", "kitchen"))
+    w.update(move, "move soap to jug", "You can't pick up a liquid directly. Try pouring it "
+             "from one container to another, or dunking empty containers into liquids.")
+    assert ("pourable", ("soap",)) in init(w)

@@ -323,9 +323,9 @@ def facts(b: Builder, world: ScienceWorldModel) -> None:
             b.add("focused", const)
             continue
         water = _recipe_facts(b, world, product, const) or water
-    poured = set(knowledge()["poured"])
+    poured = set(knowledge()["poured"]) | world.liquids  # and what the game called a liquid
     for item in world.items:
-        if item.const in b.objects and item.name in poured:
+        if item.const in b.objects and item.name in poured and item.parent is not None:
             b.add("pourable", item.const)
     mixers = _mixers(world, b)
     for const in mixers:
