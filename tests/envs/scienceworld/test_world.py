@@ -175,3 +175,44 @@ def test_in_the_4_2_box_room_the_thing_is_focused_where_it_is() -> None:
     assert Atom("focus-in-hand", ()) not in w.to_problem(w.needs, {}).init
     w.observe(f"{task}\n\n{OUTSIDE}")  # elsewhere: in hand first
     assert Atom("focus-in-hand", ()) in w.to_problem(w.needs, {}).init
+
+
+TWO_CUPS = ("In your inventory, you see:\n\ta glass cup (containing a substance called water)\n"
+            "\ta glass cup (containing nothing)\n")
+TWIN_PROMPT = ("Ambiguous request: Please enter the number for the action you intended (or blank "
+               "to cancel):\n0:\tmove glass cup (in inventory, in agent, in kitchen) to orange "
+               "box (in kitchen)\n1:\tmove glass cup (in inventory, in agent, in kitchen) to "
+               "orange box (in kitchen)")  # 3-3 var 769's answer, with this test's box
+
+
+def test_an_answer_to_two_options_that_read_the_same_is_checked_with_a_look() -> None:
+    w = world()
+    w.update(Action("go", ("outside", "kitchen")), "go to kitchen", "You move to the kitchen.")
+    w.update(Action("look-around", ("kitchen",)), "look around", KITCHEN)
+    w.update(Action("inventory", ()), "inventory", TWO_CUPS)
+    full = next(i for i in w.items.named("glass cup")
+                if i.room is None and w.items.descendants(i.const))
+    move = Action("move", (full.const, "orange_box", "kitchen"))
+    w.update(move, "move glass cup to orange box", TWIN_PROMPT)
+    answer = to_command(w, move)
+    assert answer in ("0", "1")
+    # which cup went is unknown: W moves neither, replans, and looks in the inventory first
+    assert w.update(move, answer, "You move the glass cup to the orange box.") is True
+    assert full.room is None and full.parent is None
+    assert to_command(w, move) == "inventory"
+    w.update(move, "inventory", "In your inventory, you see:\n\ta glass cup (containing a "
+             "substance called water)\n")
+    assert not w.stale
+    (held,) = [i for i in w.items.named("glass cup") if i.room is None]
+    assert [i.name for i in w.items.descendants(held.const)] == ["water"]
+
+
+def test_options_that_read_the_same_for_things_w_cannot_tell_apart_are_answered() -> None:
+    w = world()
+    w.update(Action("inventory", ()), "inventory", "In your inventory, you see:\n\ta glass cup "
+             "(containing nothing)\n\ta glass cup (containing nothing)\n")
+    cup = next(i for i in w.items.named("glass cup") if i.room is None)
+    move = Action("move", (cup.const, "orange_box", "kitchen"))
+    w.update(move, "move glass cup to orange box", TWIN_PROMPT)
+    w.update(move, to_command(w, move), "You move the glass cup to the orange box.")
+    assert cup.parent == "orange_box" and not w.stale  # either one will do

@@ -99,13 +99,18 @@ class ScienceWorldModel(LookRules):
         W, a refusal): a step that did what its plan expected keeps the plan, so a walk
         towards a sampled place is not re-sampled at every door."""
         planned, asked = action, self.asked
+        unsure = False
         if asked is not None and command.strip().isdigit():
             action = asked[0]  # the number answered the step that asked
+            unsure = self._twin_answer(action, command.strip())
         self._last = observation.strip()
         kind, news = self._take(command, self._last)
         news, self.looked_instead = news or self.looked_instead, False
         self.asked = (action, command) if kind is Kind.AMBIGUOUS else None
-        news = news or action != planned  # the plan expected another step: replan
+        news = news or action != planned or unsure  # the plan expected another step: replan
+        if unsure:  # which of two twins the game took is unknown: look before anything else
+            self.stale = True
+            return True
         if kind not in (Kind.UNKNOWN, Kind.REFUSED, Kind.AMBIGUOUS):
             self._effects(action, kind)
         # a command the game did not understand names something W has wrong (a hatched egg,
@@ -123,6 +128,23 @@ class ScienceWorldModel(LookRules):
             news = family.observe(self, action, command, observation) or news
         self._told()
         return news
+
+    def _twin_answer(self, action: Action, number: str) -> bool:
+        """Whether the prompt's option ``number`` reads the same as another option while W
+        tells their things apart (two glass cups in hand, one holding water): the game then
+        took one of them, and which is unknown until a look."""
+        options = self.house.pending or {}
+        chosen = options.get(int(number))
+        if chosen is None or sum(1 for text in options.values() if text == chosen) < 2:
+            return False
+        item = self.items.get(action.args[0]) if action.args else None
+        if item is None:
+            return False
+        def held(const: str) -> tuple[str, ...]:
+            return tuple(sorted(i.name for i in self.items.descendants(const)))
+        return any(other.const != item.const and (other.room, other.parent) == (
+            item.room, item.parent) and held(other.const) != held(item.const)
+            for other in self.items.named(item.name))
 
     def _take(self, command: str, text: str) -> tuple[Kind, bool]:
         before = self.fingerprint()
