@@ -7,8 +7,8 @@ call raises (the test fails) instead of hanging.
 from __future__ import annotations
 
 import threading
-from collections.abc import Iterator
-from typing import NamedTuple
+from collections.abc import Callable, Iterator
+from typing import TYPE_CHECKING, NamedTuple
 
 import pytest
 
@@ -17,6 +17,9 @@ from llmdp.envs.scienceworld.domain import DOMAIN
 from llmdp.pddl.model import Action, Problem
 from llmdp.pddl.simulate import validate_plan
 from llmdp.planners.pool import PlannerPool
+
+if TYPE_CHECKING:
+    from llmdp.episode import Episode
 
 Plan = tuple[Action, ...]
 
@@ -87,3 +90,25 @@ def planners() -> Iterator[BothPaths]:
     with PlannerPool(1, "bfsf", domain=DOMAIN.name) as fast, \
             PlannerPool(1, "bfsf-pddl", domain=DOMAIN.name) as reference:
         yield BothPaths(fast, reference)
+
+
+@pytest.fixture
+def play(deadline: jvm.Simulator) -> Callable[[str], Episode]:
+    """Play one named variation with the offline agent (one world, seed 1) on the simulator:
+    the end-to-end check each family's tests make on one train variation."""
+    import random
+
+    from llmdp.agent import LLMDPAgent
+    from llmdp.language.offline import OfflineLanguage
+    from llmdp.registry import ENVIRONMENTS
+    from llmdp.sampling.uniform import RandomSampler
+    from llmdp.selection.expected import ExpectedStepsSelector
+
+    def run(game: str) -> Episode:
+        env = ENVIRONMENTS.get("scienceworld")
+        with PlannerPool(1, "bfsf", domain=DOMAIN.name) as pool:
+            agent = LLMDPAgent(env, OfflineLanguage(env), RandomSampler(),
+                               ExpectedStepsSelector(), solve_all=pool.solve_all, n=1)
+            return agent.run(env.make(env.find_game(game)), random.Random(1))
+
+    return run

@@ -109,23 +109,9 @@ def test_both_paths_plan_each_trait_kind_up_to_the_box(planners) -> None:
             assert ("move-f1-seed" in names) == (run == "plant_0")
 
 
-def test_one_real_variation_end_to_end(deadline) -> None:
+def test_one_real_variation_end_to_end(play) -> None:
     """10-1 train variation 44 (round seed shape) played by the agent: won in under 25."""
-    import random
-
-    from llmdp.agent import LLMDPAgent
-    from llmdp.language.offline import OfflineLanguage
-    from llmdp.planners.pool import PlannerPool
-    from llmdp.registry import ENVIRONMENTS
-    from llmdp.sampling.uniform import RandomSampler
-    from llmdp.selection.expected import ExpectedStepsSelector
-
-    env = ENVIRONMENTS.get("scienceworld")
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as pool:
-        agent = LLMDPAgent(env, OfflineLanguage(env), RandomSampler(), ExpectedStepsSelector(),
-                           solve_all=pool.solve_all, n=1)
-        game = env.find_game("10-1-mendelian-genetics-known-plant/var-44")
-        episode = agent.run(env.make(game), random.Random(1))
+    episode = play("10-1-mendelian-genetics-known-plant/var-44")
     assert episode.success and episode.steps < 25, (episode.error, episode.steps)
 
 

@@ -175,22 +175,9 @@ def test_the_second_soil_prompt_takes_the_soil_on_the_ground() -> None:
     assert to_command(w, Action("pick-up", (soil.const, "outside"))) == "1"
 
 
-def test_one_real_variation_end_to_end(deadline) -> None:
+def test_one_real_variation_end_to_end(play) -> None:
     """5-1 train variation 0 played by the agent on the simulator: won in under 25 commands."""
-    import random
-
-    from llmdp.agent import LLMDPAgent
-    from llmdp.language.offline import OfflineLanguage
-    from llmdp.planners.pool import PlannerPool
-    from llmdp.registry import ENVIRONMENTS
-    from llmdp.sampling.uniform import RandomSampler
-    from llmdp.selection.expected import ExpectedStepsSelector
-
-    env = ENVIRONMENTS.get("scienceworld")
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as pool:
-        agent = LLMDPAgent(env, OfflineLanguage(env), RandomSampler(), ExpectedStepsSelector(),
-                           solve_all=pool.solve_all, n=1)
-        episode = agent.run(env.make(env.find_game("5-1-grow-plant/var-0")), random.Random(1))
+    episode = play("5-1-grow-plant/var-0")
     assert episode.success and episode.steps < 25, (episode.error, episode.steps)
 
 

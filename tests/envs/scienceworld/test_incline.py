@@ -8,8 +8,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import pytest
-
 from llmdp.envs.scienceworld.commands import to_command
 from llmdp.envs.scienceworld.domain import DOMAIN
 from llmdp.envs.scienceworld.families.incline import finer_protocol, reading, state
@@ -144,22 +142,8 @@ def test_finer_protocols_stay_off_the_bottom() -> None:
     assert finer_protocol(100) == ["wait1"] * 5
 
 
-@pytest.mark.parametrize("game", ["9-3-inclined-plane-friction-unnamed-surfaces/var-0"])
-def test_one_real_variation_end_to_end(deadline, game: str) -> None:
+def test_one_real_variation_end_to_end(play) -> None:
     """9-3 train variation 0 played by the agent on the simulator: won in under 16 commands
     (gold 178)."""
-    import random
-
-    from llmdp.agent import LLMDPAgent
-    from llmdp.language.offline import OfflineLanguage
-    from llmdp.planners.pool import PlannerPool
-    from llmdp.registry import ENVIRONMENTS
-    from llmdp.sampling.uniform import RandomSampler
-    from llmdp.selection.expected import ExpectedStepsSelector
-
-    env = ENVIRONMENTS.get("scienceworld")
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as pool:
-        agent = LLMDPAgent(env, OfflineLanguage(env), RandomSampler(), ExpectedStepsSelector(),
-                           solve_all=pool.solve_all, n=1)
-        episode = agent.run(env.make(env.find_game(game)), random.Random(1))
+    episode = play("9-3-inclined-plane-friction-unnamed-surfaces/var-0")
     assert episode.success and episode.steps < 16, (episode.error, episode.steps)

@@ -166,21 +166,7 @@ def test_the_learner_builds_tiers_from_focus_answers() -> None:
         "baby brown bear", "baby mouse", "baby wolf"]
 
 
-def test_one_real_variation_end_to_end(deadline) -> None:
+def test_one_real_variation_end_to_end(play) -> None:
     """7-3 train variation 2 played by the agent: won with walk, look and the two focuses."""
-    import random
-
-    from llmdp.agent import LLMDPAgent
-    from llmdp.language.offline import OfflineLanguage
-    from llmdp.planners.pool import PlannerPool
-    from llmdp.registry import ENVIRONMENTS
-    from llmdp.sampling.uniform import RandomSampler
-    from llmdp.selection.expected import ExpectedStepsSelector
-
-    env = ENVIRONMENTS.get("scienceworld")
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as pool:
-        agent = LLMDPAgent(env, OfflineLanguage(env), RandomSampler(), ExpectedStepsSelector(),
-                           solve_all=pool.solve_all, n=1)
-        game = env.find_game("7-3-lifespan-longest-lived-then-shortest-lived/var-2")
-        episode = agent.run(env.make(game), random.Random(1))
+    episode = play("7-3-lifespan-longest-lived-then-shortest-lived/var-2")
     assert episode.success and episode.steps <= 5, (episode.error, episode.steps)

@@ -145,23 +145,9 @@ def test_both_paths_plan_the_tertiary_paint_and_the_salt_water(planners) -> None
                                      if "sodium_chloride" in a.args)
 
 
-def test_one_real_variation_end_to_end(deadline) -> None:
+def test_one_real_variation_end_to_end(play) -> None:
     """6-2 train variation 1 played by the agent on the simulator: won in under 10 commands."""
-    import random
-
-    from llmdp.agent import LLMDPAgent
-    from llmdp.language.offline import OfflineLanguage
-    from llmdp.planners.pool import PlannerPool
-    from llmdp.registry import ENVIRONMENTS
-    from llmdp.sampling.uniform import RandomSampler
-    from llmdp.selection.expected import ExpectedStepsSelector
-
-    env = ENVIRONMENTS.get("scienceworld")
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as pool:
-        agent = LLMDPAgent(env, OfflineLanguage(env), RandomSampler(), ExpectedStepsSelector(),
-                           solve_all=pool.solve_all, n=1)
-        game = env.find_game("6-2-chemistry-mix-paint-secondary-color/var-1")
-        episode = agent.run(env.make(game), random.Random(1))
+    episode = play("6-2-chemistry-mix-paint-secondary-color/var-1")
     assert episode.success and episode.steps < 10, (episode.error, episode.steps)
 
 

@@ -171,22 +171,8 @@ def test_8_2_looks_for_the_pots_outside_until_seen(planners) -> None:
     assert fast[-1].name == "focus-stage-4"
 
 
-def test_one_real_variation_end_to_end(deadline) -> None:
+def test_one_real_variation_end_to_end(play) -> None:
     """8-1 train variation 3 (a beaver, 3 stages, the agent starts outside) on the simulator:
     won in 10 commands (gold: 27)."""
-    import random
-
-    from llmdp.agent import LLMDPAgent
-    from llmdp.language.offline import OfflineLanguage
-    from llmdp.planners.pool import PlannerPool
-    from llmdp.registry import ENVIRONMENTS
-    from llmdp.sampling.uniform import RandomSampler
-    from llmdp.selection.expected import ExpectedStepsSelector
-
-    env = ENVIRONMENTS.get("scienceworld")
-    with PlannerPool(1, "bfsf", domain=DOMAIN.name) as pool:
-        agent = LLMDPAgent(env, OfflineLanguage(env), RandomSampler(), ExpectedStepsSelector(),
-                           solve_all=pool.solve_all, n=1)
-        game = env.find_game("8-1-identify-life-stages-1/var-3")
-        episode = agent.run(env.make(game), random.Random(1))
+    episode = play("8-1-identify-life-stages-1/var-3")
     assert episode.success and episode.steps <= 12, (episode.error, episode.steps)

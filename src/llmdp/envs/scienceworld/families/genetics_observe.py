@@ -20,7 +20,13 @@ from functools import cache
 from typing import TYPE_CHECKING
 
 from llmdp.envs.scienceworld.families.base import shipped_json
-from llmdp.envs.scienceworld.families.grow_observe import _moved_into, holder, is_pot, plant_in
+from llmdp.envs.scienceworld.families.grow_observe import (
+    _moved_into,
+    holder,
+    is_pot,
+    opened_or_ran,
+    plant_in,
+)
 from llmdp.envs.scienceworld.observe import Kind, kind_of
 
 if TYPE_CHECKING:
@@ -210,12 +216,6 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     elif kind is Kind.MOVED and name == "move-f1-seed":
         if action.args[1] not in st.f1_pots:
             st.f1_pots.append(action.args[1])
-    elif kind in (Kind.OPENED, Kind.ALREADY) and name.startswith("open-hive"):
-        hive = world.items.get(action.args[0])
-        if hive is not None:
-            hive.is_open = True
-    elif kind in (Kind.ACTIVATED, Kind.ALREADY) and name.startswith("activate-sink"):
-        sink = world.items.get(action.args[0])
-        if sink is not None:
-            sink.active = True
+    else:
+        opened_or_ran(world, action, kind)
     return False

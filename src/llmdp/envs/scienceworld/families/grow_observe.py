@@ -157,12 +157,17 @@ def observe(world: ScienceWorldModel, action: Action, command: str, text: str) -
     elif text.strip().startswith(DUG):
         _new_item(world, "soil", world.house.here)
         return True
-    elif kind in (Kind.OPENED, Kind.ALREADY) and name.startswith("open-hive"):
-        hive = world.items.get(action.args[0])
-        if hive is not None:
-            hive.is_open = True
-    elif kind in (Kind.ACTIVATED, Kind.ALREADY) and name.startswith("activate-sink"):
-        sink = world.items.get(action.args[0])
-        if sink is not None:
-            sink.active = True
+    else:
+        opened_or_ran(world, action, kind)
     return False
+
+
+def opened_or_ran(world: ScienceWorldModel, action: Action, kind: Kind) -> None:
+    """An opened bee hive, a sink turned on (or already so): W's hive or sink says so."""
+    thing = world.items.get(action.args[0]) if action.args else None
+    if thing is None:
+        return
+    if kind in (Kind.OPENED, Kind.ALREADY) and action.name.startswith("open-hive"):
+        thing.is_open = True
+    elif kind in (Kind.ACTIVATED, Kind.ALREADY) and action.name.startswith("activate-sink"):
+        thing.active = True
