@@ -9,7 +9,7 @@ from pathlib import Path
 
 from llmdp.envs.scienceworld.commands import to_command
 from llmdp.envs.scienceworld.domain import DOMAIN
-from llmdp.envs.scienceworld.families.genetics_observe import decide, state
+from llmdp.envs.scienceworld.families.genetics_observe import decide, state, words_before
 from llmdp.envs.scienceworld.goals import translate
 from llmdp.envs.scienceworld.tasks import read_task
 from llmdp.envs.scienceworld.world import ScienceWorldModel
@@ -134,3 +134,43 @@ def test_easy_pots_water_themselves() -> None:
                                                "a pea seed, soil)"))
     init = {(a.predicate, a.args) for a in w.to_problem(w.needs, {}).init}
     assert ("watered", ("flower_pot_1",)) in init
+
+
+LEAF_SIZE = ("Your task is to determine whether medium leaf size is a dominant or recessive trait "
+             "in the unknown D plant. If the trait is dominant, focus on the blue box. If the "
+             "trait is recessive, focus on the orange box.")
+POT = ("a flower pot {} (containing soil, a unknown D plant in the reproducing stage with {} "
+       "leaves. On the unknown D plant you see: {}. )")
+SIZES = ("This room is called the greenhouse. In it, you see: \n\tthe agent\n\ta substance called "
+         "air\n\ta blue box (containing nothing)\n\ta orange box (containing nothing)\n\ta sink, "
+         "which is turned on. In the sink is: " + ", ".join([
+             POT.format(1, "large", "a wilting medium red flower, pollen"),
+             POT.format(2, "medium", "pollen"),
+             POT.format(3, "medium", "a wilting small red flower"),
+             POT.format(4, "medium", "a wilting small red flower")]) + ".\nYou also see:\n\t"
+         "A door to the hallway (that is closed)")
+
+
+def test_a_leaf_trait_is_read_from_the_leaves_never_from_a_flower_of_the_same_size() -> None:
+    """A leaf size (no train or dev variation asks one): parents large x medium leaves, both
+    F1 medium leaves; their flowers say medium and small, which must not count."""
+    w = ScienceWorldModel(parse_goal(translate(LEAF_SIZE), DOMAIN), read_task(LEAF_SIZE))
+    state(w).parent_pots.extend(["flower_pot_1", "flower_pot_2"])
+    state(w).f1_pots.extend(["flower_pot_3", "flower_pot_4"])
+    look(w, SIZES)
+    assert decide(w) == "dominant" and "large" in state(w).evidence
+
+
+def test_a_trait_of_a_part_the_family_does_not_read_decides_nothing() -> None:
+    task = LEAF_SIZE.replace("medium leaf size", "medium stem length")
+    w = ScienceWorldModel(parse_goal(translate(task), DOMAIN), read_task(task))
+    state(w).parent_pots.extend(["flower_pot_1", "flower_pot_2"])
+    state(w).f1_pots.extend(["flower_pot_3", "flower_pot_4"])
+    look(w, SIZES)
+    assert decide(w) is None
+
+
+def test_words_before_a_noun_stop_at_with_and_and() -> None:
+    text = "a pea plant in the adult stage with a short height and pointed leaves"
+    assert words_before(text, "leaves") == [["pointed"]]
+    assert words_before(text, "height") == [["short"]]

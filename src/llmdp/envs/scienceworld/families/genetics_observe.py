@@ -37,8 +37,10 @@ if TYPE_CHECKING:
 NAME = "genetics"
 TASKS = ("10-1", "10-2")
 SEED_TRAITS = ("seed color", "seed shape")
-# the plant's own text: "in the adult stage with a short height and pointed leaves"
-_PHRASES = {"plant height": r"\b(\w+) height\b", "leaf shape": r"\b(\w+) leaves\b"}
+# the plant's own text: "in the adult stage with a short height and pointed leaves"; a trait
+# of the plant or its leaves (height; leaf shape, leaf size) is read from its phrase, the
+# words before the noun
+_PHRASE_NOUNS = {"plant": "height", "leaf": "leaves"}
 
 
 @cache
@@ -109,6 +111,26 @@ def _slot(world: ScienceWorldModel, parents: list[list[str]]) -> tuple[int, str]
     return None
 
 
+def words_before(text: str, noun: str) -> list[list[str]]:
+    """Each run of words just before ``noun`` back to "with", "and" or an article:
+    ``with a short height and pointed leaves`` -> [["pointed"]] for "leaves"."""
+    words = re.findall(r"[\w-]+|[^\w\s]", text)
+    runs = []
+    for at, word in enumerate(words):
+        if word != noun:
+            continue
+        start = at
+        while start > 0 and re.fullmatch(r"[\w-]+", words[start - 1]) \
+                and words[start - 1] not in _STOP:
+            start -= 1
+        if start < at:
+            runs.append(words[start:at])
+    return runs
+
+
+_STOP = frozenset({"with", "and", "a", "an", "the", "stage"})
+
+
 def _plants(world: ScienceWorldModel, pots: list[str]) -> list[Item]:
     out = []
     for const in pots:
@@ -122,10 +144,11 @@ def _plants(world: ScienceWorldModel, pots: list[str]) -> list[Item]:
 def plant_values(world: ScienceWorldModel, plant: Item) -> list[list[str]]:
     """The word lists of a plant's trait: its phrase (``[["tall"]]``), or each flower's
     adjectives; [] if the plant does not print it (yet)."""
-    kind = trait(world)[1]
-    if kind in _PHRASES:
-        own = plant.text.split(". On the ")[0]
-        return [[m] for m in re.findall(_PHRASES[kind], own)]
+    part = trait(world)[1].split(" ", 1)[0]
+    if part in _PHRASE_NOUNS:
+        return words_before(plant.text.split(". On the ")[0], _PHRASE_NOUNS[part])
+    if part != "flower":
+        return []  # a trait this family cannot read: nothing decides it
     flowers = [i for i in world.items if i.parent == plant.const]
     return [a for f in flowers if (a := adjectives(world, f.name, "flower")) is not None]
 
