@@ -130,3 +130,10 @@ def test_a_file_of_another_format_or_not_json_is_refused(tmp_path) -> None:
 def test_labels_lose_terminal_escapes(tmp_path) -> None:
     (anchor,) = read_anchors(write(tmp_path, [{**GOOD, "label": "o3\x1b[2J"}]), TASKS)
     assert anchor.label == "o3"
+
+
+def test_the_html_report_has_it_too(summary) -> None:
+    from llmdp.report.report import build_html
+
+    page = build_html(summary)
+    assert "Per task, beside published agents" in page and "SwiftSage" in page
