@@ -198,3 +198,61 @@ def test_a_teleport_moves_the_agent() -> None:
     w.update(Action("teleport", ("kitchen", "foundry")), "teleport to foundry",
              "You teleport to the foundry.")
     assert w.location == "foundry"
+
+
+WORKSHOP = ("This room is called the workshop. In it, you see: \n\tthe agent\n\ta substance called "
+            "air\n\ta table. On the table is: a battery, a switch, which is off.\n\ta ultra low "
+            "temperature freezer. The ultra low temperature freezer door is closed. \n"
+            "You also see:\n\tA door to the hallway (that is closed)")
+ULTRA = "ultra_low_temperature_freezer"
+
+
+def test_the_colder_freezer_joins_only_once_the_kitchen_one_proved_too_weak(planners) -> None:
+    w = world(FREEZE)
+    w.state["heat"].focused, w.state["heat"].focus_at = True, ("kitchen", "fridge")
+    init = {(a.predicate, a.args) for a in w.to_problem(w.needs, {}).init}
+    assert ("cooler", ("freezer",)) in init and not any(ULTRA in a for _, a in init)
+    freeze = Action("wait-freeze", ("metal_pot", "chocolate", "freezer"))
+    for _ in range(kn.knowledge()["cool_wait_limit"] - 1):
+        w.update(freeze, "wait", "You decide to wait for 10 iterations.")
+    assert "freezer" not in w.state["heat"].too_weak  # a hot pot takes longer than a heater
+    w.update(freeze, "wait", "You decide to wait for 10 iterations.")  # the last, unchanged
+    assert "freezer" in w.state["heat"].too_weak
+    problem = w.to_problem(w.needs, {})
+    init = {(a.predicate, a.args) for a in problem.init}
+    assert ("cooler", ("freezer",)) not in init
+    assert ("cooler", (f"{ULTRA}_h1",)) in init  # looked for in the rooms not seen yet
+    assert {a[1] for p, a in init if p == "in-room" and a[0] == f"{ULTRA}_h1"} == {
+        "bathroom", "hallway", "outside"}
+    for plan in planners.both(problem):
+        assert any(a.name.startswith("wait-freeze") and a.args[2] == f"{ULTRA}_h1"
+                   for a in plan)
+    w.update(Action("look-around", ("workshop",)), "look around", WORKSHOP)
+    init = {(a.predicate, a.args) for a in w.to_problem(w.needs, {}).init}
+    assert ("cooler", (ULTRA,)) in init and ("cooler", (f"{ULTRA}_h1",)) not in init
+
+
+def test_the_colder_freezer_is_never_given_up_as_too_weak() -> None:
+    w = world(FREEZE)
+    w.observe(WORKSHOP)
+    w.state["heat"].too_weak.add("freezer")
+    freeze = Action("wait-freeze", ("metal_pot", "chocolate", ULTRA))
+    for _ in range(2 * kn.knowledge()["cool_wait_limit"]):
+        w.update(freeze, "wait", "You decide to wait for 10 iterations.")
+    assert ULTRA not in w.state["heat"].too_weak
+
+
+def test_a_cup_that_holds_the_substance_pours_it_and_a_fridge_never_does() -> None:
+    w = world(FREEZE)  # the chocolate lies in the fridge (train 1-3 vars 10, 11)
+    init = {(a.predicate, a.args) for a in w.to_problem(w.needs, {}).init}
+    assert ("vessel", ("fridge",)) not in init
+    juice = world(FREEZE.replace("chocolate", "orange juice"))  # in a wood cup in the fridge
+    init = {(a.predicate, a.args) for a in juice.to_problem(juice.needs, {}).init}
+    assert ("vessel", ("wood_cup",)) in init and ("vessel", ("fridge",)) not in init
+
+
+def test_a_refused_pour_marks_its_source_unmovable() -> None:
+    w = world(FREEZE)
+    pour = Action("pour-in-room-in-room", ("fridge", "metal_pot", "chocolate", "kitchen"))
+    assert w.update(pour, "pour fridge into metal pot", "The fridge is not moveable.")
+    assert "fridge" in w.unmovable

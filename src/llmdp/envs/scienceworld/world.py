@@ -116,7 +116,7 @@ class ScienceWorldModel(LookRules):
         # a command the game did not understand names something W has wrong (a hatched egg,
         # a renamed thing): the next step looks again first
         self.stale = kind is Kind.UNKNOWN and not command.strip().isdigit()
-        carries = action.name.startswith(("pick-up", "move", "put"))
+        carries = action.name.startswith(("pick-up", "move", "put", "pour"))
         if kind is Kind.REFUSED and carries and action.args:  # not moveable; a liquid
             item = self.items.get(action.args[0])
             if item is not None:

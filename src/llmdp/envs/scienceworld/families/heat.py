@@ -62,11 +62,27 @@ def _is_device(item: Item) -> bool:
     return bool(kn.heater_kind(item.name)) or kn.is_cooler(item.name) or kn.is_sink(item.name)
 
 
+def too_cold_needed(world: ScienceWorldModel) -> bool:
+    """Whether a cooler proved too weak for the substance: the reserve coolers join."""
+    weak = (world.items.get(c) for c in state(world).too_weak)
+    return any(i is not None and kn.is_cooler(i.name) for i in weak)
+
+
+def _cools(world: ScienceWorldModel, item: Item) -> bool:
+    """A cooler the plan may use: not proved too weak; a reserve one once a cooler was."""
+    if item.const in state(world).too_weak:
+        return False
+    return kn.is_cooler(item.name) or (kn.is_reserve_cooler(item.name)
+                                       and too_cold_needed(world))
+
+
 def relevant(world: ScienceWorldModel, item: Item) -> bool:
     """The substance, the devices, a pot, an empty vessel (to pour into) and closed holders
     while something is still to be found in them."""
     if not active(world):
         return False
+    if kn.is_reserve_cooler(item.name):
+        return _cools(world, item)
     if kn.is_sink(item.name) and not kn.from_tap(substance(world)):
         return False  # only the tap's water needs a sink (four sinks slowed every search)
     if is_substance(world, item) or _is_device(item) or kn.is_heat_safe(item.name):
@@ -141,8 +157,10 @@ def _substance_facts(b: Builder, world: ScienceWorldModel, st: Heat) -> list[str
             b.atoms.discard(Atom("movable", (c,)))  # a liquid is poured, not moved
         if _untested(world, st, item):
             b.add("untested", c)  # tried first: carried if solid, refused if liquid
-        if item.parent in b.objects:  # what holds it can pour it (a paper cup of mercury)
-            b.add("vessel", item.parent)
+        holder = world.items.get(item.parent) if item.parent in b.objects else None
+        if holder is not None and holder.movable is not False \
+                and holder.name not in world.unmovable:  # a paper cup of mercury, no fridge
+            b.add("vessel", holder.const)  # what holds it can pour it
         if item is mine:
             b.add("focused", c)
         else:
@@ -177,7 +195,8 @@ def _device_facts(b: Builder, world: ScienceWorldModel, st: Heat, subs: list[str
             b.atoms.discard(Atom("switch", (c,)))
             continue
         kind = kn.heater_kind(item.name)
-        if kind or kn.is_cooler(item.name):
+        cools = _cools(world, item)
+        if kind or cools:
             b.atoms.discard(Atom("container", (c,)))
             b.add("takes", c)
         if kind:
@@ -186,7 +205,7 @@ def _device_facts(b: Builder, world: ScienceWorldModel, st: Heat, subs: list[str
             if kind == "scalds":
                 b.add("scalds", c)
             usable |= _heats(b, c, item.name, s, subs, st)
-        if kn.is_cooler(item.name):
+        if cools:
             b.add("cooler", c)
             usable.add("cooler")
         if kn.is_sink(item.name):
@@ -226,10 +245,15 @@ def _missing_devices(b: Builder, world: ScienceWorldModel, usable: set[str],
             b.add(predicate, "metal_pot_h1")
     if "sink" not in usable and tap.TAP in subs:
         tap.hide_sink(b, world)
-    if "cooler" not in usable:
-        _hide(b, world, "freezer_h1", "freezer")
+    colder = too_cold_needed(world)
+    spent = any(kn.is_reserve_cooler(i.name) for c in state(world).too_weak
+                if (i := world.items.get(c)) is not None)
+    if "cooler" not in usable and not spent:
+        what = next(iter(kn.knowledge().get("reserve_coolers", ())), "") if colder else ""
+        ph = f"{slug(what)}_h1" if what else "freezer_h1"
+        _hide(b, world, ph, what or "freezer")
         for predicate in ("cooler", "takes", "is-open"):
-            b.add(predicate, "freezer_h1")
+            b.add(predicate, ph)
     need = "boil" if world.task.task_id == "1-1" else "melt"
     if need not in usable:
         kitchen = kn.place("stove").get("rooms", ["kitchen"])[0]

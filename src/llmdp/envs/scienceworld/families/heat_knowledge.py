@@ -67,6 +67,12 @@ def is_cooler(name: str) -> bool:
     return name in knowledge()["coolers"]
 
 
+def is_reserve_cooler(name: str) -> bool:
+    """A colder device, tried only once a cooler proved too weak for the substance (the
+    workshop's ultra low temperature freezer)."""
+    return name in knowledge().get("reserve_coolers", ())
+
+
 is_sink, from_tap, is_vessel = tap.is_sink, tap.from_tap, tap.is_vessel  # shared (`tap`)
 
 

@@ -202,8 +202,10 @@ def _wait(world: ScienceWorldModel, st: Heat, action: Action, kind: Kind,
         return  # a look between waits: the waits count
     key = "wait_limit" if waited else "look_limit"
     st.waits[(device, key)] += 1
-    if st.waits[(device, key)] >= kn.knowledge()[key] and item.name != "blast furnace":
-        st.too_weak.add(device)  # it did not change the substance: try a hotter one
+    last = item.name == "blast furnace" or kn.is_reserve_cooler(item.name)  # nothing beyond
+    limit = kn.knowledge()["cool_wait_limit" if waited and kn.is_cooler(item.name) else key]
+    if st.waits[(device, key)] >= limit and not last:
+        st.too_weak.add(device)  # it did not change the substance: a hotter or colder one
 
 
 def _look_on_entering(world: ScienceWorldModel, kind: Kind) -> None:
