@@ -3,6 +3,8 @@ commands plan steps become (no JVM: the text is what the game printed)."""
 
 from __future__ import annotations
 
+import pytest
+
 from llmdp.envs.scienceworld.commands import to_command
 from llmdp.envs.scienceworld.domain import DOMAIN
 from llmdp.envs.scienceworld.goals import translate
@@ -185,14 +187,18 @@ TWIN_PROMPT = ("Ambiguous request: Please enter the number for the action you in
                "orange box (in kitchen)")  # 3-3 var 769's answer, with this test's box
 
 
-def test_an_answer_to_two_options_that_read_the_same_is_checked_with_a_look() -> None:
+@pytest.mark.parametrize("step", ["move", "put-carrier-answer"])
+def test_an_answer_to_two_options_that_read_the_same_is_checked_with_a_look(step) -> None:
     w = world()
     w.update(Action("go", ("outside", "kitchen")), "go to kitchen", "You move to the kitchen.")
     w.update(Action("look-around", ("kitchen",)), "look around", KITCHEN)
     w.update(Action("inventory", ()), "inventory", TWO_CUPS)
     full = next(i for i in w.items.named("glass cup")
                 if i.room is None and w.items.descendants(i.const))
-    move = Action("move", (full.const, "orange_box", "kitchen"))
+    # the core's move names the cup; 3-3's answer step names the water first, then its cup
+    args = (full.const, "orange_box", "kitchen") if step == "move" else (
+        "water", full.const, "orange_box", "kitchen")
+    move = Action(step, args)
     w.update(move, "move glass cup to orange box", TWIN_PROMPT)
     answer = to_command(w, move)
     assert answer in ("0", "1")

@@ -137,14 +137,15 @@ class ScienceWorldModel(LookRules):
         chosen = options.get(int(number))
         if chosen is None or sum(1 for text in options.values() if text == chosen) < 2:
             return False
-        item = self.items.get(action.args[0]) if action.args else None
-        if item is None:
-            return False
         def held(const: str) -> tuple[str, ...]:
             return tuple(sorted(i.name for i in self.items.descendants(const)))
-        return any(other.const != item.const and (other.room, other.parent) == (
-            item.room, item.parent) and held(other.const) != held(item.const)
-            for other in self.items.named(item.name))
+
+        def twin(item: Item) -> bool:  # another of its name beside it, holding other things
+            return any(other.const != item.const and (other.room, other.parent) == (
+                item.room, item.parent) and held(other.const) != held(item.const)
+                for other in self.items.named(item.name))
+        # any thing the step names: a circuit's answer step names the water and its cup
+        return any(twin(item) for c in action.args if (item := self.items.get(c)) is not None)
 
     def _take(self, command: str, text: str) -> tuple[Kind, bool]:
         before = self.fingerprint()
