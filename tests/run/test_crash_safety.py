@@ -12,7 +12,14 @@ from pathlib import Path
 
 from tests.support.held_goals import WAIT_S, HeldGoals
 from tests.support.openai_server import ScriptedOpenAIServer
-from tests.support.processes import kill_all, new_tag, survivors, tagged_env, wait_until
+from tests.support.processes import (
+    ctrl_c_delivered,
+    kill_all,
+    new_tag,
+    survivors,
+    tagged_env,
+    wait_until,
+)
 
 GAMES = 8
 
@@ -34,8 +41,9 @@ def _kill_once_it_has_recorded(out: Path, env: dict[str, str]) -> tuple[int, int
     """Start the run, wait until it recorded a game more than before (polling results.jsonl
     and the process) and kill -9 it then: (games before, games when killed, its exit code)."""
     before = len(_games(out))
-    proc = subprocess.Popen(_cmd(out), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            env=env, start_new_session=True)
+    with ctrl_c_delivered():
+        proc = subprocess.Popen(_cmd(out), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                env=env, start_new_session=True)
     try:
         wait_until(lambda: len(_games(out)) > before or proc.poll() is not None, 240)
         killed_at = len(_games(out))
@@ -101,10 +109,11 @@ def test_ctrl_c_stops_with_the_partial_table(tmp_path: Path) -> None:
     for name in ("OPENAI_API_KEY", "OPENAI_BASE_URL"):
         env.pop(name, None)
     with ScriptedOpenAIServer(handler=held, lifetime_s=WAIT_S) as server:
-        proc = subprocess.Popen(
-            [*_cmd(out), "--language", "llm", "--base-url", server.url, "--model", "scripted",
-             "--no-cache"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-            env=env, start_new_session=True)
+        with ctrl_c_delivered():
+            proc = subprocess.Popen(
+                [*_cmd(out), "--language", "llm", "--base-url", server.url, "--model",
+                 "scripted", "--no-cache"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                text=True, env=env, start_new_session=True)
         try:
             mid_run = wait_until(lambda: (held.all_held.is_set() and _games(out))
                                  or proc.poll() is not None, WAIT_S)

@@ -130,3 +130,19 @@ def kill_all(tag: str) -> None:
             os.kill(pid, signal.SIGKILL)
         except OSError:
             pass
+
+
+@contextmanager
+def ctrl_c_delivered() -> Iterator[None]:
+    """Children started inside take Ctrl-C as from a terminal. A test run started as a
+    background job inherits SIGINT ignored (the shell sets it so), a child inherits that
+    through exec, and Python then never installs its KeyboardInterrupt handler: a test that
+    sends SIGINT would see it ignored."""
+    before = signal.getsignal(signal.SIGINT)
+    if before is signal.SIG_IGN:
+        signal.signal(signal.SIGINT, signal.default_int_handler)  # SIG_DFL after exec
+    try:
+        yield
+    finally:
+        if before is signal.SIG_IGN:
+            signal.signal(signal.SIGINT, before)

@@ -11,7 +11,15 @@ from pathlib import Path
 import pytest
 
 from llmdp.envs.tw_cooking.settings import PRESETS
-from tests.support.processes import kill_all, new_tag, survivors, tagged, tagged_env, wait_until
+from tests.support.processes import (
+    ctrl_c_delivered,
+    kill_all,
+    new_tag,
+    survivors,
+    tagged,
+    tagged_env,
+    wait_until,
+)
 
 SLUG = PRESETS["small"].slug
 DEADLINE_S = 120
@@ -25,8 +33,9 @@ def test_a_signal_stops_a_large_generation_with_its_children(tmp_path: Path, sig
     tag = new_tag()
     command = [sys.executable, "-m", "llmdp.cli", "data", "--env", "tw-cooking", "--settings",
                "small", "--split", "seeds:1-100000", "--workers", "1", "--data", str(data)]
-    process = subprocess.Popen(command, env=tagged_env(tag, TMPDIR=str(scratch)),
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    with ctrl_c_delivered():
+        process = subprocess.Popen(command, env=tagged_env(tag, TMPDIR=str(scratch)),
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         # Under way: the worker and the resource tracker started, and a game being made.
         started = wait_until(lambda: len(tagged(tag)) >= 3 and
