@@ -19,7 +19,7 @@ from pathlib import Path
 
 from llmdp.errors import DataError
 from llmdp.printable import printable
-from llmdp.report.figures import OVERALL, Row, Stat, Summary
+from llmdp.report.figures import Row, Stat, Summary
 from llmdp.report.specs import BLANK, Cell, TableSpec
 from llmdp.versioned_json import read_versioned_json
 
@@ -142,8 +142,7 @@ def _task_mean(row: Row, tasks: Sequence[str]) -> Stat:
     """Per run, the mean of its task types' mean scores; then over seeds."""
     means = []
     for figures in row.runs:
-        values = [figures.score.get(t) for t in tasks if t != OVERALL]
-        present = [v for v in values if v is not None]
+        present = [v for t in tasks if (v := figures.score.get(t)) is not None]
         means.append(statistics.fmean(present) if len(present) == len(tasks) else None)
     return Stat.of(means)
 
